@@ -1,0 +1,440 @@
+//! Section 4 of the paper (Theorem 1): the predefined-time controller
+//!
+//! ```text
+//! u(t) = κ(t)ⁿ · υ(Ω(t)⁻¹ x)    for t ∈ [t0, t0 + Tc)
+//! u(t) = w_L(x)                  otherwise
+//! υ(y) = w_L0(z) + a_n z_1 + … + a_1 z_n,   z = Q⁻¹ y        (Proposition 1)
+//! ```
+//!
+//! and the autonomous controller `u = w(x)` that the paper compares it with.
+//!
+//! The per-sample call is total: it never panics and never returns NaN or
+//! ±inf. Numerically, `y = Ω⁻¹ x` is formed by multiplying with `1/κ` (which
+//! is computed directly as `α Tc/η − α (t − t0)` and stays finite), and
+//! `κⁿ υ` by `n` successive multiplications of `υ` by `κ`, so nothing
+//! overflows before the result itself would. For a linear `w_L0` the whole
+//! law collapses to `u = Σ g_i κ^(n−i+1) x_i` with `g = (f + ā)ᵀ Q⁻¹`
+//! precomputed, evaluated by Horner's rule in `κ` (2n flops).
+//!
+//! What the output does at the edges (each case is flagged in
+//! [`Saturation`]):
+//! * `κ` saturates at the gain's `kappa_max` (needed when `η = 1`, where
+//!   `κ → ∞` at `Tc`);
+//! * `u` is clamped to `±u_max` (default: the type's `MAX`), an infinite
+//!   intermediate result giving `±u_max`;
+//! * if the arithmetic produced NaN (an overflow `∞ − ∞` for astronomically
+//!   large states) the law is re-evaluated at `x · 2⁻⁶⁴` (then `x · 2⁻¹²⁸`)
+//!   and `±u_max` is returned with that sign, or `0` if that is NaN too;
+//! * a non-finite state (a failed sensor) gives `u = 0`.
+
+use crate::auxiliary::AuxiliarySystem;
+use crate::error::{check_positive, Error};
+use crate::gain::{scale_by_powers, Phase, TimeBaseGenerator};
+use crate::law::Law;
+use crate::real::all_finite;
+use crate::Real;
+use nalgebra::SVector;
+
+/// What a control call had to saturate or sanitise.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Saturation {
+    /// `κ` was held at `kappa_max`.
+    pub kappa: bool,
+    /// `u` was clamped to `±u_max` (or was infinite).
+    pub output: bool,
+    /// The arithmetic produced NaN and the fallback decided `u`.
+    pub nan_fallback: bool,
+    /// The state was not finite; `u = 0`.
+    pub non_finite_state: bool,
+}
+
+impl Saturation {
+    /// `true` if anything was saturated or sanitised.
+    pub fn any(&self) -> bool {
+        self.kappa || self.output || self.nan_fallback || self.non_finite_state
+    }
+}
+
+/// One control sample with what led to it, for logging.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Diagnostics<T> {
+    /// The control `u`.
+    pub u: T,
+    /// Where `t` lies relative to the window (an autonomous controller
+    /// reports [`Phase::After`]: `κ ≡ 1`).
+    pub phase: Phase,
+    /// The gain `κ(t)` used (saturated; `1` outside the window).
+    pub kappa: T,
+    /// `τ = φ(t)` (see [`TimeBaseGenerator::tau`]; for an autonomous
+    /// controller, `0`).
+    pub tau: T,
+    /// The auxiliary control `υ(Ω⁻¹ x)` inside the window; the law's output
+    /// `w(x)` outside it.
+    pub upsilon: T,
+    /// What was saturated or sanitised.
+    pub saturation: Saturation,
+}
+
+/// A state-feedback controller for the chain of `N` integrators, evaluated
+/// once per control period.
+pub trait Controller<T: Real, const N: usize> {
+    /// The control `u(t, x)`. Total: never panics, never NaN or ±inf.
+    fn control(&self, t: T, x: &SVector<T, N>) -> T;
+
+    /// The control with diagnostics (costs a logarithm more, for `τ`).
+    fn diagnostics(&self, t: T, x: &SVector<T, N>) -> Diagnostics<T>;
+
+    /// The switching function of the law active at `(t, x)`, evaluated in
+    /// that law's coordinates, if the law is discontinuous.
+    fn switching(&self, t: T, x: &SVector<T, N>) -> Option<T>;
+
+    /// The times at which the controller's formula changes (`t0 + Tc` for
+    /// the predefined-time controller): a simulator must not step across them.
+    fn switch_times(&self) -> [Option<T>; 2];
+}
+
+/// The output stage: clamps to `±u_max`, and maps a NaN to the fallback.
+#[inline]
+fn clamp_output<T: Real>(u: T, u_max: T, sat: &mut Saturation) -> Option<T> {
+    if u.nan() {
+        None
+    } else if u > u_max {
+        sat.output = true;
+        Some(u_max)
+    } else if u < -u_max {
+        sat.output = true;
+        Some(-u_max)
+    } else {
+        Some(u)
+    }
+}
+
+/// Runs `eval` on `x`, sanitising the result (see the module docs).
+#[inline]
+fn sanitized<T: Real, const N: usize>(
+    x: &SVector<T, N>,
+    u_max: T,
+    sat: &mut Saturation,
+    eval: impl Fn(&SVector<T, N>) -> T,
+) -> T {
+    if !all_finite(x) {
+        sat.non_finite_state = true;
+        return T::zero();
+    }
+    if let Some(u) = clamp_output(eval(x), u_max, sat) {
+        return u;
+    }
+    sat.nan_fallback = true;
+    sat.output = true;
+    let shrink = T::of_f64(5.421_010_862_427_522e-20); // 2^-64
+    let mut xs = *x;
+    for _ in 0..2 {
+        xs *= shrink;
+        let u = eval(&xs);
+        if u > T::zero() {
+            return u_max;
+        } else if u < T::zero() {
+            return -u_max;
+        }
+    }
+    T::zero()
+}
+
+/// `(κ, 1/κ, saturated)` inside the window.
+#[inline]
+fn window_gain<T: Real>(gain: &TimeBaseGenerator<T>, t: T) -> Option<(T, T, bool)> {
+    gain.kappa_inv_in_window(t)
+        .map(|(kinv, sat)| (if sat { gain.kappa_max() } else { T::one() / kinv }, kinv, sat))
+}
+
+/// `u_max`: finite and `> 0`.
+fn check_u_max<T: Real>(u_max: T) -> Result<T, Error> {
+    check_positive("u_max", u_max)
+}
+
+/// The predefined-time controller of Theorem 1: the redesigned law `w_L0`
+/// inside `[t0, t0 + Tc)`, the law `w_L` outside it.
+///
+/// Configuration (the gain, `Q`, the laws, the linear fast path) is computed
+/// once in [`PredefinedTimeController::new`]; [`Controller::control`] only
+/// evaluates.
+#[derive(Debug, Clone, Copy)]
+pub struct PredefinedTimeController<T: Real, const N: usize, W0, WL> {
+    gain: TimeBaseGenerator<T>,
+    aux: AuxiliarySystem<T, N>,
+    w0: W0,
+    wl: WL,
+    u_max: T,
+    /// For a linear `w_L0`: `g = (f + ā)ᵀ Q⁻¹`, so `υ(y) = g · y`.
+    linear: Option<SVector<T, N>>,
+}
+
+impl<T: Real, const N: usize, W0: Law<T, N>, WL: Law<T, N>> PredefinedTimeController<T, N, W0, WL> {
+    /// The controller `u = κⁿ υ(Ω⁻¹ x)` in the window, `w_L(x)` outside it.
+    ///
+    /// Checks Theorem 1's premises that can be checked: `η >= 1 − exp(−α T_f)`
+    /// with `T_f = w_L0.settling_bound()` (so `η = 1` when it is unknown or
+    /// infinite), and for a linear `w_L0`, Lemma 2: every root of
+    /// `sⁿ + k_1 sⁿ⁻¹ + … + k_n` has `Re λ < −α n` (Routh–Hurwitz on
+    /// the shifted polynomial).
+    ///
+    /// ```
+    /// use ptc_core::{Controller, LinearLaw, PredefinedTimeController, TimeBaseGenerator};
+    /// use nalgebra::SVector;
+    /// let gain = TimeBaseGenerator::new(10.0, 1.0, 1.0)?;
+    /// let w0 = LinearLaw::new([21.0, 134.75, 257.25])?;
+    /// let wl = LinearLaw::new([6.0, 11.0, 6.0])?;
+    /// let ctrl = PredefinedTimeController::<f64, 3, _, _>::new(gain, w0, wl)?;
+    /// let u = ctrl.control(0.0, &SVector::from([50.0, 50.0, 50.0]));
+    /// assert!(u.is_finite());
+    /// # Ok::<(), ptc_core::Error>(())
+    /// ```
+    pub fn new(gain: TimeBaseGenerator<T>, w0: W0, wl: WL) -> Result<Self, Error> {
+        let aux = AuxiliarySystem::<T, N>::new(gain.alpha())?;
+        let alpha = gain.alpha().as_f64();
+        let eta = gain.eta().as_f64();
+        let required = match w0.settling_bound() {
+            Some(tf) => -libm::expm1(-alpha * tf.as_f64()),
+            None => 1.0,
+        };
+        if eta < required - 4.0 * T::EPSILON.as_f64() {
+            return Err(Error::EtaTooSmall { required });
+        }
+        let linear = match w0.linear_row() {
+            Some(f) => {
+                // k_i = −f_{n+1−i}
+                let mut k = [0.0; N];
+                for (ki, fi) in k.iter_mut().zip(f.iter().rev()) {
+                    *ki = -fi.as_f64();
+                }
+                let margin = alpha * N as f64;
+                if !crate::hurwitz::roots_left_of(&k, margin) {
+                    return Err(Error::RootCondition { required: margin });
+                }
+                let g = aux.q_inv().transpose() * (f + aux.coefficients_rev());
+                Some(g)
+            }
+            None => None,
+        };
+        Ok(Self {
+            gain,
+            aux,
+            w0,
+            wl,
+            u_max: T::MAX,
+            linear,
+        })
+    }
+
+    /// The same controller with the output clamped to `±u_max` (finite,
+    /// `> 0`): actuator saturation.
+    ///
+    /// ```
+    /// use ptc_core::{examples, Controller};
+    /// use nalgebra::SVector;
+    /// let ctrl = examples::linear::<f64>()?.with_u_max(100.0)?;
+    /// assert_eq!(ctrl.control(9.9, &SVector::from([5e4, 5e4, 5e4])).abs(), 100.0);
+    /// # Ok::<(), ptc_core::Error>(())
+    /// ```
+    pub fn with_u_max(mut self, u_max: T) -> Result<Self, Error> {
+        self.u_max = check_u_max(u_max)?;
+        Ok(self)
+    }
+
+    /// The gain (time-base generator).
+    pub fn gain(&self) -> &TimeBaseGenerator<T> {
+        &self.gain
+    }
+    /// The auxiliary system (`a_i`, `Q`, `Q⁻¹`).
+    pub fn auxiliary(&self) -> &AuxiliarySystem<T, N> {
+        &self.aux
+    }
+    /// The redesigned law `w_L0`.
+    pub fn w_l0(&self) -> &W0 {
+        &self.w0
+    }
+    /// The post-window law `w_L`.
+    pub fn w_l(&self) -> &WL {
+        &self.wl
+    }
+    /// The output limit.
+    pub fn u_max(&self) -> T {
+        self.u_max
+    }
+
+    /// Re-arms the controller at a new start time `t0` (set-point change,
+    /// new manoeuvre); fails only for a non-finite `t0`.
+    pub fn rearm(&mut self, t0: T) -> Result<(), Error> {
+        self.gain.rearm(t0)
+    }
+
+    /// `z = Q⁻¹ Ω(t)⁻¹ x` inside the window (`x` outside it): the coordinates
+    /// in which the active law is evaluated.
+    pub fn z_coordinates(&self, t: T, x: &SVector<T, N>) -> SVector<T, N> {
+        match self.gain.kappa_inv_in_window(t) {
+            Some((kinv, _)) => self.aux.to_z(&scale_by_powers(x, kinv)),
+            None => *x,
+        }
+    }
+
+    /// `υ(y)` for the given gain (Proposition 1).
+    #[inline]
+    fn upsilon(&self, x: &SVector<T, N>, kinv: T, kappa: T) -> T {
+        let y = scale_by_powers(x, kinv);
+        match self.linear {
+            Some(g) => g.dot(&y),
+            None => {
+                let z = self.aux.to_z(&y);
+                self.aux.upsilon_from(self.w0.eval(&z, kappa), &z)
+            }
+        }
+    }
+
+    /// `κⁿ υ(Ω⁻¹ x)`: for a linear law by Horner's rule in `κ` on `x`
+    /// (`u = κ (g_n x_n + κ (g_{n−1} x_{n−1} + …))`), otherwise `υ` times
+    /// `κ`, `n` times.
+    #[inline]
+    fn window_law(&self, x: &SVector<T, N>, kinv: T, kappa: T) -> T {
+        match self.linear {
+            Some(g) => {
+                let mut acc = T::zero();
+                for (gi, xi) in g.iter().zip(x.iter()) {
+                    acc = acc * kappa + *gi * *xi;
+                }
+                acc * kappa
+            }
+            None => {
+                let mut u = self.upsilon(x, kinv, kappa);
+                for _ in 0..N {
+                    u *= kappa;
+                }
+                u
+            }
+        }
+    }
+}
+
+impl<T: Real, const N: usize, W0: Law<T, N>, WL: Law<T, N>> Controller<T, N>
+    for PredefinedTimeController<T, N, W0, WL>
+{
+    #[inline]
+    fn control(&self, t: T, x: &SVector<T, N>) -> T {
+        let mut sat = Saturation::default();
+        match window_gain(&self.gain, t) {
+            Some((kappa, kinv, _)) => {
+                sanitized(x, self.u_max, &mut sat, |x| self.window_law(x, kinv, kappa))
+            }
+            None => sanitized(x, self.u_max, &mut sat, |x| self.wl.eval(x, T::one())),
+        }
+    }
+
+    fn diagnostics(&self, t: T, x: &SVector<T, N>) -> Diagnostics<T> {
+        let mut saturation = Saturation::default();
+        let phase = self.gain.phase(t);
+        let tau = self.gain.tau(t);
+        match window_gain(&self.gain, t) {
+            Some((kappa, kinv, ksat)) => {
+                saturation.kappa = ksat;
+                let u = sanitized(x, self.u_max, &mut saturation, |x| {
+                    self.window_law(x, kinv, kappa)
+                });
+                let mut ignore = Saturation::default();
+                let upsilon = sanitized(x, T::MAX, &mut ignore, |x| self.upsilon(x, kinv, kappa));
+                Diagnostics {
+                    u,
+                    phase,
+                    kappa,
+                    tau,
+                    upsilon,
+                    saturation,
+                }
+            }
+            None => {
+                let u = sanitized(x, self.u_max, &mut saturation, |x| self.wl.eval(x, T::one()));
+                Diagnostics {
+                    u,
+                    phase,
+                    kappa: T::one(),
+                    tau,
+                    upsilon: u,
+                    saturation,
+                }
+            }
+        }
+    }
+
+    fn switching(&self, t: T, x: &SVector<T, N>) -> Option<T> {
+        match self.gain.phase(t) {
+            Phase::Window => self.w0.switching(&self.z_coordinates(t, x)),
+            _ => self.wl.switching(x),
+        }
+    }
+
+    fn switch_times(&self) -> [Option<T>; 2] {
+        [Some(self.gain.t0()), Some(self.gain.t0() + self.gain.tc())]
+    }
+}
+
+/// The autonomous controller `u = w(x)` (`κ ≡ 1`), as in the paper's
+/// comparisons.
+#[derive(Debug, Clone, Copy)]
+pub struct AutonomousController<T, W> {
+    law: W,
+    u_max: T,
+}
+
+impl<T: Real, W> AutonomousController<T, W> {
+    /// `u = w(x)`; the output is sanitised like the predefined-time
+    /// controller's (clamped to `±MAX`, never NaN).
+    ///
+    /// ```
+    /// use ptc_core::{AutonomousController, Controller, LinearLaw};
+    /// use nalgebra::SVector;
+    /// let c = AutonomousController::new(LinearLaw::<f64, 2>::new([3.0, 2.0])?);
+    /// assert_eq!(c.control(0.0, &SVector::from([1.0, 0.0])), -2.0);
+    /// # Ok::<(), ptc_core::Error>(())
+    /// ```
+    pub fn new(law: W) -> Self {
+        Self { law, u_max: T::MAX }
+    }
+
+    /// The same controller with the output clamped to `±u_max`.
+    pub fn with_u_max(mut self, u_max: T) -> Result<Self, Error> {
+        self.u_max = check_u_max(u_max)?;
+        Ok(self)
+    }
+
+    /// The law.
+    pub fn law(&self) -> &W {
+        &self.law
+    }
+}
+
+impl<T: Real, const N: usize, W: Law<T, N>> Controller<T, N> for AutonomousController<T, W> {
+    #[inline]
+    fn control(&self, _t: T, x: &SVector<T, N>) -> T {
+        let mut sat = Saturation::default();
+        sanitized(x, self.u_max, &mut sat, |x| self.law.eval(x, T::one()))
+    }
+
+    fn diagnostics(&self, _t: T, x: &SVector<T, N>) -> Diagnostics<T> {
+        let mut saturation = Saturation::default();
+        let u = sanitized(x, self.u_max, &mut saturation, |x| self.law.eval(x, T::one()));
+        Diagnostics {
+            u,
+            phase: Phase::After,
+            kappa: T::one(),
+            tau: T::zero(),
+            upsilon: u,
+            saturation,
+        }
+    }
+
+    fn switching(&self, _t: T, x: &SVector<T, N>) -> Option<T> {
+        self.law.switching(x)
+    }
+
+    fn switch_times(&self) -> [Option<T>; 2] {
+        [None, None]
+    }
+}

@@ -1,0 +1,199 @@
+//! The Aldana-López et al. second-order fixed-time law with disturbance
+//! rejection (Corollary 5, `n = 2`).
+
+use super::Law;
+use crate::error::{check_positive, Error};
+use crate::real::{sig, sign};
+use crate::Real;
+use nalgebra::SVector;
+
+/// The parameters of [`AldanaLopezLaw`], named as in SPEC.md §5.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AldanaLopezParams<T> {
+    /// `α1 > 0`.
+    pub alpha1: T,
+    /// `β1 > 0`.
+    pub beta1: T,
+    /// `α2 > 0`.
+    pub alpha2: T,
+    /// `β2 > 0`.
+    pub beta2: T,
+    /// `p > 0` with `k p < 1`.
+    pub p: T,
+    /// `q > 0` with `k q > 1`.
+    pub q: T,
+    /// `k > 0`.
+    pub k: T,
+    /// `Tc1 > 0`: the reaching-phase share of the UBST.
+    pub tc1: T,
+    /// `Tc2 > 0`: the sliding-phase share of the UBST.
+    pub tc2: T,
+    /// `L >= 0`: the disturbance bound `|δ| <= L`.
+    pub l: T,
+}
+
+/// ```text
+/// σ    = z_2 + sig( sig(z_2, 2) + (2 γ1²/Tc1²)(α1 z_1 + β1 sig(z_1, 3)), 1/2 )
+/// w(z) = −[ (γ2/Tc2)(α2 |σ|^p + β2 |σ|^q)^k + (γ1²/(2 Tc1²))(α1 + 3 β1 z_1²) + ζ ] sign(σ)
+/// γ1   = Γ(1/4)² / (2 α1^(1/2) Γ(1/2)) · (α1/β1)^(1/4)
+/// γ2   = Γ(m_p) Γ(m_q) / (α2^k Γ(k) (q − p)) · (α2/β2)^(m_p)
+/// m_p  = (1 − k p)/(q − p),   m_q = (k q − 1)/(q − p)
+/// ζ    = L κ⁻²
+/// ```
+///
+/// `ζ = L κ⁻²` covers both uses (typo T4 corrected): redesigned, the law sees
+/// `π = κ⁻² δ`, so `ζ(τ) = (α Tc/η · e^(−α τ))² L = κ⁻² L`; autonomous
+/// (`κ = 1`, e.g. as `w_L` after `Tc`), `ζ = L`. UBST of the z-system:
+/// `T_f = Tc1 + Tc2`. `sign(0) = 0`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AldanaLopezLaw<T> {
+    params: AldanaLopezParams<T>,
+    gamma1: T,
+    gamma2: T,
+    /// `2 γ1² / Tc1²`.
+    c_sigma: T,
+    /// `γ2 / Tc2`.
+    c_reach: T,
+    /// `γ1² / (2 Tc1²)`.
+    c_z1: T,
+}
+
+impl<T: Real> AldanaLopezLaw<T> {
+    /// Validates the parameters and computes `γ1`, `γ2` (with `libm::tgamma`,
+    /// in `f64`).
+    ///
+    /// ```
+    /// use ptc_core::{AldanaLopezLaw, AldanaLopezParams};
+    /// let w = AldanaLopezLaw::<f64>::new(AldanaLopezParams {
+    ///     alpha1: 4.0, beta1: 0.25, alpha2: 4.0, beta2: 0.25,
+    ///     p: 0.5, q: 3.0, k: 1.5, tc1: 5.0, tc2: 5.0, l: 1.0,
+    /// })?;
+    /// assert!((w.gamma1() - 3.708149).abs() < 1e-6);
+    /// # Ok::<(), ptc_core::Error>(())
+    /// ```
+    pub fn new(params: AldanaLopezParams<T>) -> Result<Self, Error> {
+        let AldanaLopezParams {
+            alpha1,
+            beta1,
+            alpha2,
+            beta2,
+            p,
+            q,
+            k,
+            tc1,
+            tc2,
+            l,
+        } = params;
+        check_positive("alpha1", alpha1)?;
+        check_positive("beta1", beta1)?;
+        check_positive("alpha2", alpha2)?;
+        check_positive("beta2", beta2)?;
+        check_positive("p", p)?;
+        check_positive("q", q)?;
+        check_positive("k", k)?;
+        check_positive("tc1", tc1)?;
+        check_positive("tc2", tc2)?;
+        crate::error::check_finite("l", l)?;
+        if l < T::zero() {
+            return Err(Error::OutOfRange {
+                name: "l",
+                range: "[0, inf)",
+            });
+        }
+        if k * p >= T::one() {
+            return Err(Error::KpNotBelowOne);
+        }
+        if k * q <= T::one() {
+            return Err(Error::KqNotAboveOne);
+        }
+        let (a1, b1, a2, b2) = (alpha1.as_f64(), beta1.as_f64(), alpha2.as_f64(), beta2.as_f64());
+        let (pf, qf, kf) = (p.as_f64(), q.as_f64(), k.as_f64());
+        let g1 = gamma1_f64(a1, b1);
+        let g2 = gamma2_f64(a2, b2, pf, qf, kf);
+        let (t1, t2) = (tc1.as_f64(), tc2.as_f64());
+        let gamma1 = T::of_f64(g1);
+        let gamma2 = T::of_f64(g2);
+        let c_sigma = T::of_f64(2.0 * g1 * g1 / (t1 * t1));
+        let c_reach = T::of_f64(g2 / t2);
+        let c_z1 = T::of_f64(g1 * g1 / (2.0 * t1 * t1));
+        for (name, v) in [
+            ("gamma1", gamma1),
+            ("gamma2", gamma2),
+            ("tc1", c_sigma),
+            ("tc2", c_reach),
+            ("tc1", c_z1),
+        ] {
+            if !(v.finite() && v > T::zero()) {
+                return Err(Error::OutOfRange {
+                    name,
+                    range: "values with finite, nonzero gamma1, gamma2 and gains",
+                });
+            }
+        }
+        Ok(Self {
+            params,
+            gamma1,
+            gamma2,
+            c_sigma,
+            c_reach,
+            c_z1,
+        })
+    }
+
+    /// The parameters.
+    pub fn params(&self) -> &AldanaLopezParams<T> {
+        &self.params
+    }
+    /// `γ1 = Γ(1/4)² / (2 √α1 Γ(1/2)) (α1/β1)^(1/4)`
+    /// (`= ∫_0^∞ dx / √(α1 x + β1 x³)`).
+    pub fn gamma1(&self) -> T {
+        self.gamma1
+    }
+    /// `γ2 = Γ(m_p) Γ(m_q) / (α2^k Γ(k) (q − p)) (α2/β2)^(m_p)`
+    /// (`= ∫_0^∞ ds / (α2 s^p + β2 s^q)^k`).
+    pub fn gamma2(&self) -> T {
+        self.gamma2
+    }
+
+    /// The sliding variable `σ(z)`.
+    #[inline]
+    pub fn sigma(&self, z: &SVector<T, 2>) -> T {
+        let (z1, z2) = (z.x, z.y);
+        let a = &self.params;
+        let inner = z2 * z2.abs() + self.c_sigma * (a.alpha1 * z1 + a.beta1 * z1 * z1 * z1);
+        z2 + sig(inner, T::of_f64(0.5))
+    }
+}
+
+/// `γ1` in `f64`.
+fn gamma1_f64(alpha1: f64, beta1: f64) -> f64 {
+    let g14 = libm::tgamma(0.25);
+    g14 * g14 / (2.0 * libm::sqrt(alpha1) * libm::tgamma(0.5)) * libm::pow(alpha1 / beta1, 0.25)
+}
+
+/// `γ2` in `f64`.
+fn gamma2_f64(alpha2: f64, beta2: f64, p: f64, q: f64, k: f64) -> f64 {
+    let mp = (1.0 - k * p) / (q - p);
+    let mq = (k * q - 1.0) / (q - p);
+    libm::tgamma(mp) * libm::tgamma(mq) / (libm::pow(alpha2, k) * libm::tgamma(k) * (q - p))
+        * libm::pow(alpha2 / beta2, mp)
+}
+
+impl<T: Real> Law<T, 2> for AldanaLopezLaw<T> {
+    #[inline]
+    fn eval(&self, z: &SVector<T, 2>, kappa: T) -> T {
+        let a = &self.params;
+        let s = self.sigma(z);
+        let m = s.abs();
+        let reach = self.c_reach * (a.alpha2 * m.powf(a.p) + a.beta2 * m.powf(a.q)).powf(a.k);
+        let z1 = z.x;
+        let zeta = a.l / (kappa * kappa);
+        -(reach + self.c_z1 * (a.alpha1 + T::of_f64(3.0) * a.beta1 * z1 * z1) + zeta) * sign(s)
+    }
+    fn settling_bound(&self) -> Option<T> {
+        Some(self.params.tc1 + self.params.tc2)
+    }
+    fn switching(&self, z: &SVector<T, 2>) -> Option<T> {
+        Some(self.sigma(z))
+    }
+}

@@ -1,0 +1,180 @@
+//! The Basin et al. homogeneous fixed-time law, time-scaled (Corollary 4).
+
+use super::Law;
+use crate::error::{check_positive, Error};
+use crate::hurwitz::is_hurwitz;
+use crate::law::linear::to_f64_array;
+use crate::real::sig;
+use crate::Real;
+use nalgebra::SVector;
+
+/// ```text
+/// g_i(s) = sig(s, (n − n ε1)/(n − (i−1) ε1)) + sig(s, (n + n ε2)/(n + (i−1) ε2))
+/// w(z)   = ρⁿ ( −k_n g_1(z_1) − k_{n−1} g_2(ρ⁻¹ z_2) − … − k_1 g_n(ρ^−(n−1) z_n) )
+/// ```
+///
+/// with `sⁿ + k_1 sⁿ⁻¹ + … + k_n` Hurwitz, `0 < ε1 < 1`, `ε2 > 0`, `ρ > 0`.
+/// Typo T2 corrected: the i-th argument is `ρ^−(i−1) z_i` (the paper prints
+/// `ρ^(n−1) z_n` for the last one); it follows from the time scaling
+/// `z_i(τ) = ρ^(i−1) ẑ_i(ρ τ)`. If the unscaled law's UBST `T_BBF` is given,
+/// the scaled law's settling bound is `T_f = T_BBF / ρ`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BasinLaw<T: Real, const N: usize> {
+    k: SVector<T, N>,
+    eps1: T,
+    eps2: T,
+    rho: T,
+    t_bbf: Option<T>,
+    // Derived at construction.
+    /// `−k_{n+1−i} ρⁿ`.
+    coef: SVector<T, N>,
+    /// `ρ^−(i−1)`.
+    scale: SVector<T, N>,
+    /// `(n − n ε1)/(n − (i−1) ε1)`.
+    p_low: SVector<T, N>,
+    /// `(n + n ε2)/(n + (i−1) ε2)`.
+    p_high: SVector<T, N>,
+}
+
+impl<T: Real, const N: usize> BasinLaw<T, N> {
+    /// The unscaled law (`ρ = 1`) for gains `k`, `0 < eps1 < 1`, `eps2 > 0`.
+    ///
+    /// ```
+    /// use ptc_core::BasinLaw;
+    /// let w = BasinLaw::<f64, 3>::new([3.0, 3.0, 1.0], 3.0 / 22.0, 3.0 / 18.0)?
+    ///     .with_ubst(578.38)?            // T_BBF (Basin et al. 2016, eq. 10)
+    ///     .with_rho(578.38 / 15.0)?;     // T_f = T_BBF/ρ = 15
+    /// # Ok::<(), ptc_core::Error>(())
+    /// ```
+    pub fn new(k: impl Into<SVector<T, N>>, eps1: T, eps2: T) -> Result<Self, Error> {
+        let k: SVector<T, N> = k.into();
+        if N == 0 {
+            return Err(Error::UnsupportedDimension {
+                n: N,
+                supported: "n >= 1",
+            });
+        }
+        for c in k.iter() {
+            crate::error::check_finite("k", *c)?;
+        }
+        if !is_hurwitz(&to_f64_array(&k)) {
+            return Err(Error::NotHurwitz { name: "k" });
+        }
+        let eps1 = check_positive("eps1", eps1)?;
+        if eps1 >= T::one() {
+            return Err(Error::OutOfRange {
+                name: "eps1",
+                range: "(0, 1)",
+            });
+        }
+        let eps2 = check_positive("eps2", eps2)?;
+        let mut law = Self {
+            k,
+            eps1,
+            eps2,
+            rho: T::one(),
+            t_bbf: None,
+            coef: SVector::zeros(),
+            scale: SVector::zeros(),
+            p_low: SVector::zeros(),
+            p_high: SVector::zeros(),
+        };
+        law.derive()?;
+        Ok(law)
+    }
+
+    /// The time-scaled law with `ρ > 0` (UBST divided by `ρ`).
+    pub fn with_rho(mut self, rho: T) -> Result<Self, Error> {
+        self.rho = check_positive("rho", rho)?;
+        self.derive()?;
+        Ok(self)
+    }
+
+    /// Declares `T_BBF > 0`, the UBST of the unscaled law (`ρ = 1`).
+    pub fn with_ubst(mut self, t_bbf: T) -> Result<Self, Error> {
+        self.t_bbf = Some(check_positive("t_bbf", t_bbf)?);
+        Ok(self)
+    }
+
+    /// The gains `(k_1, …, k_n)`.
+    pub fn gains(&self) -> &SVector<T, N> {
+        &self.k
+    }
+    /// `(ε1, ε2)`.
+    pub fn eps(&self) -> (T, T) {
+        (self.eps1, self.eps2)
+    }
+    /// `ρ`.
+    pub fn rho(&self) -> T {
+        self.rho
+    }
+    /// `T_BBF`, if declared.
+    pub fn ubst_unscaled(&self) -> Option<T> {
+        self.t_bbf
+    }
+    /// The exponents `(p_low_i, p_high_i)` of `g_i`.
+    pub fn exponents(&self) -> (&SVector<T, N>, &SVector<T, N>) {
+        (&self.p_low, &self.p_high)
+    }
+
+    fn derive(&mut self) -> Result<(), Error> {
+        let n = T::of_f64(N as f64);
+        let rho_n = self.rho.powi(N as i32);
+        let rho_inv = T::one() / self.rho;
+        if !(rho_n.finite() && rho_inv.finite() && rho_n > T::zero() && rho_inv > T::zero()) {
+            return Err(Error::OutOfRange {
+                name: "rho",
+                range: "values with rho^n and 1/rho finite and nonzero",
+            });
+        }
+        let mut s = T::one();
+        for i in 0..N {
+            let im1 = T::of_f64(i as f64);
+            let k_rev = self.k.get(N - 1 - i).copied().unwrap_or_else(T::zero);
+            if let Some(c) = self.coef.get_mut(i) {
+                *c = -k_rev * rho_n;
+            }
+            if let Some(c) = self.scale.get_mut(i) {
+                *c = s;
+            }
+            if let Some(c) = self.p_low.get_mut(i) {
+                *c = (n - n * self.eps1) / (n - im1 * self.eps1);
+            }
+            if let Some(c) = self.p_high.get_mut(i) {
+                *c = (n + n * self.eps2) / (n + im1 * self.eps2);
+            }
+            s *= rho_inv;
+        }
+        if !crate::real::all_finite(&self.coef) || !crate::real::all_finite(&self.p_high) {
+            return Err(Error::OutOfRange {
+                name: "k",
+                range: "values with k*rho^n finite",
+            });
+        }
+        Ok(())
+    }
+}
+
+impl<T: Real, const N: usize> Law<T, N> for BasinLaw<T, N> {
+    #[inline]
+    fn eval(&self, z: &SVector<T, N>, _kappa: T) -> T {
+        let mut w = T::zero();
+        for i in 0..N {
+            let (Some(&zi), Some(&si), Some(&ci), Some(&pl), Some(&ph)) = (
+                z.get(i),
+                self.scale.get(i),
+                self.coef.get(i),
+                self.p_low.get(i),
+                self.p_high.get(i),
+            ) else {
+                continue;
+            };
+            let s = zi * si;
+            w += ci * (sig(s, pl) + sig(s, ph));
+        }
+        w
+    }
+    fn settling_bound(&self) -> Option<T> {
+        self.t_bbf.map(|t| t / self.rho)
+    }
+}

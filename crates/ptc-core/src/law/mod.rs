@@ -1,0 +1,68 @@
+//! Section 5 of the paper: the autonomous laws `w_L0` that the method
+//! redesigns, and the trait through which any law (the paper's or a user's)
+//! plugs into the controller.
+//!
+//! A law is evaluated as `w(z, κ)`: inside the window the controller passes
+//! the `z` coordinates of the auxiliary system and the current gain `κ(t)`
+//! (a law that must dominate the disturbance sees it scaled by `κ⁻ⁿ`); used
+//! autonomously, as `u = w(x)` or as the post-window law `w_L`, it gets
+//! `z = x` and `κ = 1`.
+
+mod aldana_lopez;
+mod basin;
+mod linear;
+mod user;
+
+pub use aldana_lopez::{AldanaLopezLaw, AldanaLopezParams};
+pub use basin::BasinLaw;
+pub use linear::LinearLaw;
+pub use user::FnLaw;
+
+use crate::Real;
+use nalgebra::SVector;
+
+/// An autonomous stabiliser `w` of the chain of `N` integrators
+/// `z_i' = z_{i+1}`, `z_n' = w(z) + π`.
+///
+/// Implement [`Law::eval`]; the other methods describe the law to the
+/// controller (design checks, fast paths) and to the simulator.
+pub trait Law<T: Real, const N: usize> {
+    /// `w(z, κ)`. `kappa` is the gain at which the law is evaluated: `κ(t)`
+    /// inside the window, `1` when the law is used autonomously. Must not
+    /// panic; the controller sanitises whatever non-finite value it returns.
+    fn eval(&self, z: &SVector<T, N>, kappa: T) -> T;
+
+    /// If the law is linear, `w(z) = f · z`, its row `f` (the controller then
+    /// uses a Horner fast path, and checks Lemma 2's root condition).
+    fn linear_row(&self) -> Option<SVector<T, N>> {
+        None
+    }
+
+    /// `T_f`: a known upper bound of the settling time (in `τ`) of the
+    /// z-system under this law, used to check `η >= 1 − exp(−α T_f)`.
+    /// `None` means unknown or infinite (then the controller needs `η = 1`).
+    fn settling_bound(&self) -> Option<T> {
+        None
+    }
+
+    /// The switching function of a discontinuous law (`w` jumps where it
+    /// changes sign), for Filippov simulation and sliding detection.
+    fn switching(&self, _z: &SVector<T, N>) -> Option<T> {
+        None
+    }
+}
+
+impl<T: Real, const N: usize, L: Law<T, N> + ?Sized> Law<T, N> for &L {
+    fn eval(&self, z: &SVector<T, N>, kappa: T) -> T {
+        (**self).eval(z, kappa)
+    }
+    fn linear_row(&self) -> Option<SVector<T, N>> {
+        (**self).linear_row()
+    }
+    fn settling_bound(&self) -> Option<T> {
+        (**self).settling_bound()
+    }
+    fn switching(&self, z: &SVector<T, N>) -> Option<T> {
+        (**self).switching(z)
+    }
+}

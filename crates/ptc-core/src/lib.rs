@@ -1,0 +1,63 @@
+//! # ptc-core: predefined-time control of chains of integrators
+//!
+//! Controllers that drive the chain `x_i' = x_{i+1}`, `x_n' = u + δ`
+//! (`|δ| <= L`) to the origin **before a time `Tc` that you set**, from any
+//! initial state — after D. Gómez-Gutiérrez, *On the design of non-autonomous
+//! fixed-time controllers with a predefined upper bound of the settling
+//! time*, Int. J. Robust Nonlinear Control, 2020 (doi 10.1002/rnc.4976).
+//!
+//! `#![no_std]`, no allocation, fixed size (const generic `N`), `f32` or
+//! `f64` ([`Real`]). Constructors validate and return [`Result`]; the
+//! per-sample [`Controller::control`] cannot fail, panic, or return NaN/inf.
+//!
+//! The modules follow the paper:
+//!
+//! | module | paper | what |
+//! |---|---|---|
+//! | [`gain`] | §3, eq. (TBG), Lemma 1 | the time-base generator `κ(t)`, `τ = φ(t)`, `Ω(t)` |
+//! | [`auxiliary`] | §3, §4 | the auxiliary system, `a_i`, `C(A,B)`, `V`, `Q`, `Q⁻¹` |
+//! | [`law`] | §4 Corollaries 3–5, Prop. 1 | `w_L0`: linear, Basin et al., Aldana-López et al., yours |
+//! | [`controller`] | Theorem 1 | `u = κⁿ υ(Ω⁻¹ x)` in the window, `w_L(x)` after |
+//! | [`design`] | Corollary 2, Remark 3 | `η`, the gain bound, the slack, choosing `α` |
+//! | [`examples`] | §4 examples | Ex:Linear, Ex:Basin1, Ex:Polyakov |
+//! | [`hurwitz`] | Lemma 2 | Routh–Hurwitz and the root condition |
+//!
+//! ## Formulas that differ from the printed paper
+//!
+//! * **T1** `A[i][i] = −α (i−1)` (the paper prints `+α(n−2)`, `+α(n−1)`).
+//! * **T2** the Basin law's i-th argument is `ρ^−(i−1) z_i` (printed `ρ^(n−1) z_n`).
+//! * **T3** settling time `T(x0) = (Tc/η)(1 − exp(−α 𝒯(y0)))` (the paper drops `α`
+//!   and has a stray minus sign); the slack is `Tc − least UBST >= 0`.
+//! * **T4** Aldana-López `ζ`: `κ⁻² L` redesigned, `L` autonomous (swapped in the text).
+//!
+//! ## Quickstart
+//!
+//! ```
+//! use ptc_core::{examples, Controller};
+//! use nalgebra::SVector;
+//! let ctrl = examples::linear::<f64>()?;          // Ex:Linear, Tc = 10
+//! let u = ctrl.control(0.0, &SVector::from([50.0, 50.0, 50.0]));
+//! assert!(u.is_finite());
+//! # Ok::<(), ptc_core::Error>(())
+//! ```
+#![cfg_attr(not(feature = "std"), no_std)]
+#![cfg_attr(docsrs, feature(doc_cfg))]
+#![deny(missing_docs)]
+
+pub mod auxiliary;
+pub mod controller;
+pub mod design;
+pub mod error;
+pub mod examples;
+pub mod gain;
+pub mod hurwitz;
+pub mod law;
+pub mod real;
+
+pub use auxiliary::AuxiliarySystem;
+pub use controller::{AutonomousController, Controller, Diagnostics, PredefinedTimeController, Saturation};
+pub use error::Error;
+pub use gain::{Phase, TimeBaseGenerator};
+pub use law::{AldanaLopezLaw, AldanaLopezParams, BasinLaw, FnLaw, Law, LinearLaw};
+pub use nalgebra;
+pub use real::Real;

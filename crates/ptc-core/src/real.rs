@@ -1,0 +1,113 @@
+//! The scalar type: `f32` or `f64`, through one bound.
+//!
+//! [`Real`] is nalgebra's [`RealField`] (so `SVector<T, N>` and `SMatrix<T, N, N>`
+//! work with every operation) plus the few constants and conversions the
+//! controller needs. It is sealed: the numerics (saturation limits, tolerances)
+//! are justified for IEEE-754 binary32 and binary64 only.
+
+use nalgebra::RealField;
+
+mod sealed {
+    pub trait Sealed {}
+    impl Sealed for f32 {}
+    impl Sealed for f64 {}
+}
+
+/// A real scalar for ptc: `f32` or `f64`.
+pub trait Real: RealField + Copy + Default + sealed::Sealed {
+    /// Largest finite value of the type.
+    const MAX: Self;
+    /// Machine epsilon (distance from 1 to the next larger value).
+    const EPSILON: Self;
+    /// Converts from `f64` (rounding to nearest for `f32`).
+    fn of_f64(v: f64) -> Self;
+    /// Converts to `f64` (exact).
+    fn as_f64(self) -> f64;
+    /// `true` unless the value is infinite or NaN.
+    fn finite(self) -> bool;
+    /// `true` if the value is NaN.
+    fn nan(self) -> bool;
+}
+
+impl Real for f32 {
+    const MAX: Self = f32::MAX;
+    const EPSILON: Self = f32::EPSILON;
+    #[inline]
+    fn of_f64(v: f64) -> Self {
+        v as f32
+    }
+    #[inline]
+    fn as_f64(self) -> f64 {
+        f64::from(self)
+    }
+    #[inline]
+    fn finite(self) -> bool {
+        self.is_finite()
+    }
+    #[inline]
+    fn nan(self) -> bool {
+        self.is_nan()
+    }
+}
+
+impl Real for f64 {
+    const MAX: Self = f64::MAX;
+    const EPSILON: Self = f64::EPSILON;
+    #[inline]
+    fn of_f64(v: f64) -> Self {
+        v
+    }
+    #[inline]
+    fn as_f64(self) -> f64 {
+        self
+    }
+    #[inline]
+    fn finite(self) -> bool {
+        self.is_finite()
+    }
+    #[inline]
+    fn nan(self) -> bool {
+        self.is_nan()
+    }
+}
+
+/// The signed power `sig(s, p) = |s|^p · sign(s)` (the paper's `⌊s⌉^p`).
+///
+/// `sig(0, p) = 0` for every `p` (never NaN), and `sig(s, 1) = s`.
+#[inline]
+pub fn sig<T: Real>(s: T, p: T) -> T {
+    if s == T::zero() {
+        T::zero()
+    } else {
+        let m = s.abs().powf(p);
+        if s < T::zero() {
+            -m
+        } else {
+            m
+        }
+    }
+}
+
+/// `sign(s)` with `sign(0) = 0` (and `sign(NaN) = 0`).
+#[inline]
+pub fn sign<T: Real>(s: T) -> T {
+    if s > T::zero() {
+        T::one()
+    } else if s < T::zero() {
+        -T::one()
+    } else {
+        T::zero()
+    }
+}
+
+/// `true` if every component of `v` is finite.
+#[inline]
+pub fn all_finite<T: Real, const N: usize>(v: &nalgebra::SVector<T, N>) -> bool {
+    v.iter().all(|c| c.finite())
+}
+
+/// `true` if `v` is finite and strictly positive.
+#[inline]
+pub(crate) fn positive<T: Real>(v: T) -> bool {
+    v.finite() && v > T::zero()
+}
