@@ -143,8 +143,17 @@ fn sanitized<T: Real, const N: usize>(
 /// `(κ, 1/κ, saturated)` inside the window.
 #[inline]
 fn window_gain<T: Real>(gain: &TimeBaseGenerator<T>, t: T) -> Option<(T, T, bool)> {
-    gain.kappa_inv_in_window(t)
-        .map(|(kinv, sat)| (if sat { gain.kappa_max() } else { T::one() / kinv }, kinv, sat))
+    gain.kappa_inv_in_window(t).map(|(kinv, sat)| {
+        (
+            if sat {
+                gain.kappa_max()
+            } else {
+                T::one() / kinv
+            },
+            kinv,
+            sat,
+        )
+    })
 }
 
 /// `u_max`: finite and `> 0`.
@@ -350,7 +359,9 @@ impl<T: Real, const N: usize, W0: Law<T, N>, WL: Law<T, N>> Controller<T, N>
                 }
             }
             None => {
-                let u = sanitized(x, self.u_max, &mut saturation, |x| self.wl.eval(x, T::one()));
+                let u = sanitized(x, self.u_max, &mut saturation, |x| {
+                    self.wl.eval(x, T::one())
+                });
                 Diagnostics {
                     u,
                     phase,
@@ -419,7 +430,9 @@ impl<T: Real, const N: usize, W: Law<T, N>> Controller<T, N> for AutonomousContr
 
     fn diagnostics(&self, _t: T, x: &SVector<T, N>) -> Diagnostics<T> {
         let mut saturation = Saturation::default();
-        let u = sanitized(x, self.u_max, &mut saturation, |x| self.law.eval(x, T::one()));
+        let u = sanitized(x, self.u_max, &mut saturation, |x| {
+            self.law.eval(x, T::one())
+        });
         Diagnostics {
             u,
             phase: Phase::After,

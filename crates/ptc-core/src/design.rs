@@ -154,7 +154,8 @@ pub fn alpha_for_slack(tc: f64, t_f: f64, t_hat: f64, target: f64) -> Result<f64
     if tc * (1.0 - t_hat / t_f) <= target {
         return Err(Error::Infeasible {
             name: "target",
-            reason: "the slack is within the target for every alpha; take alpha as small as you like",
+            reason:
+                "the slack is within the target for every alpha; take alpha as small as you like",
         });
     }
     let mut hi = 1.0 / t_f;

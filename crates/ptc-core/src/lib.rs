@@ -41,7 +41,6 @@
 //! # Ok::<(), ptc_core::Error>(())
 //! ```
 #![cfg_attr(not(feature = "std"), no_std)]
-#![cfg_attr(docsrs, feature(doc_cfg))]
 #![deny(missing_docs)]
 
 pub mod auxiliary;
@@ -55,7 +54,9 @@ pub mod law;
 pub mod real;
 
 pub use auxiliary::AuxiliarySystem;
-pub use controller::{AutonomousController, Controller, Diagnostics, PredefinedTimeController, Saturation};
+pub use controller::{
+    AutonomousController, Controller, Diagnostics, PredefinedTimeController, Saturation,
+};
 pub use error::Error;
 pub use gain::{Phase, TimeBaseGenerator};
 pub use law::{AldanaLopezLaw, AldanaLopezParams, BasinLaw, FnLaw, Law, LinearLaw};

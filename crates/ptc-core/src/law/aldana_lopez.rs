@@ -106,7 +106,12 @@ impl<T: Real> AldanaLopezLaw<T> {
         if k * q <= T::one() {
             return Err(Error::KqNotAboveOne);
         }
-        let (a1, b1, a2, b2) = (alpha1.as_f64(), beta1.as_f64(), alpha2.as_f64(), beta2.as_f64());
+        let (a1, b1, a2, b2) = (
+            alpha1.as_f64(),
+            beta1.as_f64(),
+            alpha2.as_f64(),
+            beta2.as_f64(),
+        );
         let (pf, qf, kf) = (p.as_f64(), q.as_f64(), k.as_f64());
         let g1 = gamma1_f64(a1, b1);
         let g2 = gamma2_f64(a2, b2, pf, qf, kf);
