@@ -1,0 +1,162 @@
+//! Error norm, PI step-size controller and initial step selection, as in
+//! Hairer's `DOPRI5` / `HINIT`.
+
+use nalgebra::SVector;
+
+use super::stats::Stats;
+use super::OdeSystem;
+
+/// Hairer's error norm:
+/// `sqrt( (1/N) · Σᵢ ( eᵢ / (atolᵢ + rtolᵢ·max(|yᵢ|, |y_newᵢ|)) )² )`.
+///
+/// A zero scale with a nonzero error gives `+∞` (reject); `0/0` counts as 0.
+pub(crate) fn error_norm<const N: usize>(
+    err: &SVector<f64, N>,
+    y: &SVector<f64, N>,
+    y_new: &SVector<f64, N>,
+    atol: &SVector<f64, N>,
+    rtol: &SVector<f64, N>,
+) -> f64 {
+    if N == 0 {
+        return 0.0;
+    }
+    let mut sum = 0.0;
+    for ((((e, a), b), at), rt) in err
+        .iter()
+        .zip(y.iter())
+        .zip(y_new.iter())
+        .zip(atol.iter())
+        .zip(rtol.iter())
+    {
+        let sk = at + rt * a.abs().max(b.abs());
+        let r = if sk > 0.0 {
+            e / sk
+        } else if *e == 0.0 {
+            0.0
+        } else {
+            f64::INFINITY
+        };
+        sum += r * r;
+    }
+    (sum / N as f64).sqrt()
+}
+
+/// PI step-size controller of Hairer's `DOPRI5`.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Controller {
+    safety: f64,
+    /// `1/fac_min` (largest shrink divisor).
+    facc1: f64,
+    /// `1/fac_max` (smallest divisor, i.e. largest growth).
+    facc2: f64,
+    beta: f64,
+    expo1: f64,
+    fac_old: f64,
+    last_rejected: bool,
+}
+
+impl Controller {
+    pub(crate) fn new(safety: f64, fac_min: f64, fac_max: f64, beta: f64) -> Self {
+        Self {
+            safety,
+            facc1: 1.0 / fac_min,
+            facc2: 1.0 / fac_max,
+            beta,
+            expo1: 0.2 - beta * 0.75,
+            fac_old: 1e-4,
+            last_rejected: false,
+        }
+    }
+
+    /// Forgets the error history (after a restart).
+    pub(crate) fn reset(&mut self) {
+        self.fac_old = 1e-4;
+        self.last_rejected = false;
+    }
+
+    /// Decides on a step of size `h` with error norm `err` (NaN/∞ reject).
+    /// Returns `(accepted, h_new)`.
+    pub(crate) fn decide(&mut self, h: f64, err: f64, h_max: f64) -> (bool, f64) {
+        let fac11 = err.powf(self.expo1);
+        if err <= 1.0 {
+            // fac = err^expo1 / facold^beta, clamped to [1/fac_max, 1/fac_min] after safety.
+            let fac = fac11 / self.fac_old.powf(self.beta);
+            let fac = (fac / self.safety).min(self.facc1).max(self.facc2);
+            let mut h_new = h / fac;
+            self.fac_old = err.max(1e-4);
+            if h_new > h_max {
+                h_new = h_max;
+            }
+            if self.last_rejected {
+                h_new = h_new.min(h);
+            }
+            self.last_rejected = false;
+            (true, h_new)
+        } else {
+            // `min` ignores a NaN operand: a NaN error shrinks by 1/facc1.
+            let h_new = h / self.facc1.min(fac11 / self.safety);
+            self.last_rejected = true;
+            (false, h_new)
+        }
+    }
+}
+
+/// Hairer's `HINIT`: initial step guess from `f0 = f(t, y)` and one more
+/// evaluation `f1 = f(t + h, y + h·f0)`, for a method of order 5.
+///
+/// With `sk = atol + rtol·|y|`, `dnf = Σ (f0/sk)²`, `dny = Σ (y/sk)²`:
+/// `h = 0.01·sqrt(dny/dnf)` (or 1e-6 if either is ≤ 1e-10), capped by
+/// `h_cap`; `der2 = ‖(f1 − f0)/sk‖₂ / h`, `der12 = max(der2, sqrt(dnf))`,
+/// `h1 = (0.01/der12)^(1/5)` (or `max(1e-6, 1e-3·h)` if `der12 ≤ 1e-15`),
+/// result `min(100·h, h1, h_cap)`.
+///
+/// `h_cap` should be `min(h_max, distance to the next stop)` so that the
+/// extra evaluation never looks past a stop.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn initial_step<const N: usize, S: OdeSystem<N> + ?Sized>(
+    sys: &mut S,
+    t: f64,
+    y: &SVector<f64, N>,
+    f0: &SVector<f64, N>,
+    atol: &SVector<f64, N>,
+    rtol: &SVector<f64, N>,
+    h_cap: f64,
+    stats: &mut Stats,
+) -> f64 {
+    let sk = atol + rtol.component_mul(&y.abs());
+    let mut dnf = 0.0;
+    let mut dny = 0.0;
+    for ((f, yi), s) in f0.iter().zip(y.iter()).zip(sk.iter()) {
+        dnf += (f / s).powi(2);
+        dny += (yi / s).powi(2);
+    }
+    let mut h = if dnf <= 1e-10 || dny <= 1e-10 {
+        1e-6
+    } else {
+        (dny / dnf).sqrt() * 0.01
+    };
+    if !h.is_finite() {
+        h = 1e-6;
+    }
+    h = h.min(h_cap);
+    let y1 = y + f0 * h;
+    let f1 = sys.rhs(t + h, &y1);
+    stats.rhs_evals = stats.rhs_evals.saturating_add(1);
+    stats.initial_step_evals = stats.initial_step_evals.saturating_add(1);
+    let mut der2 = 0.0;
+    for ((a, b), s) in f1.iter().zip(f0.iter()).zip(sk.iter()) {
+        der2 += ((a - b) / s).powi(2);
+    }
+    let der2 = der2.sqrt() / h;
+    if !der2.is_finite() {
+        // The trial point is bad (overflow, singularity): stay cautious.
+        return (h * 1e-3).min(h_cap);
+    }
+    let der12 = der2.abs().max(dnf.sqrt());
+    let h1 = if der12 <= 1e-15 {
+        (h * 1e-3).max(1e-6)
+    } else {
+        (0.01 / der12).powf(0.2)
+    };
+    (100.0 * h).min(h1).min(h_cap)
+}

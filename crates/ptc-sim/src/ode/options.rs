@@ -1,0 +1,272 @@
+//! Integration options (tolerances, step-size limits, controller constants,
+//! hard stop times).
+
+use nalgebra::SVector;
+
+use super::error::OdeError;
+
+/// A tolerance: one value for all components, or one per component.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Tolerance<const N: usize> {
+    /// The same tolerance for every component.
+    Scalar(f64),
+    /// One tolerance per component.
+    PerComponent(SVector<f64, N>),
+}
+
+impl<const N: usize> Tolerance<N> {
+    /// The tolerance as a vector (a scalar is repeated).
+    pub fn to_vector(&self) -> SVector<f64, N> {
+        match self {
+            Self::Scalar(v) => SVector::repeat(*v),
+            Self::PerComponent(v) => *v,
+        }
+    }
+}
+
+impl<const N: usize> From<f64> for Tolerance<N> {
+    fn from(v: f64) -> Self {
+        Self::Scalar(v)
+    }
+}
+
+impl<const N: usize> From<SVector<f64, N>> for Tolerance<N> {
+    fn from(v: SVector<f64, N>) -> Self {
+        Self::PerComponent(v)
+    }
+}
+
+/// Options of the [`Dopri5`](super::Dopri5) integrator.
+///
+/// All fields are public; the `with_*` methods are a builder shorthand.
+/// Options are validated by [`Dopri5::new`](super::Dopri5::new).
+///
+/// Error control: a step of size `h` from `y` to `y_new` with embedded error
+/// estimate `e` is accepted iff
+///
+/// `err = sqrt( (1/N) · Σᵢ ( eᵢ / (atolᵢ + rtolᵢ·max(|yᵢ|, |y_newᵢ|)) )² ) ≤ 1`.
+///
+/// Step-size controller (PI, as in Hairer's `DOPRI5`), with
+/// `expo = 0.2 − 0.75·beta` and `facold` the error of the previous accepted
+/// step (initially 1e-4):
+///
+/// `fac = clamp( err^expo / facold^beta / safety, 1/fac_max, 1/fac_min )`,
+/// `h_new = h / fac`; after a rejection `h_new = h / min(1/fac_min, err^expo / safety)`,
+/// and the step following a rejection may not grow.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Options<const N: usize> {
+    /// Relative tolerance `rtol` (≥ 0). Default 1e-6.
+    pub rtol: Tolerance<N>,
+    /// Absolute tolerance `atol` (≥ 0; `atolᵢ + rtolᵢ > 0`). Default 1e-9.
+    pub atol: Tolerance<N>,
+    /// Initial step size for the first step; `None` selects it automatically
+    /// (Hairer's `HINIT`, one extra right-hand-side evaluation). After a hard
+    /// stop the initial step is always selected automatically.
+    pub h0: Option<f64>,
+    /// Maximum step size (> 0, may be `f64::INFINITY`). Default ∞.
+    pub h_max: f64,
+    /// Minimum step size (≥ 0). A step size below
+    /// `max(h_min, 10·ε·|t|)` is a step-size underflow. Default 0.
+    pub h_min: f64,
+    /// Maximum number of step attempts (accepted + rejected) over the life
+    /// of the integrator. Default 100 000.
+    pub max_steps: usize,
+    /// Safety factor of the controller, in (0, 1]. Default 0.9.
+    pub safety: f64,
+    /// Smallest step-size ratio `h_new/h`, in (0, 1]. Default 0.2.
+    pub fac_min: f64,
+    /// Largest step-size ratio `h_new/h`, ≥ 1. Default 10.
+    pub fac_max: f64,
+    /// PI-controller exponent `beta`, in [0, 0.2]. Default 0.04
+    /// (`beta = 0` gives the classical I controller).
+    pub beta: f64,
+    /// Fixed-step mode: every step has this size (except the last before a
+    /// stop or the end, which is shortened to hit it), no error control.
+    /// Meant for convergence studies and sampled-data emulation.
+    pub fixed_step: Option<f64>,
+    /// Hard stop times, strictly increasing and finite. The integrator ends a
+    /// step exactly at each one (bitwise), reports it and restarts there
+    /// with a fresh derivative evaluation. Stops at or before the initial
+    /// time are ignored.
+    pub stops: Vec<f64>,
+    /// If `Some(t_ok)`: a step-size underflow at a time `t ≥ t_ok` is not an
+    /// error but ends the current `advance` with
+    /// [`Outcome::StepSizeCollapse`](super::Outcome::StepSizeCollapse)
+    /// (e.g. `eta = 1`, where the step size collapses just before `Tc`).
+    pub underflow_ok_after: Option<f64>,
+    /// Relative tolerance of event location in `t`: the root bracket is
+    /// shrunk until its width is ≤ `event_tol·max(|a|, |b|)` (or to adjacent
+    /// floating-point numbers). Default 1e-14.
+    pub event_tol: f64,
+}
+
+impl<const N: usize> Default for Options<N> {
+    fn default() -> Self {
+        Self {
+            rtol: Tolerance::Scalar(1e-6),
+            atol: Tolerance::Scalar(1e-9),
+            h0: None,
+            h_max: f64::INFINITY,
+            h_min: 0.0,
+            max_steps: 100_000,
+            safety: 0.9,
+            fac_min: 0.2,
+            fac_max: 10.0,
+            beta: 0.04,
+            fixed_step: None,
+            stops: Vec::new(),
+            underflow_ok_after: None,
+            event_tol: 1e-14,
+        }
+    }
+}
+
+impl<const N: usize> Options<N> {
+    /// Default options (same as [`Default::default`]).
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Sets the relative tolerance (scalar `f64` or per-component vector).
+    #[must_use]
+    pub fn with_rtol(mut self, rtol: impl Into<Tolerance<N>>) -> Self {
+        self.rtol = rtol.into();
+        self
+    }
+
+    /// Sets the absolute tolerance (scalar `f64` or per-component vector).
+    #[must_use]
+    pub fn with_atol(mut self, atol: impl Into<Tolerance<N>>) -> Self {
+        self.atol = atol.into();
+        self
+    }
+
+    /// Sets the initial step size.
+    #[must_use]
+    pub fn with_h0(mut self, h0: f64) -> Self {
+        self.h0 = Some(h0);
+        self
+    }
+
+    /// Sets the maximum step size.
+    #[must_use]
+    pub fn with_h_max(mut self, h_max: f64) -> Self {
+        self.h_max = h_max;
+        self
+    }
+
+    /// Sets the minimum step size.
+    #[must_use]
+    pub fn with_h_min(mut self, h_min: f64) -> Self {
+        self.h_min = h_min;
+        self
+    }
+
+    /// Sets the maximum number of step attempts.
+    #[must_use]
+    pub fn with_max_steps(mut self, max_steps: usize) -> Self {
+        self.max_steps = max_steps;
+        self
+    }
+
+    /// Selects fixed-step mode with step `h`.
+    #[must_use]
+    pub fn with_fixed_step(mut self, h: f64) -> Self {
+        self.fixed_step = Some(h);
+        self
+    }
+
+    /// Sets the hard stop times (copied; must be strictly increasing).
+    #[must_use]
+    pub fn with_stops(mut self, stops: &[f64]) -> Self {
+        self.stops = stops.to_vec();
+        self
+    }
+
+    /// Treats a step-size underflow at `t ≥ t_ok` as a normal end
+    /// ([`Outcome::StepSizeCollapse`](super::Outcome::StepSizeCollapse)).
+    #[must_use]
+    pub fn with_underflow_ok_after(mut self, t_ok: f64) -> Self {
+        self.underflow_ok_after = Some(t_ok);
+        self
+    }
+
+    /// Sets the relative event-location tolerance.
+    #[must_use]
+    pub fn with_event_tol(mut self, tol: f64) -> Self {
+        self.event_tol = tol;
+        self
+    }
+
+    /// Checks all options; returns [`OdeError::InvalidInput`] naming the
+    /// first invalid one.
+    pub fn validate(&self) -> Result<(), OdeError<N>> {
+        let rtol = self.rtol.to_vector();
+        let atol = self.atol.to_vector();
+        if rtol.iter().any(|v| !v.is_finite() || *v < 0.0) {
+            return Err(OdeError::InvalidInput("rtol must be finite and >= 0"));
+        }
+        if atol.iter().any(|v| !v.is_finite() || *v < 0.0) {
+            return Err(OdeError::InvalidInput("atol must be finite and >= 0"));
+        }
+        if rtol.iter().zip(atol.iter()).any(|(r, a)| *r + *a <= 0.0) {
+            return Err(OdeError::InvalidInput(
+                "atol + rtol must be > 0 for every component",
+            ));
+        }
+        if let Some(h0) = self.h0 {
+            if !(h0.is_finite() && h0 > 0.0) {
+                return Err(OdeError::InvalidInput("h0 must be finite and > 0"));
+            }
+        }
+        if self.h_max.is_nan() || self.h_max <= 0.0 {
+            return Err(OdeError::InvalidInput("h_max must be > 0"));
+        }
+        if !(self.h_min.is_finite() && self.h_min >= 0.0) {
+            return Err(OdeError::InvalidInput("h_min must be finite and >= 0"));
+        }
+        if self.h_min > self.h_max {
+            return Err(OdeError::InvalidInput("h_min must be <= h_max"));
+        }
+        if self.max_steps == 0 {
+            return Err(OdeError::InvalidInput("max_steps must be >= 1"));
+        }
+        if !(self.safety > 0.0 && self.safety <= 1.0) {
+            return Err(OdeError::InvalidInput("safety must be in (0, 1]"));
+        }
+        if !(self.fac_min > 0.0 && self.fac_min <= 1.0) {
+            return Err(OdeError::InvalidInput("fac_min must be in (0, 1]"));
+        }
+        if !(self.fac_max >= 1.0 && self.fac_max.is_finite()) {
+            return Err(OdeError::InvalidInput("fac_max must be finite and >= 1"));
+        }
+        if !(0.0..=0.2).contains(&self.beta) {
+            return Err(OdeError::InvalidInput("beta must be in [0, 0.2]"));
+        }
+        if let Some(h) = self.fixed_step {
+            if !(h.is_finite() && h > 0.0) {
+                return Err(OdeError::InvalidInput("fixed_step must be finite and > 0"));
+            }
+        }
+        if self.stops.iter().any(|s| !s.is_finite()) {
+            return Err(OdeError::InvalidInput("stop times must be finite"));
+        }
+        if self.stops.windows(2).any(|w| match w {
+            [a, b] => a >= b,
+            _ => false,
+        }) {
+            return Err(OdeError::InvalidInput(
+                "stop times must be strictly increasing",
+            ));
+        }
+        if let Some(t_ok) = self.underflow_ok_after {
+            if t_ok.is_nan() {
+                return Err(OdeError::InvalidInput("underflow_ok_after must not be NaN"));
+            }
+        }
+        if !(self.event_tol.is_finite() && self.event_tol > 0.0) {
+            return Err(OdeError::InvalidInput("event_tol must be finite and > 0"));
+        }
+        Ok(())
+    }
+}

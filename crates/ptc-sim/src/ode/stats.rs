@@ -1,0 +1,34 @@
+//! Work counters of the integrator.
+
+/// Work statistics, cumulative over the life of a [`Dopri5`](super::Dopri5).
+///
+/// With FSAL, every step attempt (accepted or rejected) costs 6 evaluations
+/// of the right-hand side, so that
+///
+/// `rhs_evals = 6·(accepted + rejected) + starts + initial_step_evals`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Stats {
+    /// Number of evaluations of the right-hand side `f(t, y)`.
+    pub rhs_evals: usize,
+    /// Number of accepted steps.
+    pub accepted: usize,
+    /// Number of rejected steps (error estimate > 1 or non-finite trial).
+    pub rejected: usize,
+    /// Number of fresh derivative evaluations `f(t, y)` at a (re)start: the
+    /// first start, after every hard stop, after a terminal event and after
+    /// [`Dopri5::reset_state`](super::Dopri5::reset_state) or
+    /// [`Dopri5::invalidate_derivative`](super::Dopri5::invalidate_derivative).
+    pub starts: usize,
+    /// Right-hand-side evaluations spent by the automatic initial step
+    /// selection (one per selection).
+    pub initial_step_evals: usize,
+    /// Number of evaluations of event functions `g(t, y)`.
+    pub event_evals: usize,
+}
+
+impl Stats {
+    /// Total number of step attempts: `accepted + rejected`.
+    pub fn steps(&self) -> usize {
+        self.accepted.saturating_add(self.rejected)
+    }
+}
