@@ -88,6 +88,11 @@ pub trait Controller<T: Real, const N: usize> {
     /// that law's coordinates, if the law is discontinuous.
     fn switching(&self, t: T, x: &SVector<T, N>) -> Option<T>;
 
+    /// The control with a discontinuous law held on one side of its switching
+    /// surface (`side = ±1`, see [`Law::eval_on_side`]); equal to
+    /// [`Controller::control`] for continuous laws and for `side = sign(σ)`.
+    fn control_on_side(&self, t: T, x: &SVector<T, N>, side: T) -> T;
+
     /// The times at which the controller's formula changes (`t0 + Tc` for
     /// the predefined-time controller): a simulator must not step across them.
     fn switch_times(&self) -> [Option<T>; 2];
@@ -286,15 +291,16 @@ impl<T: Real, const N: usize, W0: Law<T, N>, WL: Law<T, N>> PredefinedTimeContro
         }
     }
 
-    /// `υ(y)` for the given gain (Proposition 1).
+    /// `υ(y)` at `y = Ω⁻¹ x` for the given gain (Proposition 1), with `w`
+    /// the law's evaluation `w_L0(z, κ)` (or its continuation from one side).
     #[inline]
-    fn upsilon(&self, x: &SVector<T, N>, kinv: T, kappa: T) -> T {
+    fn upsilon(&self, x: &SVector<T, N>, kinv: T, w: impl Fn(&SVector<T, N>) -> T) -> T {
         let y = scale_by_powers(x, kinv);
         match self.linear {
             Some(g) => g.dot(&y),
             None => {
                 let z = self.aux.to_z(&y);
-                self.aux.upsilon_from(self.w0.eval(&z, kappa), &z)
+                self.aux.upsilon_from(w(&z), &z)
             }
         }
     }
@@ -303,7 +309,13 @@ impl<T: Real, const N: usize, W0: Law<T, N>, WL: Law<T, N>> PredefinedTimeContro
     /// (`u = κ (g_n x_n + κ (g_{n−1} x_{n−1} + …))`), otherwise `υ` times
     /// `κ`, `n` times.
     #[inline]
-    fn window_law(&self, x: &SVector<T, N>, kinv: T, kappa: T) -> T {
+    fn window_law(
+        &self,
+        x: &SVector<T, N>,
+        kinv: T,
+        kappa: T,
+        w: impl Fn(&SVector<T, N>) -> T,
+    ) -> T {
         match self.linear {
             Some(g) => {
                 let mut acc = T::zero();
@@ -313,12 +325,33 @@ impl<T: Real, const N: usize, W0: Law<T, N>, WL: Law<T, N>> PredefinedTimeContro
                 acc * kappa
             }
             None => {
-                let mut u = self.upsilon(x, kinv, kappa);
+                let mut u = self.upsilon(x, kinv, w);
                 for _ in 0..N {
                     u *= kappa;
                 }
                 u
             }
+        }
+    }
+
+    /// `u` at `(t, x)` with `w_L0(z, κ)` given by `w0(z, κ)` and `w_L(x)` by `wl(x)`.
+    #[inline]
+    fn evaluate(
+        &self,
+        t: T,
+        x: &SVector<T, N>,
+        sat: &mut Saturation,
+        w0: impl Fn(&SVector<T, N>, T) -> T,
+        wl: impl Fn(&SVector<T, N>) -> T,
+    ) -> T {
+        match window_gain(&self.gain, t) {
+            Some((kappa, kinv, ksat)) => {
+                sat.kappa = ksat;
+                sanitized(x, self.u_max, sat, |x| {
+                    self.window_law(x, kinv, kappa, |z| w0(z, kappa))
+                })
+            }
+            None => sanitized(x, self.u_max, sat, wl),
         }
     }
 }
@@ -329,48 +362,52 @@ impl<T: Real, const N: usize, W0: Law<T, N>, WL: Law<T, N>> Controller<T, N>
     #[inline]
     fn control(&self, t: T, x: &SVector<T, N>) -> T {
         let mut sat = Saturation::default();
-        match window_gain(&self.gain, t) {
-            Some((kappa, kinv, _)) => {
-                sanitized(x, self.u_max, &mut sat, |x| self.window_law(x, kinv, kappa))
-            }
-            None => sanitized(x, self.u_max, &mut sat, |x| self.wl.eval(x, T::one())),
-        }
+        self.evaluate(
+            t,
+            x,
+            &mut sat,
+            |z, kappa| self.w0.eval(z, kappa),
+            |x| self.wl.eval(x, T::one()),
+        )
+    }
+
+    fn control_on_side(&self, t: T, x: &SVector<T, N>, side: T) -> T {
+        let mut sat = Saturation::default();
+        self.evaluate(
+            t,
+            x,
+            &mut sat,
+            |z, kappa| self.w0.eval_on_side(z, kappa, side),
+            |x| self.wl.eval_on_side(x, T::one(), side),
+        )
     }
 
     fn diagnostics(&self, t: T, x: &SVector<T, N>) -> Diagnostics<T> {
         let mut saturation = Saturation::default();
-        let phase = self.gain.phase(t);
-        let tau = self.gain.tau(t);
-        match window_gain(&self.gain, t) {
-            Some((kappa, kinv, ksat)) => {
-                saturation.kappa = ksat;
-                let u = sanitized(x, self.u_max, &mut saturation, |x| {
-                    self.window_law(x, kinv, kappa)
-                });
+        let u = self.evaluate(
+            t,
+            x,
+            &mut saturation,
+            |z, kappa| self.w0.eval(z, kappa),
+            |x| self.wl.eval(x, T::one()),
+        );
+        let (kappa, upsilon) = match window_gain(&self.gain, t) {
+            Some((kappa, kinv, _)) => {
                 let mut ignore = Saturation::default();
-                let upsilon = sanitized(x, T::MAX, &mut ignore, |x| self.upsilon(x, kinv, kappa));
-                Diagnostics {
-                    u,
-                    phase,
-                    kappa,
-                    tau,
-                    upsilon,
-                    saturation,
-                }
-            }
-            None => {
-                let u = sanitized(x, self.u_max, &mut saturation, |x| {
-                    self.wl.eval(x, T::one())
+                let ups = sanitized(x, T::MAX, &mut ignore, |x| {
+                    self.upsilon(x, kinv, |z| self.w0.eval(z, kappa))
                 });
-                Diagnostics {
-                    u,
-                    phase,
-                    kappa: T::one(),
-                    tau,
-                    upsilon: u,
-                    saturation,
-                }
+                (kappa, ups)
             }
+            None => (T::one(), u),
+        };
+        Diagnostics {
+            u,
+            phase: self.gain.phase(t),
+            kappa,
+            tau: self.gain.tau(t),
+            upsilon,
+            saturation,
         }
     }
 
@@ -426,6 +463,13 @@ impl<T: Real, const N: usize, W: Law<T, N>> Controller<T, N> for AutonomousContr
     fn control(&self, _t: T, x: &SVector<T, N>) -> T {
         let mut sat = Saturation::default();
         sanitized(x, self.u_max, &mut sat, |x| self.law.eval(x, T::one()))
+    }
+
+    fn control_on_side(&self, _t: T, x: &SVector<T, N>, side: T) -> T {
+        let mut sat = Saturation::default();
+        sanitized(x, self.u_max, &mut sat, |x| {
+            self.law.eval_on_side(x, T::one(), side)
+        })
     }
 
     fn diagnostics(&self, _t: T, x: &SVector<T, N>) -> Diagnostics<T> {

@@ -53,6 +53,11 @@ pub mod hurwitz;
 pub mod law;
 pub mod real;
 
+/// The README's Rust code blocks run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../../../README.md")]
+struct ReadmeDoctests;
+
 pub use auxiliary::AuxiliarySystem;
 pub use controller::{
     AutonomousController, Controller, Diagnostics, PredefinedTimeController, Saturation,

@@ -170,6 +170,20 @@ impl<T: Real> AldanaLopezLaw<T> {
     }
 }
 
+impl<T: Real> AldanaLopezLaw<T> {
+    /// The bracket `M = (γ2/Tc2)(α2 |σ|^p + β2 |σ|^q)^k + (γ1²/(2 Tc1²))(α1 + 3 β1 z_1²) + ζ`,
+    /// so that `w = −M sign(σ)`.
+    #[inline]
+    fn magnitude(&self, z: &SVector<T, 2>, s: T, kappa: T) -> T {
+        let a = &self.params;
+        let m = s.abs();
+        let reach = self.c_reach * (a.alpha2 * m.powf(a.p) + a.beta2 * m.powf(a.q)).powf(a.k);
+        let z1 = z.x;
+        let zeta = a.l / (kappa * kappa);
+        reach + self.c_z1 * (a.alpha1 + T::of_f64(3.0) * a.beta1 * z1 * z1) + zeta
+    }
+}
+
 /// `γ1` in `f64`.
 fn gamma1_f64(alpha1: f64, beta1: f64) -> f64 {
     let g14 = libm::tgamma(0.25);
@@ -187,13 +201,12 @@ fn gamma2_f64(alpha2: f64, beta2: f64, p: f64, q: f64, k: f64) -> f64 {
 impl<T: Real> Law<T, 2> for AldanaLopezLaw<T> {
     #[inline]
     fn eval(&self, z: &SVector<T, 2>, kappa: T) -> T {
-        let a = &self.params;
         let s = self.sigma(z);
-        let m = s.abs();
-        let reach = self.c_reach * (a.alpha2 * m.powf(a.p) + a.beta2 * m.powf(a.q)).powf(a.k);
-        let z1 = z.x;
-        let zeta = a.l / (kappa * kappa);
-        -(reach + self.c_z1 * (a.alpha1 + T::of_f64(3.0) * a.beta1 * z1 * z1) + zeta) * sign(s)
+        -self.magnitude(z, s, kappa) * sign(s)
+    }
+    fn eval_on_side(&self, z: &SVector<T, 2>, kappa: T, side: T) -> T {
+        let s = self.sigma(z);
+        -self.magnitude(z, s, kappa) * sign(side)
     }
     fn settling_bound(&self) -> Option<T> {
         Some(self.params.tc1 + self.params.tc2)

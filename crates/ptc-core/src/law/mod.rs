@@ -50,6 +50,15 @@ pub trait Law<T: Real, const N: usize> {
     fn switching(&self, _z: &SVector<T, N>) -> Option<T> {
         None
     }
+
+    /// A discontinuous law's continuation from one side of its switching
+    /// surface: `w` evaluated as if `sign(σ) = side` (`side = ±1`). An
+    /// event-driven simulator keeps the side fixed over a step so that the
+    /// right-hand side is smooth within it, and changes it only at a located
+    /// crossing. Continuous laws ignore `side` (the default).
+    fn eval_on_side(&self, z: &SVector<T, N>, kappa: T, _side: T) -> T {
+        self.eval(z, kappa)
+    }
 }
 
 impl<T: Real, const N: usize, L: Law<T, N> + ?Sized> Law<T, N> for &L {
@@ -64,5 +73,8 @@ impl<T: Real, const N: usize, L: Law<T, N> + ?Sized> Law<T, N> for &L {
     }
     fn switching(&self, z: &SVector<T, N>) -> Option<T> {
         (**self).switching(z)
+    }
+    fn eval_on_side(&self, z: &SVector<T, N>, kappa: T, side: T) -> T {
+        (**self).eval_on_side(z, kappa, side)
     }
 }
