@@ -241,3 +241,59 @@ fn invalid_input_is_rejected() {
     let opts = Options::<2>::new().with_atol(SVector::<f64, 2>::new(1e-9, 1e-3));
     assert!(Dopri5::new(0.0, SVector::<f64, 2>::zeros(), opts).is_ok());
 }
+
+/// Hostile inputs and right-hand sides never panic (results may be errors).
+#[test]
+fn never_panics_on_hostile_inputs() {
+    let rhss: [fn(f64, &V1) -> V1; 5] = [
+        |_t, y| -y,
+        |_t, y| V1::new(y[0] * y[0] * 1e10),
+        |t, _y| V1::new(if t > 0.3 { f64::INFINITY } else { 1.0 }),
+        |t, y| V1::new((1.0 / (0.5 - t)).powi(3) * y[0]),
+        |_t, y| {
+            V1::new(if y[0].to_bits() % 3 == 0 {
+                f64::NAN
+            } else {
+                -y[0]
+            })
+        },
+    ];
+    let opts = [
+        Options::new(),
+        Options::new().with_rtol(0.0).with_atol(1e-300),
+        Options::new().with_rtol(1e300).with_atol(1e300),
+        Options::new().with_h_max(1e-300).with_max_steps(50),
+        Options::new().with_fixed_step(1e-300).with_max_steps(50),
+        Options::new().with_fixed_step(1e300),
+        Options::new().with_h0(1e300),
+        Options::new().with_stops(&[-1.0, 1e-300, 0.3, 0.5, 0.5 + 1e-16]),
+    ];
+    for f in rhss {
+        for o in &opts {
+            for y0 in [0.0, 1.0, -1e308, 1e-310] {
+                let mut f = f;
+                let mut events = [
+                    ptc_sim::ode::Event::new(
+                        |_t, y: &V1| y[0] - 0.5,
+                        ptc_sim::ode::Direction::Both,
+                        false,
+                    ),
+                    ptc_sim::ode::Event::new(
+                        |t, _y: &V1| if t > 0.2 { f64::NAN } else { -1.0 },
+                        ptc_sim::ode::Direction::Rising,
+                        true,
+                    ),
+                ];
+                let _ = solve(
+                    &mut f,
+                    0.0,
+                    V1::new(y0),
+                    1.0,
+                    o.clone(),
+                    &mut events,
+                    Output::Steps,
+                );
+            }
+        }
+    }
+}

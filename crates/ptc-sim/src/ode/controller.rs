@@ -160,3 +160,51 @@ pub(crate) fn initial_step<const N: usize, S: OdeSystem<N> + ?Sized>(
     };
     (100.0 * h).min(h1).min(h_cap)
 }
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used, clippy::indexing_slicing)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn error_norm_is_weighted_rms() {
+        let e = SVector::<f64, 2>::new(1e-6, 2e-6);
+        let y = SVector::<f64, 2>::new(1.0, -2.0);
+        let y1 = SVector::<f64, 2>::new(3.0, 0.0);
+        let atol = SVector::<f64, 2>::repeat(1e-6);
+        let rtol = SVector::<f64, 2>::repeat(1e-3);
+        // sk = (1e-6 + 3e-3, 1e-6 + 2e-3)
+        let r0: f64 = 1e-6 / (1e-6 + 3e-3);
+        let r1: f64 = 2e-6 / (1e-6 + 2e-3);
+        let want: f64 = ((r0 * r0 + r1 * r1) / 2.0_f64).sqrt();
+        assert!((error_norm(&e, &y, &y1, &atol, &rtol) - want).abs() < 1e-15);
+        // Zero scale: 0/0 counts as 0, x/0 as infinity.
+        let z = SVector::<f64, 2>::zeros();
+        assert_eq!(error_norm(&z, &z, &z, &z, &rtol), 0.0);
+        assert_eq!(error_norm(&e, &z, &z, &z, &rtol), f64::INFINITY);
+    }
+
+    #[test]
+    fn pi_controller_limits_and_no_growth_after_rejection() {
+        let mut c = Controller::new(0.9, 0.2, 10.0, 0.04);
+        // err = 0: maximal growth 10x.
+        assert_eq!(c.decide(1.0, 0.0, f64::INFINITY), (true, 10.0));
+        // h_max caps.
+        assert_eq!(c.decide(1.0, 0.0, 2.0), (true, 2.0));
+        // Huge / NaN error: reject with the maximal shrink 0.2x.
+        let (acc, h) = c.decide(1.0, 1e30, f64::INFINITY);
+        assert!(!acc && (h - 0.2).abs() < 1e-15);
+        let (acc, h) = c.decide(1.0, f64::NAN, f64::INFINITY);
+        assert!(!acc && (h - 0.2).abs() < 1e-15);
+        // After a rejection the accepted step may not grow.
+        let (acc, h) = c.decide(1.0, 1e-8, f64::INFINITY);
+        assert!(acc && h == 1.0);
+        // err = 1 with facold = 1e-8 → 1e-4 floor: fac = 1/(1e-4)^0.04/0.9.
+        let (acc, h) = c.decide(1.0, 1.0, f64::INFINITY);
+        let want = 1.0 / (1.0 / 1e-4_f64.powf(0.04) / 0.9);
+        assert!(acc && (h - want).abs() < 1e-12, "{h} vs {want}");
+        // I-part: err slightly above 1 rejects with h·0.9·err^(-0.17).
+        let (acc, h) = c.decide(1.0, 2.0, f64::INFINITY);
+        assert!(!acc && (h - 0.9 * 2.0_f64.powf(-0.17)).abs() < 1e-12);
+    }
+}

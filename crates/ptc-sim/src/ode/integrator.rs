@@ -246,9 +246,9 @@ impl<const N: usize> Dopri5<N> {
     /// Integrates from the current time towards `t_end` (≥ current time).
     ///
     /// Returns at the first of: reaching `t_end` ([`Outcome::Finished`]),
-    /// reaching a hard stop ([`Outcome::Stop`], the state is then exactly at
-    /// the stop time and the next call re-evaluates the derivative and the
-    /// initial step), a terminal event ([`Outcome::TerminalEvent`], the
+    /// reaching a hard stop ([`Outcome::Stop`], also when the stop equals
+    /// `t_end`; the state is then exactly at the stop time and the next call
+    /// re-evaluates the derivative and the initial step), a terminal event ([`Outcome::TerminalEvent`], the
     /// state is at the event), the observer returning [`Control::Stop`]
     /// ([`Outcome::Interrupted`]), or a tolerated step-size underflow
     /// ([`Outcome::StepSizeCollapse`]).
