@@ -1,0 +1,7 @@
+/* Arm MPS2 AN386 (Cortex-M4F) as QEMU models it: 4 MiB SSRAM1 at 0x0000_0000
+   holds the code (the "flash"), 4 MiB SSRAM2/3 at 0x2000_0000 the data. */
+MEMORY
+{
+  FLASH : ORIGIN = 0x00000000, LENGTH = 4M
+  RAM   : ORIGIN = 0x20000000, LENGTH = 4M
+}
