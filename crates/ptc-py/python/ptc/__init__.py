@@ -1,0 +1,60 @@
+"""ptc: predefined-time controllers for chains of integrators.
+
+After D. Gómez-Gutiérrez, "On the design of non-autonomous fixed-time
+controllers with a predefined upper bound of the settling time", Int. J.
+Robust Nonlinear Control, 2020 (doi 10.1002/rnc.4976). The numerics are the
+Rust crate ``ptc-core``; this package binds it with numpy in and out, every
+value a float64.
+
+Contents:
+
+* :class:`TimeBaseGenerator`: the gain ``kappa(t)`` and the time scaling
+  ``tau = phi(t)``;
+* :func:`aux_coefficients`, :func:`q_matrix`, :func:`q_inverse`: the
+  auxiliary system's ``a_i`` and transform ``Q``;
+* the laws :class:`LinearLaw`, :class:`BasinLaw`, :class:`AldanaLopezLaw`
+  and :class:`PythonLaw` (any callable ``f(z, kappa) -> float``; slow);
+* :class:`PredefinedTimeController` (Theorem 1) and
+  :class:`AutonomousController`, with ``.control(t, x)`` and
+  ``.diagnostics(t, x)``;
+* :mod:`ptc.examples`: the paper's configurations; :mod:`ptc.design`: the
+  design helpers (``eta``, the gain bound, the slack, choosing ``alpha``).
+
+The plant order ``n`` is chosen at run time, from 1 to :data:`N_MAX` (8).
+Every object is picklable and has a repr that rebuilds it.
+"""
+
+from __future__ import annotations
+
+from . import design, examples
+from ._ptc import (
+    N_MAX,
+    AldanaLopezLaw,
+    AutonomousController,
+    BasinLaw,
+    LinearLaw,
+    PredefinedTimeController,
+    PythonLaw,
+    TimeBaseGenerator,
+    __version__,
+    aux_coefficients,
+    q_inverse,
+    q_matrix,
+)
+
+__all__ = [
+    "N_MAX",
+    "AldanaLopezLaw",
+    "AutonomousController",
+    "BasinLaw",
+    "LinearLaw",
+    "PredefinedTimeController",
+    "PythonLaw",
+    "TimeBaseGenerator",
+    "__version__",
+    "aux_coefficients",
+    "design",
+    "examples",
+    "q_inverse",
+    "q_matrix",
+]

@@ -1,0 +1,343 @@
+//! `ptc.PredefinedTimeController` and `ptc.AutonomousController`.
+
+use crate::arrays::{broadcast, floats_out, States, Times};
+use crate::dispatch::{DynController, Erased};
+use crate::errors::{check_order, core_err, value_err};
+use crate::gain::{phase_name, PyTimeBaseGenerator};
+use crate::laws::{extract_law, fmt_f, pending, AnyLaw, LawSpec};
+use crate::with_n;
+use numpy::IntoPyArray;
+use ptc_core::{AutonomousController, Diagnostics, PredefinedTimeController, TimeBaseGenerator};
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyType};
+use std::sync::Arc;
+
+/// The order of a controller: from its laws, or the `n` argument when every
+/// law is a Python callable of undeclared order.
+fn resolve_order(specs: &[(&LawSpec, &str)], n: Option<i64>) -> PyResult<usize> {
+    let given = n.map(check_order).transpose()?;
+    let mut found: Option<(usize, &str)> = given.map(|n| (n, "n"));
+    for (spec, name) in specs {
+        if let Some(k) = spec.n() {
+            match found {
+                Some((m, _)) if m != k && spec.is_aldana_lopez() => {
+                    return Err(core_err(crate::laws::aldana_dimension(m)))
+                }
+                Some((m, other)) if m != k => {
+                    return Err(value_err(
+                        name,
+                        format!("the law has order n = {k}, but `{other}` has n = {m}"),
+                    ))
+                }
+                Some(_) => {}
+                None => found = Some((k, name)),
+            }
+        }
+    }
+    found.map(|(n, _)| n).ok_or_else(|| {
+        value_err(
+            "n",
+            "the plant order cannot be inferred from Python-callable laws: pass n=",
+        )
+    })
+}
+
+/// A predefined-time controller of order `n` behind [`DynController`].
+pub fn build_predefined(
+    n: usize,
+    gain: TimeBaseGenerator<f64>,
+    law: &LawSpec,
+    post_law: &LawSpec,
+    u_max: Option<f64>,
+) -> PyResult<Arc<dyn DynController>> {
+    with_n!(n, N => {
+        let w0: AnyLaw<N> = law.to_any::<N>("law")?;
+        let wl: AnyLaw<N> = post_law.to_any::<N>("post_law")?;
+        let mut c = PredefinedTimeController::<f64, N, _, _>::new(gain, w0, wl).map_err(core_err)?;
+        if let Some(u) = u_max {
+            c = c.with_u_max(u).map_err(core_err)?;
+        }
+        Ok(Arc::new(Erased::<_, N>(c)) as Arc<dyn DynController>)
+    })
+}
+
+/// An autonomous controller of order `n` behind [`DynController`].
+pub fn build_autonomous(
+    n: usize,
+    law: &LawSpec,
+    u_max: Option<f64>,
+) -> PyResult<Arc<dyn DynController>> {
+    with_n!(n, N => {
+        let w: AnyLaw<N> = law.to_any::<N>("law")?;
+        let mut c = AutonomousController::<f64, AnyLaw<N>>::new(w);
+        if let Some(u) = u_max {
+            c = c.with_u_max(u).map_err(core_err)?;
+        }
+        Ok(Arc::new(Erased::<_, N>(c)) as Arc<dyn DynController>)
+    })
+}
+
+/// `control(t, x)` for any [`DynController`].
+pub fn control<'py>(
+    c: &dyn DynController,
+    t: &Bound<'py, PyAny>,
+    x: &Bound<'py, PyAny>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let py = x.py();
+    let times = Times::parse(t, "t")?;
+    let states = States::parse(x, "x", Some(c.n()))?;
+    let tv = times.view();
+    let xv = states.view()?;
+    let m = broadcast(tv.len(), xv.nrows())?;
+    let _ = pending::take();
+    let u = pending::check(c.control_batch(tv, xv, m))?;
+    Ok(floats_out(py, u, times.is_scalar() && states.single))
+}
+
+/// `diagnostics(t, x)` for any [`DynController`]: a dict of floats (one
+/// state, one time) or of arrays.
+pub fn diagnostics<'py>(
+    c: &dyn DynController,
+    t: &Bound<'py, PyAny>,
+    x: &Bound<'py, PyAny>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let py = x.py();
+    let times = Times::parse(t, "t")?;
+    let states = States::parse(x, "x", Some(c.n()))?;
+    let tv = times.view();
+    let xv = states.view()?;
+    let m = broadcast(tv.len(), xv.nrows())?;
+    let _ = pending::take();
+    let d: Vec<Diagnostics<f64>> = pending::check(c.diagnostics_batch(tv, xv, m))?;
+    let out = PyDict::new(py);
+    let scalar = times.is_scalar() && states.single;
+    let floats = |f: fn(&Diagnostics<f64>) -> f64| -> Bound<'py, PyAny> {
+        floats_out(py, d.iter().map(f).collect(), scalar)
+    };
+    out.set_item("u", floats(|d| d.u))?;
+    out.set_item("kappa", floats(|d| d.kappa))?;
+    out.set_item("tau", floats(|d| d.tau))?;
+    out.set_item("upsilon", floats(|d| d.upsilon))?;
+    let phases: Vec<&str> = d.iter().map(|d| phase_name(d.phase)).collect();
+    match (scalar, phases.first()) {
+        (true, Some(p)) => out.set_item("phase", *p)?,
+        _ => {
+            let np = py.import("numpy")?;
+            out.set_item("phase", np.call_method1("array", (phases, "<U6"))?)?
+        }
+    }
+    type Flag = (&'static str, fn(&Diagnostics<f64>) -> bool);
+    let flags: [Flag; 4] = [
+        ("kappa_saturated", |d| d.saturation.kappa),
+        ("output_saturated", |d| d.saturation.output),
+        ("nan_fallback", |d| d.saturation.nan_fallback),
+        ("non_finite_state", |d| d.saturation.non_finite_state),
+    ];
+    for (key, f) in flags {
+        let v: Vec<bool> = d.iter().map(f).collect();
+        match (scalar, v.first()) {
+            (true, Some(b)) => out.set_item(key, *b)?,
+            _ => out.set_item(key, v.into_pyarray(py))?,
+        }
+    }
+    Ok(out)
+}
+
+/// Theorem 1's controller: `u = kappa^n upsilon(Omega^-1 x)` in the window,
+/// `post_law(x)` outside it.
+#[pyclass(frozen, module = "ptc", name = "PredefinedTimeController")]
+pub struct PyPredefinedTimeController {
+    inner: Arc<dyn DynController>,
+    gain: Py<PyTimeBaseGenerator>,
+    law: Py<PyAny>,
+    post_law: Py<PyAny>,
+    u_max: Option<f64>,
+}
+
+#[pymethods]
+impl PyPredefinedTimeController {
+    #[new]
+    #[pyo3(signature = (gain, law, post_law, u_max = None, n = None))]
+    fn new(
+        gain: &Bound<'_, PyTimeBaseGenerator>,
+        law: &Bound<'_, PyAny>,
+        post_law: &Bound<'_, PyAny>,
+        u_max: Option<f64>,
+        n: Option<i64>,
+    ) -> PyResult<Self> {
+        let w0 = extract_law(law, "law")?;
+        let wl = extract_law(post_law, "post_law")?;
+        let order = resolve_order(&[(&w0, "law"), (&wl, "post_law")], n)?;
+        let inner = build_predefined(order, gain.get().inner, &w0, &wl, u_max)?;
+        Ok(Self {
+            inner,
+            gain: gain.clone().unbind(),
+            law: law.clone().unbind(),
+            post_law: post_law.clone().unbind(),
+            u_max,
+        })
+    }
+
+    /// The plant order `n`.
+    #[getter]
+    fn n(&self) -> usize {
+        self.inner.n()
+    }
+    /// The gain.
+    #[getter]
+    fn gain(&self, py: Python<'_>) -> Py<PyTimeBaseGenerator> {
+        self.gain.clone_ref(py)
+    }
+    /// The redesigned law `w_L0`.
+    #[getter]
+    fn law(&self, py: Python<'_>) -> Py<PyAny> {
+        self.law.clone_ref(py)
+    }
+    /// The post-window law `w_L`.
+    #[getter]
+    fn post_law(&self, py: Python<'_>) -> Py<PyAny> {
+        self.post_law.clone_ref(py)
+    }
+    /// The output limit, or `None` (unlimited: the largest float).
+    #[getter]
+    fn u_max(&self) -> Option<f64> {
+        self.u_max
+    }
+
+    /// `u(t, x)`.
+    fn control<'py>(
+        &self,
+        t: &Bound<'py, PyAny>,
+        x: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        control(self.inner.as_ref(), t, x)
+    }
+
+    /// `u(t, x)` with what led to it.
+    fn diagnostics<'py>(
+        &self,
+        t: &Bound<'py, PyAny>,
+        x: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        diagnostics(self.inner.as_ref(), t, x)
+    }
+
+    fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
+        let mut s = format!(
+            "PredefinedTimeController(gain={}, law={}, post_law={}",
+            self.gain.bind(py).repr()?,
+            self.law.bind(py).repr()?,
+            self.post_law.bind(py).repr()?
+        );
+        if let Some(u) = self.u_max {
+            s.push_str(&format!(", u_max={}", fmt_f(u)));
+        }
+        s.push_str(&format!(", n={})", self.inner.n()));
+        Ok(s)
+    }
+
+    #[allow(clippy::type_complexity)]
+    fn __reduce__<'py>(
+        slf: &Bound<'py, Self>,
+    ) -> (
+        Bound<'py, PyType>,
+        (
+            Py<PyTimeBaseGenerator>,
+            Py<PyAny>,
+            Py<PyAny>,
+            Option<f64>,
+            usize,
+        ),
+    ) {
+        let s = slf.get();
+        let py = slf.py();
+        (
+            slf.get_type(),
+            (
+                s.gain.clone_ref(py),
+                s.law.clone_ref(py),
+                s.post_law.clone_ref(py),
+                s.u_max,
+                s.inner.n(),
+            ),
+        )
+    }
+}
+
+/// The autonomous controller `u = law(x)` (`kappa = 1`).
+#[pyclass(frozen, module = "ptc", name = "AutonomousController")]
+pub struct PyAutonomousController {
+    inner: Arc<dyn DynController>,
+    law: Py<PyAny>,
+    u_max: Option<f64>,
+}
+
+#[pymethods]
+impl PyAutonomousController {
+    #[new]
+    #[pyo3(signature = (law, u_max = None, n = None))]
+    fn new(law: &Bound<'_, PyAny>, u_max: Option<f64>, n: Option<i64>) -> PyResult<Self> {
+        let w = extract_law(law, "law")?;
+        let order = resolve_order(&[(&w, "law")], n)?;
+        let inner = build_autonomous(order, &w, u_max)?;
+        Ok(Self {
+            inner,
+            law: law.clone().unbind(),
+            u_max,
+        })
+    }
+
+    /// The plant order `n`.
+    #[getter]
+    fn n(&self) -> usize {
+        self.inner.n()
+    }
+    /// The law.
+    #[getter]
+    fn law(&self, py: Python<'_>) -> Py<PyAny> {
+        self.law.clone_ref(py)
+    }
+    /// The output limit, or `None`.
+    #[getter]
+    fn u_max(&self) -> Option<f64> {
+        self.u_max
+    }
+
+    /// `u(t, x) = law(x)`.
+    fn control<'py>(
+        &self,
+        t: &Bound<'py, PyAny>,
+        x: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        control(self.inner.as_ref(), t, x)
+    }
+
+    /// `u(t, x)` with what led to it.
+    fn diagnostics<'py>(
+        &self,
+        t: &Bound<'py, PyAny>,
+        x: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        diagnostics(self.inner.as_ref(), t, x)
+    }
+
+    fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
+        let mut s = format!("AutonomousController(law={}", self.law.bind(py).repr()?);
+        if let Some(u) = self.u_max {
+            s.push_str(&format!(", u_max={}", fmt_f(u)));
+        }
+        s.push_str(&format!(", n={})", self.inner.n()));
+        Ok(s)
+    }
+
+    #[allow(clippy::type_complexity)]
+    fn __reduce__<'py>(
+        slf: &Bound<'py, Self>,
+    ) -> (Bound<'py, PyType>, (Py<PyAny>, Option<f64>, usize)) {
+        let s = slf.get();
+        (
+            slf.get_type(),
+            (s.law.clone_ref(slf.py()), s.u_max, s.inner.n()),
+        )
+    }
+}
