@@ -16,7 +16,7 @@ pub const NCP: usize = N_EVEN + 9;
 /// Which checkpoints are the benchmark states (early window, near `Tc`, after `Tc`).
 pub const BENCH_CP: [usize; 3] = [N_EVEN, N_EVEN + 6, N_EVEN + 8];
 /// Which initial state the benchmark states come from.
-pub const BENCH_RUN: usize = 1;
+pub const BENCH_RUN: usize = 0;
 
 /// Ex:Linear with `n = 2`: `Tc = 10, α = η = 1`, `w_L0` with
 /// `s² + 7 s + 12 = (s + 3)(s + 4)` (Lemma 2: roots left of `−α n = −2`),

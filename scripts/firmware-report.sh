@@ -1,0 +1,125 @@
+#!/usr/bin/env bash
+# Regenerates the firmware numbers table (instructions per control call per
+# law and phase, stack high-water mark, flash and RAM of the controller) into
+# firmware/qemu-m4f/README.md and prints it. Checks the budgets (exit 1 if
+# one is missed).
+#
+#   ./scripts/firmware-report.sh           full report (M4F + M0, sizes; writes the README)
+#   ./scripts/firmware-report.sh --quick   M4F instructions and stack only, no README
+#
+# Instructions: QEMU's `-singlestep -d exec,nochain` trace (one line per
+# executed instruction) of the `bench` binary; counted are the lines between
+# the markers `ptc_mark_start` / `ptc_mark_end` that lie in the called
+# function and its callees (the caller's argument set-up is not counted).
+# Stack: painting 2 KiB below the caller's SP, calling, scanning.
+# Flash/RAM: llvm-size of the `size` binary with the law, with the law
+# constructed but not called, and with neither.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+source firmware/qemu-m4f/setup.sh
+quick=0
+[ "${1:-}" = "--quick" ] && quick=1
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+laws=(linear3 linear2 basin3 aldana2)
+phases=(early nearTc after)
+
+# bench TARGET QEMU... : writes $tmp/TARGET.counts (one count per call, in
+# order) and $tmp/TARGET.out (the BENCH lines with the stack).
+bench() {
+    local target=$1
+    shift
+    (cd "$FW" && cargo build -q --release --locked --target "$target" --bin bench)
+    timeout 600 "$@" "$FW/target/$target/release/bench" -singlestep -d exec,nochain \
+        >"$tmp/$target.out" 2>"$tmp/$target.trace"
+    awk '$NF=="ptc_mark_start"{on=1;n=0;next}
+         $NF=="ptc_mark_end"{if(on)print n; on=0; next}
+         on && $NF !~ /cortex_m_rt_main/ {n++}' "$tmp/$target.trace" >"$tmp/$target.all"
+    # Odd lines: the empty call of the same shape; even lines: the control call.
+    awk 'NR%2==0' "$tmp/$target.all" >"$tmp/$target.counts"
+    awk 'NR%2==1' "$tmp/$target.all" | sort -u >"$tmp/$target.empty"
+    rm -f "$tmp/$target.trace"
+    [ "$(wc -l <"$tmp/$target.counts")" = 12 ] || { echo "bench $target: expected 12 counts"; cat "$tmp/$target.out"; exit 1; }
+}
+
+bench thumbv7em-none-eabihf qemu-system-arm -machine mps2-an386 -cpu cortex-m4 \
+    -semihosting-config enable=on,target=native -nographic -kernel
+if [ $quick = 0 ]; then
+    bench thumbv6m-none-eabi qemu-system-arm -machine microbit \
+        -semihosting-config enable=on,target=native -nographic -kernel
+fi
+
+count() { sed -n "$(($2 + 1))p" "$tmp/$1.counts"; }
+stack() { awk -v l="$2" -v p="$3" '$1=="BENCH" && $2==l && $3==p { sub("stack=","",$6); print $6 }' "$tmp/$1.out"; }
+
+fail=0
+budget() { # name value limit
+    if [ "$2" -ge "$3" ]; then
+        echo "BUDGET MISSED: $1 = $2 (budget < $3)"
+        fail=1
+    fi
+}
+
+{
+    echo "| law | phase | t | M4F instructions/call | M4F stack (B) | M0 instructions/call | M0 stack (B) |"
+    echo "|---|---|---|---:|---:|---:|---:|"
+    i=0
+    for l in "${laws[@]}"; do
+        for p in "${phases[@]}"; do
+            t=$(awk -v l="$l" -v p="$p" '$1=="BENCH" && $2==l && $3==p { sub("t=","",$4); print $4 }' "$tmp/thumbv7em-none-eabihf.out")
+            c4=$(count thumbv7em-none-eabihf $i)
+            s4=$(stack thumbv7em-none-eabihf "$l" "$p")
+            if [ $quick = 0 ]; then
+                c0=$(count thumbv6m-none-eabi $i)
+                s0=$(stack thumbv6m-none-eabi "$l" "$p")
+            else
+                c0="–"
+                s0="–"
+            fi
+            echo "| $l | $p | $t | $c4 | $s4 | $c0 | $s0 |"
+            case $l in
+                linear3) budget "$l $p M4F instructions" "$c4" 300 ;;
+                aldana2) budget "$l $p M4F instructions" "$c4" 1500 ;;
+                basin3) budget "$l $p M4F instructions" "$c4" 3000 ;;
+            esac
+            budget "$l $p M4F stack" "$s4" 512
+            i=$((i + 1))
+        done
+    done
+    echo
+    echo "Empty call of the same shape (the measuring frame): M4F $(paste -sd/ "$tmp/thumbv7em-none-eabihf.empty") instructions$([ $quick = 0 ] && echo ", M0 $(paste -sd/ "$tmp/thumbv6m-none-eabi.empty")")."
+} >"$tmp/table.md"
+
+if [ $quick = 0 ]; then
+    # size FEATURES -> "text rodata data bss"
+    size_of() {
+        (cd "$FW" && cargo build -q --release --locked --target thumbv7em-none-eabihf --bin size --features "$1")
+        "$LLVM/llvm-size" -A "$FW/target/thumbv7em-none-eabihf/release/size" \
+            | awk '$1==".text"{t=$2} $1==".rodata"{r=$2} $1==".data"{d=$2} $1==".bss"{b=$2} END{print t+0, r+0, d+0, b+0}'
+    }
+    read -r bt br bd bb < <(size_of "")
+    {
+        echo
+        echo "| law | control() code, .text+.rodata (B) | construction code (B) | RAM .data+.bss (B) |"
+        echo "|---|---:|---:|---:|"
+        for l in linear3 linear2 basin aldana; do
+            read -r ft fr fd fb < <(size_of "size-$l")
+            read -r ct cr cd cb < <(size_of "size-$l size-construct-only")
+            call=$((ft + fr - ct - cr))
+            ctor=$((ct + cr - bt - br))
+            ram=$((fd + fb - bd - bb))
+            echo "| $l | $call | $ctor | $ram |"
+            budget "$l control() code" "$call" 8192
+        done
+        echo
+        echo "Baseline firmware (runtime, semihosting exit, no controller): .text+.rodata = $((bt + br)) B, .data+.bss = $((bd + bb)) B."
+    } >>"$tmp/table.md"
+    readme="$FW/README.md"
+    awk -v tf="$tmp/table.md" '
+        /<!-- table:begin -->/ { print; while ((getline l < tf) > 0) print l; skip=1; next }
+        /<!-- table:end -->/ { skip=0 }
+        !skip { print }' "$readme" >"$tmp/readme" && cp "$tmp/readme" "$readme"
+fi
+cat "$tmp/table.md"
+exit $fail
