@@ -1,0 +1,97 @@
+//! What a closed-loop simulation is asked to do.
+
+/// Options of the continuous (ideal) and sampled-data simulators.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SimOptions {
+    /// Start time (the plant's `t0`; the controller's own `t0` is its own).
+    pub t_start: f64,
+    /// End time.
+    pub t_end: f64,
+    /// Relative tolerance of the integrator.
+    pub rtol: f64,
+    /// Absolute tolerance of the integrator.
+    pub atol: f64,
+    /// Largest step (`∞`: none).
+    pub h_max: f64,
+    /// Largest number of integrator steps in all.
+    pub max_steps: usize,
+    /// The `eps` of the settling times: the first `t` with `‖x(t)‖₂ <= eps`.
+    pub settle_eps: Vec<f64>,
+    /// Converged-state cut-off: once `‖x‖₂ <= cutoff`, and if the active law
+    /// can hold the origin (`δ ≡ 0`, or the law slides: it has a switching
+    /// function), the state is set to 0 and held there (`u = −δ`, the
+    /// equivalent control at the origin). `None`: integrate to the end.
+    pub origin_cutoff: Option<f64>,
+    /// A step-size collapse within `collapse_window · Tc` of a switch time
+    /// ends that phase cleanly (expected when `η = 1`, where `κ → ∞`); the
+    /// state jumps from the last good time to the switch time.
+    pub collapse_window: f64,
+    /// Also record on a uniform grid of this spacing (dense output).
+    pub grid_dt: Option<f64>,
+    /// Record every accepted step (the default).
+    pub record_steps: bool,
+}
+
+impl Default for SimOptions {
+    fn default() -> Self {
+        Self {
+            t_start: 0.0,
+            t_end: 10.0,
+            rtol: 1e-10,
+            atol: 1e-12,
+            h_max: f64::INFINITY,
+            max_steps: 5_000_000,
+            settle_eps: vec![1e-3, 1e-6],
+            origin_cutoff: None,
+            collapse_window: 1e-6,
+            grid_dt: None,
+            record_steps: true,
+        }
+    }
+}
+
+impl SimOptions {
+    /// Options integrating over `[t_start, t_end]` with the defaults
+    /// (rtol 1e-10, atol 1e-12, settling at 1e-3 and 1e-6).
+    pub fn new(t_start: f64, t_end: f64) -> Self {
+        Self {
+            t_start,
+            t_end,
+            ..Self::default()
+        }
+    }
+
+    /// Checks the options; the message names the bad field.
+    pub fn validate(&self) -> Result<(), String> {
+        let pos = |v: f64| v.is_finite() && v > 0.0;
+        if !self.t_start.is_finite() || !self.t_end.is_finite() || self.t_end < self.t_start {
+            return Err("t_start and t_end must be finite with t_end >= t_start".into());
+        }
+        if !pos(self.rtol) || !pos(self.atol) {
+            return Err("rtol and atol must be finite and > 0".into());
+        }
+        if self.h_max.is_nan() || self.h_max <= 0.0 {
+            return Err("h_max must be > 0".into());
+        }
+        if self.settle_eps.iter().any(|&e| !pos(e)) {
+            return Err("every settle_eps must be finite and > 0".into());
+        }
+        if let Some(c) = self.origin_cutoff {
+            if !pos(c) {
+                return Err("origin_cutoff must be finite and > 0".into());
+            }
+        }
+        if !(0.0..1.0).contains(&self.collapse_window) {
+            return Err("collapse_window must lie in [0, 1)".into());
+        }
+        if let Some(dt) = self.grid_dt {
+            if !pos(dt) {
+                return Err("grid_dt must be finite and > 0".into());
+            }
+            if (self.t_end - self.t_start) / dt > 1e8 {
+                return Err("grid_dt is too small: more than 1e8 grid points".into());
+            }
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,174 @@
+//! Sweeps: many initial states in parallel (rayon), and the empirical least
+//! UBST — the largest settling time observed — with where it was attained and
+//! its slack to the predefined bound.
+
+use crate::closed_loop::{simulate, SimOptions};
+use crate::disturbance::Disturbance;
+use nalgebra::SVector;
+use ptc_core::Controller;
+use rayon::prelude::*;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+/// The outcome of a sweep.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SweepResult<const N: usize> {
+    /// The initial states, in input order.
+    pub x0: Vec<SVector<f64, N>>,
+    /// Their settling times for `eps` (`None`: not settled within the run, or
+    /// the run failed).
+    pub settle: Vec<Option<f64>>,
+    /// The empirical least UBST: the largest settling time observed.
+    pub max_settle: Option<f64>,
+    /// The initial state attaining it.
+    pub argmax: Option<SVector<f64, N>>,
+    /// `ubst − max_settle` (>= 0 if the bound holds on this sample).
+    pub slack: Option<f64>,
+    /// Runs that did not settle.
+    pub unsettled: usize,
+    /// Runs that failed (their error messages, at most 10 kept).
+    pub failures: Vec<String>,
+    /// Total RHS evaluations.
+    pub rhs_evals: usize,
+}
+
+/// A regular grid over the box `[lo, hi]` with `per_axis` points per axis
+/// (`per_axis^N` states; 1 point per axis gives the box centre).
+pub fn grid_box<const N: usize>(
+    lo: [f64; N],
+    hi: [f64; N],
+    per_axis: usize,
+) -> Vec<SVector<f64, N>> {
+    let per = per_axis.max(1);
+    let total = per.saturating_pow(N as u32);
+    (0..total)
+        .map(|mut idx| {
+            let mut x = SVector::<f64, N>::zeros();
+            for (i, xi) in x.iter_mut().enumerate() {
+                let k = idx % per;
+                idx /= per;
+                let (a, b) = (
+                    lo.get(i).copied().unwrap_or(0.0),
+                    hi.get(i).copied().unwrap_or(0.0),
+                );
+                *xi = if per == 1 {
+                    0.5 * (a + b)
+                } else {
+                    a + (b - a) * k as f64 / (per - 1) as f64
+                };
+            }
+            x
+        })
+        .collect()
+}
+
+/// `count` states uniform in the box `[lo, hi]`, reproducible from `seed`.
+pub fn random_box<const N: usize>(
+    lo: [f64; N],
+    hi: [f64; N],
+    count: usize,
+    seed: u64,
+) -> Vec<SVector<f64, N>> {
+    (0..count)
+        .map(|j| {
+            let mut x = SVector::<f64, N>::zeros();
+            for (i, xi) in x.iter_mut().enumerate() {
+                let idx = (j as i64).wrapping_mul(N as i64).wrapping_add(i as i64);
+                let r = 0.5 * (crate::disturbance::uniform_pm1(seed, idx) + 1.0);
+                let (a, b) = (
+                    lo.get(i).copied().unwrap_or(0.0),
+                    hi.get(i).copied().unwrap_or(0.0),
+                );
+                *xi = a + (b - a) * r;
+            }
+            x
+        })
+        .collect()
+}
+
+/// Simulates every initial state (in parallel over `threads` threads, all
+/// cores if `None`) and reports the empirical least UBST for `eps`.
+/// `progress(done, total)` is called as runs finish (from worker threads).
+#[allow(clippy::too_many_arguments)]
+pub fn sweep<C, D, const N: usize>(
+    ctrl: &C,
+    dist: &D,
+    x0s: &[SVector<f64, N>],
+    opts: &SimOptions,
+    eps: f64,
+    ubst: Option<f64>,
+    threads: Option<usize>,
+    progress: Option<&(dyn Fn(usize, usize) + Sync)>,
+) -> Result<SweepResult<N>, String>
+where
+    C: Controller<f64, N> + Sync + ?Sized,
+    D: Disturbance + ?Sized,
+{
+    let mut opts = opts.clone();
+    if !opts.settle_eps.contains(&eps) {
+        opts.settle_eps.push(eps);
+    }
+    opts.record_steps = false;
+    opts.grid_dt = None;
+    opts.validate()?;
+    let done = AtomicUsize::new(0);
+    let total = x0s.len();
+    let work = || {
+        x0s.par_iter()
+            .map(|x0| {
+                let r = simulate(ctrl, dist, *x0, &opts);
+                let n = done.fetch_add(1, Ordering::Relaxed) + 1;
+                if let Some(p) = progress {
+                    p(n, total);
+                }
+                r.map(|r| (r.settling_time(eps), r.stats.ode.rhs_evals))
+                    .map_err(|e| format!("x0 = {:?}: {e}", x0.as_slice()))
+            })
+            .collect::<Vec<_>>()
+    };
+    let results = match threads {
+        Some(n) => rayon::ThreadPoolBuilder::new()
+            .num_threads(n.max(1))
+            .build()
+            .map_err(|e| e.to_string())?
+            .install(work),
+        None => work(),
+    };
+    let mut out = SweepResult {
+        x0: x0s.to_vec(),
+        settle: Vec::with_capacity(total),
+        max_settle: None,
+        argmax: None,
+        slack: None,
+        unsettled: 0,
+        failures: Vec::new(),
+        rhs_evals: 0,
+    };
+    for (x0, r) in x0s.iter().zip(results) {
+        match r {
+            Ok((ts, evals)) => {
+                out.rhs_evals += evals;
+                if ts.is_none() {
+                    out.unsettled += 1;
+                }
+                if let Some(t) = ts {
+                    if out.max_settle.is_none_or(|m| t > m) {
+                        out.max_settle = Some(t);
+                        out.argmax = Some(*x0);
+                    }
+                }
+                out.settle.push(ts);
+            }
+            Err(e) => {
+                if out.failures.len() < 10 {
+                    out.failures.push(e);
+                }
+                out.settle.push(None);
+            }
+        }
+    }
+    out.slack = match (ubst, out.max_settle) {
+        (Some(b), Some(m)) => Some(b - m),
+        _ => None,
+    };
+    Ok(out)
+}
