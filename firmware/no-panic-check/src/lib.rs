@@ -1,0 +1,47 @@
+//! Link-time proof that `Controller::control` of every paper controller
+//! cannot panic, for `f32` and `f64`.
+//!
+//! Each function below is `#[no_panic]`: the `no-panic` crate wraps its body
+//! in a guard whose destructor, reachable only if the body unwinds, calls an
+//! undefined symbol. If the optimiser cannot prove that no panic path
+//! remains (an index out of bounds, an `unwrap`, an overflow check, a
+//! `panic!`), linking any binary that uses the function fails with an error
+//! naming it. `cargo test --release` links them into the test binary (and
+//! also runs them on hostile inputs). This holds for the code the host
+//! optimiser produces; the firmware additionally links with
+//! `panic = "abort"` and a panic handler that exits with failure, which its
+//! runs never reach.
+#![no_std]
+
+use ptc_core::examples::{BasinExample, LinearExample, PolyakovExample};
+use ptc_core::nalgebra::SVector;
+use ptc_core::{AldanaLopezLaw, AutonomousController, BasinLaw, Controller, LinearLaw};
+use ptc_core::PredefinedTimeController;
+
+macro_rules! checked {
+    ($($name:ident: $ty:ty, $t:ty, $n:literal;)*) => {$(
+        /// The per-sample call, proved panic-free at link time.
+        #[no_panic::no_panic]
+        #[inline(never)]
+        pub fn $name(c: &$ty, t: $t, x: &SVector<$t, $n>) -> $t {
+            c.control(t, x)
+        }
+    )*};
+}
+
+/// The linear controller with `n = 2` (as in the firmware).
+pub type Linear2<T> = PredefinedTimeController<T, 2, LinearLaw<T, 2>, LinearLaw<T, 2>>;
+
+checked! {
+    linear3_f32: LinearExample<f32>, f32, 3;
+    linear3_f64: LinearExample<f64>, f64, 3;
+    linear2_f32: Linear2<f32>, f32, 2;
+    linear2_f64: Linear2<f64>, f64, 2;
+    basin3_f32: BasinExample<f32>, f32, 3;
+    basin3_f64: BasinExample<f64>, f64, 3;
+    aldana2_f32: PolyakovExample<f32>, f32, 2;
+    aldana2_f64: PolyakovExample<f64>, f64, 2;
+    basin3_autonomous_f32: AutonomousController<f32, BasinLaw<f32, 3>>, f32, 3;
+    aldana2_autonomous_f32: AutonomousController<f32, AldanaLopezLaw<f32>>, f32, 2;
+}
+

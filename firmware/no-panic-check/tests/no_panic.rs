@@ -1,0 +1,64 @@
+//! Links every `#[no_panic]` wrapper (a link error if any could panic) and
+//! runs it on ordinary and hostile inputs (NaN, ±inf, huge, subnormal, all
+//! phases of the window): the output is always finite.
+
+use ptc_core::nalgebra::SVector;
+use ptc_core::{examples, LinearLaw, PredefinedTimeController, TimeBaseGenerator};
+use ptc_no_panic_check::*;
+
+fn linear2<T: ptc_core::Real>() -> Linear2<T> {
+    let c = T::of_f64;
+    PredefinedTimeController::new(
+        TimeBaseGenerator::new(c(10.0), c(1.0), c(1.0)).unwrap(),
+        LinearLaw::new([c(7.0), c(12.0)]).unwrap(),
+        LinearLaw::new([c(3.0), c(2.0)]).unwrap(),
+    )
+    .unwrap()
+}
+
+const VALUES: [f64; 12] = [
+    0.0, -0.0, 1.0, -3.5, 1e-40, -1e-310, 1e30, -1e300, f64::MAX, f64::INFINITY, f64::NEG_INFINITY, f64::NAN,
+];
+const TIMES: [f64; 9] = [-1.0, 0.0, 1.0, 9.99, 9.999_999, 10.0, 64.999_999, 65.0, f64::NAN];
+
+#[test]
+fn every_per_sample_call_links_without_a_panic_path_and_is_finite() {
+    let (l3s, l3d) = (examples::linear::<f32>().unwrap(), examples::linear::<f64>().unwrap());
+    let (l2s, l2d) = (linear2::<f32>(), linear2::<f64>());
+    let (bs, bd) = (examples::basin::<f32>().unwrap(), examples::basin::<f64>().unwrap());
+    let (as_, ad) = (examples::polyakov::<f32>().unwrap(), examples::polyakov::<f64>().unwrap());
+    let ba = examples::basin_autonomous::<f32>().unwrap();
+    let aa = examples::polyakov_autonomous::<f32>().unwrap();
+    let mut n = 0usize;
+    for &t in &TIMES {
+        for &a in &VALUES {
+            for &b in &VALUES {
+                for &c in &[0.0, 2.0, f64::NAN] {
+                    let x3d = SVector::from([a, b, c]);
+                    let x2d = SVector::from([a, b]);
+                    let x3s = x3d.map(|v| v as f32);
+                    let x2s = x2d.map(|v| v as f32);
+                    let ts = t as f32;
+                    let outs32 = [
+                        linear3_f32(&l3s, ts, &x3s),
+                        linear2_f32(&l2s, ts, &x2s),
+                        basin3_f32(&bs, ts, &x3s),
+                        aldana2_f32(&as_, ts, &x2s),
+                        basin3_autonomous_f32(&ba, ts, &x3s),
+                        aldana2_autonomous_f32(&aa, ts, &x2s),
+                    ];
+                    let outs64 = [
+                        linear3_f64(&l3d, t, &x3d),
+                        linear2_f64(&l2d, t, &x2d),
+                        basin3_f64(&bd, t, &x3d),
+                        aldana2_f64(&ad, t, &x2d),
+                    ];
+                    assert!(outs32.iter().all(|u| u.is_finite()), "t={t} x=({a},{b},{c}) {outs32:?}");
+                    assert!(outs64.iter().all(|u| u.is_finite()), "t={t} x=({a},{b},{c}) {outs64:?}");
+                    n += 1;
+                }
+            }
+        }
+    }
+    assert_eq!(n, TIMES.len() * VALUES.len() * VALUES.len() * 3);
+}
