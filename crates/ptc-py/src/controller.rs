@@ -17,11 +17,14 @@ use std::sync::Arc;
 fn resolve_order(specs: &[(&LawSpec, &str)], n: Option<i64>) -> PyResult<usize> {
     let given = n.map(check_order).transpose()?;
     let mut found: Option<(usize, &str)> = given.map(|n| (n, "n"));
+    let aldana = specs.iter().any(|(s, _)| s.is_aldana_lopez());
     for (spec, name) in specs {
         if let Some(k) = spec.n() {
             match found {
-                Some((m, _)) if m != k && spec.is_aldana_lopez() => {
-                    return Err(core_err(crate::laws::aldana_dimension(m)))
+                Some((m, _)) if m != k && aldana => {
+                    // The Aldana-López law exists for n = 2 only: report the other order.
+                    let other = if m == 2 { k } else { m };
+                    return Err(core_err(crate::laws::aldana_dimension(other)));
                 }
                 Some((m, other)) if m != k => {
                     return Err(value_err(

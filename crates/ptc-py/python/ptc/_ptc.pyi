@@ -1,0 +1,383 @@
+"""The native module of ``ptc`` (PyO3 + rust-numpy bindings of ptc-core).
+
+Conventions: every value is float64. "Real" arguments accept Python numbers,
+numpy scalars, numpy arrays of a real dtype (bool, int, float) and anything
+``numpy.asarray`` turns into one; complex, string or object data raise
+``TypeError`` naming the argument, wrong shapes raise ``ValueError`` naming
+it. Invalid parameters raise ``ValueError`` with ptc-core's message.
+"""
+
+from collections.abc import Callable
+from typing import Any, SupportsFloat, TypeAlias, final, overload
+
+import numpy as np
+import numpy.typing as npt
+
+_Array: TypeAlias = npt.NDArray[np.float64]
+_ArrayLike: TypeAlias = npt.ArrayLike
+_Law: TypeAlias = LinearLaw | BasinLaw | AldanaLopezLaw | PythonLaw | Callable[[_Array, float], SupportsFloat]
+
+__all__ = [
+    "N_MAX",
+    "AldanaLopezLaw",
+    "AutonomousController",
+    "BasinLaw",
+    "LinearLaw",
+    "PredefinedTimeController",
+    "PythonLaw",
+    "TimeBaseGenerator",
+    "__version__",
+    "aux_coefficients",
+    "design_alpha_for_gain_budget",
+    "design_alpha_for_slack",
+    "design_eta",
+    "design_gain_bound",
+    "design_least_ubst",
+    "design_slack",
+    "q_inverse",
+    "q_matrix",
+]
+
+__version__: str
+#: The largest plant order (``n`` runs from 1 to ``N_MAX``).
+N_MAX: int
+
+@final
+class TimeBaseGenerator:
+    """The gain ``kappa(t)`` and the time scaling ``tau = phi(t)`` (SPEC.md section 2).
+
+    ``kappa(t) = eta / (alpha (Tc - eta (t - t0)))`` on ``[t0, t0 + Tc)``, 1
+    elsewhere, saturated at ``kappa_max`` (default: the gain at
+    ``Tc - t = Tc * machine epsilon``; never inf). Requires ``tc > 0``,
+    ``alpha > 0``, ``0 < eta <= 1``, all finite. Time methods take a scalar
+    (giving a float) or an array of any shape (giving an array of that shape).
+    """
+
+    def __new__(
+        cls, tc: float, alpha: float, eta: float, t0: float = 0.0, kappa_max: float | None = None
+    ) -> TimeBaseGenerator: ...
+    @property
+    def tc(self) -> float:
+        """``Tc``, the predefined upper bound of the settling time."""
+    @property
+    def alpha(self) -> float:
+        """``alpha``."""
+    @property
+    def eta(self) -> float:
+        """``eta``."""
+    @property
+    def t0(self) -> float:
+        """The start time ``t0``."""
+    @property
+    def kappa_max(self) -> float:
+        """The saturation level of ``kappa``."""
+    @property
+    def bound(self) -> float | None:
+        """``eta / (alpha Tc (1 - eta))`` (Corollary 2), ``None`` when ``eta = 1``."""
+    @overload
+    def kappa(self, t: float) -> float:
+        """``kappa(t)`` (saturated; 1 outside the window)."""
+    @overload
+    def kappa(self, t: _ArrayLike) -> _Array: ...
+    @overload
+    def kappa_dot(self, t: float) -> float:
+        """``kappa'(t) = alpha kappa^2`` where ``kappa`` is not saturated, else 0."""
+    @overload
+    def kappa_dot(self, t: _ArrayLike) -> _Array: ...
+    @overload
+    def tau(self, t: float) -> float:
+        """``tau = -(1/alpha) ln(1 - eta (t - t0)/Tc)``; 0 before the window, its end value after."""
+    @overload
+    def tau(self, t: _ArrayLike) -> _Array: ...
+    @overload
+    def t_of_tau(self, tau: float) -> float:
+        """``t = (Tc/eta)(1 - exp(-alpha tau)) + t0``."""
+    @overload
+    def t_of_tau(self, tau: _ArrayLike) -> _Array: ...
+    @overload
+    def phase(self, t: float) -> str:
+        """``"before"`` (``t < t0``), ``"window"`` (``t0 <= t < t0 + Tc``) or ``"after"`` (also for NaN)."""
+    @overload
+    def phase(self, t: _ArrayLike) -> npt.NDArray[np.str_]: ...
+    def __reduce__(self) -> tuple[type[TimeBaseGenerator], tuple[float, float, float, float, float | None]]: ...
+
+def aux_coefficients(n: int, alpha: float) -> _Array:
+    """``(a_1, ..., a_n)``: ``prod_{i=1..n} (s + alpha (i-1)) = s^n + a_1 s^(n-1) + ... + a_n``."""
+
+def q_matrix(n: int, alpha: float) -> _Array:
+    """``Q = C V`` (``y = Q z``), shape ``(n, n)``: controllability matrix times the Hankel ``V``."""
+
+def q_inverse(n: int, alpha: float) -> _Array:
+    """``Q^-1`` (``z = Q^-1 y``), shape ``(n, n)``."""
+
+@final
+class LinearLaw:
+    """``w(z) = -k_n z_1 - ... - k_1 z_n``; ``s^n + k_1 s^(n-1) + ... + k_n`` must be Hurwitz.
+
+    ``n = len(k)``, from 1 to 8. Called as ``law(x, kappa=1.0)``: ``x`` of
+    shape ``(n,)`` gives a float, ``(m, n)`` an array of shape ``(m,)``.
+    """
+
+    def __new__(cls, k: _ArrayLike) -> LinearLaw: ...
+    @property
+    def k(self) -> _Array:
+        """The gains ``(k_1, ..., k_n)``."""
+    @property
+    def n(self) -> int:
+        """The order ``n``."""
+    @property
+    def settling_bound(self) -> None:
+        """``None``: the linear law settles asymptotically."""
+    @overload
+    def __call__(self, x: list[float] | tuple[float, ...], kappa: float = 1.0) -> float: ...
+    @overload
+    def __call__(self, x: _ArrayLike, kappa: float = 1.0) -> float | _Array: ...
+    def __reduce__(self) -> tuple[type[LinearLaw], tuple[list[float]]]: ...
+
+@final
+class BasinLaw:
+    """The Basin et al. homogeneous fixed-time law, time-scaled (Corollary 4, typo T2 corrected).
+
+    ``g_i(s) = sig(s, (n - n eps1)/(n - (i-1) eps1)) + sig(s, (n + n eps2)/(n + (i-1) eps2))``,
+    ``w(z) = rho^n (-k_n g_1(z_1) - ... - k_1 g_n(rho^-(n-1) z_n))``; ``k`` Hurwitz,
+    ``0 < eps1 < 1``, ``eps2 > 0``, ``rho > 0``. ``t_bbf``: the unscaled law's UBST,
+    giving ``settling_bound = t_bbf / rho``.
+    """
+
+    def __new__(
+        cls, k: _ArrayLike, eps1: float, eps2: float, rho: float = 1.0, t_bbf: float | None = None
+    ) -> BasinLaw: ...
+    @property
+    def k(self) -> _Array:
+        """The gains ``(k_1, ..., k_n)``."""
+    @property
+    def eps1(self) -> float:
+        """``eps1``."""
+    @property
+    def eps2(self) -> float:
+        """``eps2``."""
+    @property
+    def rho(self) -> float:
+        """``rho``."""
+    @property
+    def t_bbf(self) -> float | None:
+        """``T_BBF``, if given."""
+    @property
+    def n(self) -> int:
+        """The order ``n``."""
+    @property
+    def settling_bound(self) -> float | None:
+        """``T_BBF / rho``, or ``None`` without ``t_bbf``."""
+    @overload
+    def __call__(self, x: list[float] | tuple[float, ...], kappa: float = 1.0) -> float: ...
+    @overload
+    def __call__(self, x: _ArrayLike, kappa: float = 1.0) -> float | _Array: ...
+    def __reduce__(
+        self,
+    ) -> tuple[type[BasinLaw], tuple[list[float], float, float, float, float | None]]: ...
+
+@final
+class AldanaLopezLaw:
+    """The Aldana-López et al. second-order law with disturbance rejection (Corollary 5, n = 2 only).
+
+    ``zeta = l / kappa^2``: with ``kappa = 1`` (autonomous use) ``zeta = l``.
+    Requires all of ``alpha1, beta1, alpha2, beta2, p, q, k, tc1, tc2 > 0``,
+    ``k p < 1``, ``k q > 1``, ``l >= 0``. ``settling_bound = tc1 + tc2``.
+    """
+
+    def __new__(
+        cls,
+        alpha1: float,
+        beta1: float,
+        alpha2: float,
+        beta2: float,
+        p: float,
+        q: float,
+        k: float,
+        tc1: float,
+        tc2: float,
+        l: float = 0.0,  # noqa: E741
+    ) -> AldanaLopezLaw: ...
+    @property
+    def gamma1(self) -> float:
+        """``Gamma(1/4)^2 / (2 sqrt(alpha1) Gamma(1/2)) (alpha1/beta1)^(1/4)``."""
+    @property
+    def gamma2(self) -> float:
+        """``Gamma(m_p) Gamma(m_q) / (alpha2^k Gamma(k) (q - p)) (alpha2/beta2)^m_p``."""
+    @property
+    def alpha1(self) -> float:
+        """``alpha1``."""
+    @property
+    def beta1(self) -> float:
+        """``beta1``."""
+    @property
+    def alpha2(self) -> float:
+        """``alpha2``."""
+    @property
+    def beta2(self) -> float:
+        """``beta2``."""
+    @property
+    def p(self) -> float:
+        """``p``."""
+    @property
+    def q(self) -> float:
+        """``q``."""
+    @property
+    def k(self) -> float:
+        """``k``."""
+    @property
+    def tc1(self) -> float:
+        """``Tc1``."""
+    @property
+    def tc2(self) -> float:
+        """``Tc2``."""
+    @property
+    def l(self) -> float:  # noqa: E743
+        """``L``, the disturbance bound."""
+    @property
+    def n(self) -> int:
+        """Always 2."""
+    @property
+    def settling_bound(self) -> float:
+        """``Tc1 + Tc2``."""
+    @overload
+    def sigma(self, z: list[float] | tuple[float, ...]) -> float:
+        """The sliding variable ``sigma(z)``: shape ``(2,)`` gives a float, ``(m, 2)`` shape ``(m,)``."""
+    @overload
+    def sigma(self, z: _ArrayLike) -> float | _Array: ...
+    @overload
+    def __call__(self, x: list[float] | tuple[float, ...], kappa: float = 1.0) -> float: ...
+    @overload
+    def __call__(self, x: _ArrayLike, kappa: float = 1.0) -> float | _Array: ...
+    def __reduce__(
+        self,
+    ) -> tuple[
+        type[AldanaLopezLaw], tuple[float, float, float, float, float, float, float, float, float, float]
+    ]: ...
+
+@final
+class PythonLaw:
+    """A user law: ``func(z, kappa) -> float``, ``z`` a float64 array of shape ``(n,)``.
+
+    Slow (one Python call and one array per evaluation): for prototyping.
+    ``settling_bound`` declares ``T_f`` (in tau; without it the controller
+    needs ``eta = 1``). ``n`` declares the order (``None``: any). An
+    exception raised by ``func`` propagates unchanged out of the call that
+    evaluated the law. A plain callable passed as a law is wrapped as
+    ``PythonLaw(func)``.
+    """
+
+    def __new__(
+        cls,
+        func: Callable[[_Array, float], SupportsFloat],
+        settling_bound: float | None = None,
+        n: int | None = None,
+    ) -> PythonLaw: ...
+    @property
+    def func(self) -> Callable[[_Array, float], SupportsFloat]:
+        """The callable."""
+    @property
+    def settling_bound(self) -> float | None:
+        """The declared settling bound ``T_f``, or ``None``."""
+    @property
+    def n(self) -> int | None:
+        """The declared order, or ``None``."""
+    @overload
+    def __call__(self, x: list[float] | tuple[float, ...], kappa: float = 1.0) -> float: ...
+    @overload
+    def __call__(self, x: _ArrayLike, kappa: float = 1.0) -> float | _Array: ...
+    def __reduce__(self) -> tuple[type[PythonLaw], tuple[Any, float | None, int | None]]: ...
+
+@final
+class PredefinedTimeController:
+    """Theorem 1: ``u = kappa^n upsilon(Omega^-1 x)`` on ``[t0, t0 + Tc)``, ``post_law(x)`` outside.
+
+    ``upsilon(y) = w_L0(z) + a_n z_1 + ... + a_1 z_n`` at ``z = Q^-1 y``. The
+    order ``n`` comes from the laws (or from ``n`` when both are Python
+    callables of undeclared order). Checks ``eta >= 1 - exp(-alpha T_f)`` and,
+    for a linear law, Lemma 2's root condition. ``u_max`` clamps the output.
+
+    ``control`` never returns NaN or inf: a non-finite state gives ``u = 0``
+    (flagged ``non_finite_state`` in ``diagnostics``), as in ptc-core's
+    per-sample call; the simulator, not ``control``, rejects NaN states.
+    """
+
+    def __new__(
+        cls,
+        gain: TimeBaseGenerator,
+        law: _Law,
+        post_law: _Law,
+        u_max: float | None = None,
+        n: int | None = None,
+    ) -> PredefinedTimeController: ...
+    @property
+    def n(self) -> int:
+        """The plant order ``n``."""
+    @property
+    def gain(self) -> TimeBaseGenerator:
+        """The gain."""
+    @property
+    def law(self) -> _Law:
+        """The redesigned law ``w_L0``."""
+    @property
+    def post_law(self) -> _Law:
+        """The post-window law ``w_L``."""
+    @property
+    def u_max(self) -> float | None:
+        """The output limit, or ``None``."""
+    @overload
+    def control(self, t: float, x: list[float] | tuple[float, ...]) -> float:
+        """``u(t, x)``: ``x`` of shape ``(n,)`` and scalar ``t`` give a float; ``x`` of shape
+        ``(m, n)`` and/or ``t`` of shape ``(m,)`` give shape ``(m,)`` (a length-1 side broadcasts)."""
+    @overload
+    def control(self, t: _ArrayLike, x: _ArrayLike) -> float | _Array: ...
+    def diagnostics(self, t: _ArrayLike, x: _ArrayLike) -> dict[str, Any]:
+        """``u`` with what led to it: keys ``u``, ``phase``, ``kappa``, ``tau``, ``upsilon``,
+        ``kappa_saturated``, ``output_saturated``, ``nan_fallback``, ``non_finite_state``
+        (floats/str/bools for one sample, arrays for a batch)."""
+    def __reduce__(
+        self,
+    ) -> tuple[type[PredefinedTimeController], tuple[TimeBaseGenerator, Any, Any, float | None, int]]: ...
+
+@final
+class AutonomousController:
+    """The autonomous controller ``u = law(x)`` (``kappa = 1``), as in the paper's comparisons."""
+
+    def __new__(
+        cls, law: _Law, u_max: float | None = None, n: int | None = None
+    ) -> AutonomousController: ...
+    @property
+    def n(self) -> int:
+        """The plant order ``n``."""
+    @property
+    def law(self) -> _Law:
+        """The law."""
+    @property
+    def u_max(self) -> float | None:
+        """The output limit, or ``None``."""
+    @overload
+    def control(self, t: float, x: list[float] | tuple[float, ...]) -> float:
+        """``u(t, x) = law(x)`` (``t`` only sets the output shape)."""
+    @overload
+    def control(self, t: _ArrayLike, x: _ArrayLike) -> float | _Array: ...
+    def diagnostics(self, t: _ArrayLike, x: _ArrayLike) -> dict[str, Any]:
+        """As :meth:`PredefinedTimeController.diagnostics` (phase ``"after"``, ``kappa = 1``)."""
+    def __reduce__(self) -> tuple[type[AutonomousController], tuple[Any, float | None, int]]: ...
+
+def design_eta(alpha: float, t_f: float) -> float:
+    """``1 - exp(-alpha t_f)``; see :func:`ptc.design.eta`."""
+
+def design_gain_bound(tc: float, alpha: float, t_f: float) -> float | None:
+    """See :func:`ptc.design.gain_bound`."""
+
+def design_least_ubst(tc: float, alpha: float, t_f: float, t_hat: float) -> float:
+    """See :func:`ptc.design.least_ubst`."""
+
+def design_slack(tc: float, alpha: float, t_f: float, t_hat: float) -> float:
+    """See :func:`ptc.design.slack`."""
+
+def design_alpha_for_gain_budget(tc: float, t_f: float, budget: float) -> float:
+    """See :func:`ptc.design.alpha_for_gain_budget`."""
+
+def design_alpha_for_slack(tc: float, t_f: float, t_hat: float, target: float) -> float:
+    """See :func:`ptc.design.alpha_for_slack`."""
