@@ -21,9 +21,14 @@
 //!   state (so that a step-size collapse just before a singular time can be
 //!   treated as the normal end of a phase).
 //!
+//! [`plot`] draws runs as PNG/SVG figures (symlog axes, `Tc` markers), and
+//! the `ptc` binary (`src/bin/ptc`) is the command line: `reproduce`,
+//! `simulate`, `design`, `sweep`.
+//!
 //! The integrator never panics: every failure is an [`ode::OdeError`].
 
 pub mod closed_loop;
 pub mod disturbance;
 pub mod ode;
+pub mod plot;
 pub mod sweep;

@@ -1,0 +1,1 @@
+//! The `ptc simulate` / `ptc sweep` configuration (TOML).

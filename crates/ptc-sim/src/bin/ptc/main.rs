@@ -1,0 +1,83 @@
+//! `ptc`: reproduce the paper's examples, simulate a configured closed loop,
+//! design the gain, sweep initial states.
+//!
+//! Every error is reported as one line on stderr with a nonzero exit code.
+
+mod common;
+mod config;
+mod design;
+mod reproduce;
+mod simulate;
+mod sweep;
+
+use clap::{Parser, Subcommand};
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+/// Predefined-time controllers (Gómez-Gutiérrez 2020): simulation and design.
+#[derive(Debug, Parser)]
+#[command(name = "ptc", version, about)]
+struct Cli {
+    /// What to do.
+    #[command(subcommand)]
+    command: Command,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Runs the paper's three examples (every initial state, autonomous and
+    /// redesigned laws) and writes figures, summary.md and summary.json.
+    Reproduce {
+        /// Output directory.
+        #[arg(long, default_value = "out")]
+        out: PathBuf,
+    },
+    /// Simulates the closed loop described by a TOML file (see docs/config.md).
+    Simulate {
+        /// The configuration file.
+        config: PathBuf,
+        /// Output directory.
+        #[arg(long, default_value = "out")]
+        out: PathBuf,
+    },
+    /// Gain design: eta, the gain bound, the slack, alpha for a gain budget or a slack target.
+    Design(design::DesignArgs),
+    /// Empirical UBST over a box of initial states.
+    Sweep(sweep::SweepArgs),
+}
+
+fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) => {
+            // --help and --version are not errors.
+            let code = if e.use_stderr() { 2 } else { 0 };
+            if e.use_stderr() {
+                let msg = e.to_string();
+                let line = msg
+                    .lines()
+                    .find(|l| !l.trim().is_empty())
+                    .unwrap_or("invalid arguments");
+                eprintln!("{}", line.trim());
+            } else {
+                print!("{e}");
+            }
+            return ExitCode::from(code);
+        }
+    };
+    let r = match cli.command {
+        Command::Reproduce { out } => reproduce::run(&out),
+        Command::Simulate { config, out } => simulate::run(&config, &out),
+        Command::Design(a) => design::run(&a),
+        Command::Sweep(a) => sweep::run(&a),
+    };
+    match r {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            let one_line = e.replace('\n', " ");
+            eprintln!("error: {}", one_line.trim());
+            ExitCode::FAILURE
+        }
+    }
+}
