@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# Python stage: builds the `ptc` abi3 wheel (crates/ptc-py) with maturin,
+# installs it into a venv, checks the stub against the compiled module
+# (mypy's stubtest), type-checks the package (mypy --strict) and runs the
+# pytest suite (warnings are errors, see crates/ptc-py/pyproject.toml).
+#
+# Environment:
+#   PTC_VENV          the venv to create/update (default: <repo>/.venv)
+#   CARGO_TARGET_DIR  honoured by maturin (default: <repo>/target)
+#   PTC_PY_DEVELOP=1  `maturin develop --release` (editable) instead of
+#                     building and installing the wheel
+set -euo pipefail
+cd "$(dirname "$0")/.."
+repo=$(pwd)
+venv=${PTC_VENV:-$repo/.venv}
+crate=crates/ptc-py
+
+if [ ! -x "$venv/bin/python" ]; then
+    echo "--> creating venv $venv"
+    python3 -m venv "$venv"
+fi
+py="$venv/bin/python"
+# Test requirements (no network traffic when they are already satisfied).
+"$py" -m pip install --quiet --disable-pip-version-check \
+    "maturin>=1.9,<2" "numpy>=1.24" "pytest>=8" "hypothesis>=6.100" "mypy>=1.10"
+
+start=$(date +%s)
+if [ "${PTC_PY_DEVELOP:-0}" = 1 ]; then
+    echo "--> maturin develop --release"
+    (cd "$crate" && VIRTUAL_ENV="$venv" "$venv/bin/maturin" develop --release --locked --quiet)
+else
+    wheels=$(mktemp -d)
+    trap 'rm -rf "$wheels"' EXIT
+    echo "--> maturin build --release"
+    "$venv/bin/maturin" build --release --locked --quiet -m "$crate/Cargo.toml" -o "$wheels"
+    # The wheel itself, not an editable install (a stale develop build of
+    # the extension in the source tree is not what gets tested).
+    rm -f "$crate"/python/ptc/_ptc*.so
+    "$py" -m pip install --quiet --disable-pip-version-check --force-reinstall --no-deps "$wheels"/ptc-*.whl
+fi
+echo "--> wheel built and installed in $(( $(date +%s) - start )) s"
+
+# Run the checks from outside the source tree, so that `import ptc` is the
+# installed package.
+cd "$repo/$crate/tests"
+echo "--> stubtest"
+"$py" -m mypy.stubtest ptc --mypy-config-file "$repo/$crate/pyproject.toml"
+echo "--> mypy --strict"
+"$py" -m mypy --strict --config-file "$repo/$crate/pyproject.toml" "$repo/$crate/python/ptc"
+echo "--> pytest"
+start=$(date +%s)
+"$py" -m pytest -c "$repo/$crate/pyproject.toml" --rootdir "$repo/$crate" -q "$repo/$crate/tests"
+echo "--> pytest took $(( $(date +%s) - start )) s"
