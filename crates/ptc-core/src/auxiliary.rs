@@ -10,8 +10,9 @@
 //! ```
 //!
 //! `Q` is unit lower triangular (`C` has ones on its anti-diagonal and zeros
-//! above it, `V` ones on its anti-diagonal and zeros below it), so `Q⁻¹` is
-//! computed exactly by forward substitution: no pivoting, no failure.
+//! above it, `V` ones on its anti-diagonal and zeros below it). `Q` and `Q⁻¹`
+//! are computed by row recurrences without cancellation (`Q⁻¹` is the
+//! observability matrix of `(A, e_1ᵀ)`), not by forming `C V`.
 //! Everything here is computed once, at construction.
 
 use crate::error::{check_positive, Error};
@@ -50,10 +51,11 @@ impl<T: Real, const N: usize> AuxiliarySystem<T, N> {
         }
         let alpha = check_positive("alpha", alpha)?;
         let a = characteristic_coefficients::<T, N>(alpha);
-        let c = controllability::<T, N>(&state_matrix::<T, N>(alpha));
-        let v = hankel_v::<T, N>(&a);
-        let q = c * v;
-        let q_inv = unit_lower_inverse(&q);
+        // Q = C V and Q⁻¹ by recurrences free of cancellation (forming C V
+        // in floating point cancels: for α ≈ 1e3, n = 8 it put Q⁻¹ A Q off
+        // the companion matrix by ~1e6 ulps of |Q⁻¹||A||Q|). Equal to C V.
+        let q = q_rows::<T, N>(alpha);
+        let q_inv = q_inv_rows::<T, N>(alpha);
         let mut a_rev = a;
         a_rev.as_mut_slice().reverse();
         Ok(Self {
@@ -191,20 +193,48 @@ fn hankel_v<T: Real, const N: usize>(a: &SVector<T, N>) -> SMatrix<T, N, N> {
     })
 }
 
-/// The inverse of a unit lower triangular matrix by forward substitution:
-/// `X[r][c] = δ_rc − Σ_{c<=j<r} L[r][j] X[j][c]`.
-fn unit_lower_inverse<T: Real, const N: usize>(l: &SMatrix<T, N, N>) -> SMatrix<T, N, N> {
-    let mut x = SMatrix::<T, N, N>::identity();
-    for c in 0..N {
-        for r in (c + 1)..N {
-            let mut acc = T::zero();
-            for j in c..r {
-                let lij = l.get((r, j)).copied().unwrap_or_else(T::zero);
-                let xjc = x.get((j, c)).copied().unwrap_or_else(T::zero);
-                acc += lij * xjc;
+/// `Q` row by row: with `z_k' = z_{k+1}` (`k < n`) and `y_1 = z_1`,
+/// `y_{i+1} = y_i' + α (i−1) y_i` gives `row_{i+1} = shift(row_i) + α (i−1) row_i`
+/// (`shift` moves entries one column right). Every term is `>= 0`: no cancellation.
+fn q_rows<T: Real, const N: usize>(alpha: T) -> SMatrix<T, N, N> {
+    let mut q = SMatrix::<T, N, N>::zeros();
+    if let Some(q00) = q.get_mut((0, 0)) {
+        *q00 = T::one();
+    }
+    for i in 1..N {
+        let c = alpha * T::of_f64((i - 1) as f64);
+        for j in 0..=i {
+            let left = match j.checked_sub(1) {
+                Some(jm) => q.get((i - 1, jm)).copied().unwrap_or_else(T::zero),
+                None => T::zero(),
+            };
+            let same = q.get((i - 1, j)).copied().unwrap_or_else(T::zero);
+            if let Some(e) = q.get_mut((i, j)) {
+                *e = left + c * same;
             }
-            if let Some(xr) = x.get_mut((r, c)) {
-                *xr = -acc;
+        }
+    }
+    q
+}
+
+/// `Q⁻¹` row by row: `z_1 = y_1`, `z_{k+1} = z_k'` along `y' = A y`, so
+/// `row_{k+1} = row_k A`, i.e. `r'_j = r_{j−1} − α (j−1) r_j`. The entries of
+/// row `k` have sign `(−1)^(k−j)`, so both terms have the same sign: no
+/// cancellation.
+fn q_inv_rows<T: Real, const N: usize>(alpha: T) -> SMatrix<T, N, N> {
+    let mut x = SMatrix::<T, N, N>::zeros();
+    if let Some(x00) = x.get_mut((0, 0)) {
+        *x00 = T::one();
+    }
+    for k in 1..N {
+        for j in 0..=k {
+            let left = match j.checked_sub(1) {
+                Some(jm) => x.get((k - 1, jm)).copied().unwrap_or_else(T::zero),
+                None => T::zero(),
+            };
+            let same = x.get((k - 1, j)).copied().unwrap_or_else(T::zero);
+            if let Some(e) = x.get_mut((k, j)) {
+                *e = left - alpha * T::of_f64(j as f64) * same;
             }
         }
     }

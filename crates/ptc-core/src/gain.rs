@@ -225,12 +225,12 @@ impl<T: Real> TimeBaseGenerator<T> {
     pub fn tau(&self, t: T) -> T {
         let dt = t - self.t0;
         let tau_sat = (self.kinv0 / self.kinv_min).ln() / self.alpha;
-        if dt.nan() {
-            return tau_sat;
-        }
         if dt <= T::zero() {
             return T::zero();
         }
+        // A NaN `t` is `Phase::After` (see `phase`), so it gets the value after
+        // the window, like any later `t` (it used to get `tau_sat`, which for
+        // `η < 1` is not the end-of-window value).
         let dt = if dt < self.tc { dt } else { self.tc };
         let arg = self.eta * dt / self.tc;
         if arg >= T::one() {

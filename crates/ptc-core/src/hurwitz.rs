@@ -27,7 +27,9 @@ pub fn is_hurwitz<const N: usize>(k: &[f64; N]) -> bool {
         let mu = lead / c1;
         for i in 1..m {
             let ci1 = rest.get(i).copied().unwrap_or(0.0);
-            let next = if i % 2 == 1 {
+            // Only form `ci1 − μ ci2` when `ci2` exists: `μ` can be inf for a
+            // tiny (subnormal) `c1`, and inf·0 made `s² + 5e-324 s + 1` NaN.
+            let next = if i % 2 == 1 && i + 1 < m {
                 let ci2 = if i + 1 < m {
                     rest.get(i + 1).copied().unwrap_or(0.0)
                 } else {
