@@ -24,4 +24,4 @@ echo "--> firmware: no-panic proof (host, release)"
 
 echo "--> firmware: instructions per call and stack against the budgets (M4F)"
 ./scripts/firmware-report.sh --quick
-echo "firmware: 2 passed, 0 failed"
+echo "firmware: 4 passed, 0 failed"  # M4F check, M0 check, no-panic, budgets
