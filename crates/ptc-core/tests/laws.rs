@@ -1,0 +1,503 @@
+//! The laws w_L0 (SPEC §5) against direct transcriptions, the redesigned
+//! controller against `κⁿ υ(Ω⁻¹ x)` computed here, `w_L` outside the window,
+//! the design helpers against closed forms, and the `Error` messages.
+//!
+//! Tolerance for a law value: each term is a few correctly rounded
+//! operations (powf is within 1 ulp), so the sum is within ~10 eps of the
+//! sum of the terms' absolute values `S`; we allow `1e-13 S` (≈ 450 eps),
+//! and for the controller, whose κ goes through `1/κ` and its `n`-th power,
+//! `1e-11 S` (cond of κ ≤ 100 on the sampled times, times n = 3).
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    clippy::indexing_slicing,
+    clippy::needless_range_loop,
+    missing_docs
+)]
+
+use nalgebra::SVector;
+use ptc_core::real::{sig, sign};
+use ptc_core::{
+    design, examples, AldanaLopezLaw, AldanaLopezParams, BasinLaw, Controller, Error, Law,
+    LinearLaw, TimeBaseGenerator,
+};
+
+fn sig_ref(s: f64, p: f64) -> f64 {
+    if s == 0.0 {
+        0.0
+    } else {
+        s.abs().powf(p) * s.signum()
+    }
+}
+
+/// (value, scale) of the Basin law, transcribed from SPEC §5 (T2 corrected).
+fn basin_ref<const N: usize>(k: [f64; N], e1: f64, e2: f64, rho: f64, z: &[f64; N]) -> (f64, f64) {
+    let n = N as f64;
+    let (mut w, mut s) = (0.0, 0.0);
+    for i in 1..=N {
+        let im1 = (i - 1) as f64;
+        let arg = z[i - 1] / rho.powi(i as i32 - 1);
+        let g = sig_ref(arg, (n - n * e1) / (n - im1 * e1))
+            + sig_ref(arg, (n + n * e2) / (n + im1 * e2));
+        let term = -k[N - i] * g * rho.powi(N as i32);
+        w += term;
+        s += term.abs();
+    }
+    (w, s)
+}
+
+const ZS: [[f64; 3]; 6] = [
+    [1.0, 2.0, 3.0],
+    [-0.3, 5.0, -40.0],
+    [1e-3, -1e-5, 7.0],
+    [100.0, -250.0, 1e4],
+    [0.0, 0.0, 0.0],
+    [0.0, -2.0, 0.0],
+];
+
+#[test]
+fn sig_and_sign_at_zero() {
+    for p in [0.0, 0.1, 0.5, 1.0, 3.0, 1e-9] {
+        assert_eq!(sig(0.0f64, p), 0.0);
+        assert_eq!(sig(-0.0f64, p), 0.0);
+        assert_eq!(sig(0.0f32, p as f32), 0.0);
+        assert_eq!(sig(-8.0f64, 1.0 / 3.0 * 3.0), -8.0);
+    }
+    assert_eq!(sig(-8.0f64, 1.0 / 3.0), -(8f64.powf(1.0 / 3.0)));
+    assert_eq!(sig(2.0f64, 1.0), 2.0);
+    assert_eq!(sign(0.0f64), 0.0);
+    assert_eq!(sign(-0.0f64), 0.0);
+    assert_eq!(sign(f64::NAN), 0.0);
+    assert_eq!(sign(-3.0f64), -1.0);
+    assert_eq!(sign(1e-300f64), 1.0);
+    assert_eq!(sign(0.0f32), 0.0);
+}
+
+#[test]
+fn linear_law_formula() {
+    let w = LinearLaw::<f64, 3>::new([21.0, 134.75, 257.25]).unwrap();
+    for z in ZS {
+        let want = -257.25 * z[0] - 134.75 * z[1] - 21.0 * z[2];
+        let s = 257.25 * z[0].abs() + 134.75 * z[1].abs() + 21.0 * z[2].abs();
+        assert!((w.eval(&SVector::from(z), 1.0) - want).abs() <= 1e-13 * s);
+        assert_eq!(
+            w.eval(&SVector::from(z), 1.0),
+            w.eval(&SVector::from(z), 123.0)
+        );
+    }
+    assert_eq!(
+        w.linear_row().unwrap(),
+        SVector::from([-257.25, -134.75, -21.0])
+    );
+}
+
+#[test]
+fn basin_law_formula() {
+    let (e1, e2) = (3.0 / 22.0, 3.0 / 18.0);
+    for rho in [1.0, 578.38 / 15.0, 0.5] {
+        let w = BasinLaw::<f64, 3>::new([3.0, 3.0, 1.0], e1, e2)
+            .unwrap()
+            .with_rho(rho)
+            .unwrap();
+        for z in ZS {
+            let (want, s) = basin_ref([3.0, 3.0, 1.0], e1, e2, rho, &z);
+            let got = w.eval(&SVector::from(z), 1.0);
+            assert!(
+                (got - want).abs() <= 1e-13 * s,
+                "rho {rho}, z {z:?}: {got} vs {want}"
+            );
+            assert!(!got.is_nan());
+        }
+    }
+    let w = examples::basin_law::<f64>(578.38 / 15.0).unwrap();
+    assert!((w.settling_bound().unwrap() - 15.0).abs() < 1e-12);
+    assert_eq!(w.eval(&SVector::from([0.0; 3]), 1.0), 0.0);
+    // n = 2 too
+    let w2 = BasinLaw::<f64, 2>::new([3.0, 2.0], 0.2, 0.3)
+        .unwrap()
+        .with_rho(2.0)
+        .unwrap();
+    let (want, s) = basin_ref([3.0, 2.0], 0.2, 0.3, 2.0, &[0.7, -1.3]);
+    assert!((w2.eval(&SVector::from([0.7, -1.3]), 1.0) - want).abs() <= 1e-13 * s);
+}
+
+struct Al {
+    a1: f64,
+    b1: f64,
+    a2: f64,
+    b2: f64,
+    p: f64,
+    q: f64,
+    k: f64,
+    t1: f64,
+    t2: f64,
+    l: f64,
+}
+
+const PAPER: Al = Al {
+    a1: 4.0,
+    b1: 0.25,
+    a2: 4.0,
+    b2: 0.25,
+    p: 0.5,
+    q: 3.0,
+    k: 1.5,
+    t1: 5.0,
+    t2: 5.0,
+    l: 1.0,
+};
+
+impl Al {
+    fn law(&self) -> AldanaLopezLaw<f64> {
+        AldanaLopezLaw::new(AldanaLopezParams {
+            alpha1: self.a1,
+            beta1: self.b1,
+            alpha2: self.a2,
+            beta2: self.b2,
+            p: self.p,
+            q: self.q,
+            k: self.k,
+            tc1: self.t1,
+            tc2: self.t2,
+            l: self.l,
+        })
+        .unwrap()
+    }
+    fn gammas(&self) -> (f64, f64) {
+        let g1 = libm::tgamma(0.25).powi(2) / (2.0 * self.a1.sqrt() * libm::tgamma(0.5))
+            * (self.a1 / self.b1).powf(0.25);
+        let mp = (1.0 - self.k * self.p) / (self.q - self.p);
+        let mq = (self.k * self.q - 1.0) / (self.q - self.p);
+        let g2 = libm::tgamma(mp) * libm::tgamma(mq)
+            / (self.a2.powf(self.k) * libm::tgamma(self.k) * (self.q - self.p))
+            * (self.a2 / self.b2).powf(mp);
+        (g1, g2)
+    }
+    /// (sigma, scale of sigma)
+    fn sigma(&self, z: &[f64; 2]) -> (f64, f64) {
+        let (g1, _) = self.gammas();
+        let c = 2.0 * g1 * g1 / (self.t1 * self.t1);
+        let inner = sig_ref(z[1], 2.0) + c * (self.a1 * z[0] + self.b1 * sig_ref(z[0], 3.0));
+        let sc = z[1] * z[1] + c * (self.a1 * z[0].abs() + self.b1 * z[0].abs().powi(3));
+        (z[1] + sig_ref(inner, 0.5), z[1].abs() + sc.sqrt())
+    }
+    /// (w, scale of w), with zeta = L kappa^-2
+    fn w(&self, z: &[f64; 2], kappa: f64) -> (f64, f64) {
+        let (g1, g2) = self.gammas();
+        let (s, _) = self.sigma(z);
+        let m = s.abs();
+        let reach =
+            g2 / self.t2 * (self.a2 * m.powf(self.p) + self.b2 * m.powf(self.q)).powf(self.k);
+        let zeta = self.l * kappa.powi(-2);
+        let mag = reach
+            + g1 * g1 / (2.0 * self.t1 * self.t1) * (self.a1 + 3.0 * self.b1 * z[0] * z[0])
+            + zeta;
+        (-mag * sign_ref(s), mag)
+    }
+}
+
+fn sign_ref(s: f64) -> f64 {
+    if s > 0.0 {
+        1.0
+    } else if s < 0.0 {
+        -1.0
+    } else {
+        0.0
+    }
+}
+
+#[test]
+fn aldana_lopez_sigma_and_w() {
+    let other = Al {
+        a1: 1.0,
+        b1: 2.0,
+        a2: 0.5,
+        b2: 3.0,
+        p: 0.3,
+        q: 2.0,
+        k: 1.0,
+        t1: 2.0,
+        t2: 3.0,
+        l: 0.5,
+    };
+    for al in [PAPER, other] {
+        let law = al.law();
+        let (g1, g2) = al.gammas();
+        assert!((law.gamma1() / g1 - 1.0).abs() < 1e-14 && (law.gamma2() / g2 - 1.0).abs() < 1e-14);
+        for z in [
+            [1.0, 1.0],
+            [10.0, -10.0],
+            [-100.0, 100.0],
+            [0.01, -0.3],
+            [0.0, 2.0],
+            [-3.0, 0.0],
+        ] {
+            let (s, ss) = al.sigma(&z);
+            let got = law.sigma(&SVector::from(z));
+            // sqrt halves the relative error of its argument: 1e-13 of the scale
+            assert!((got - s).abs() <= 1e-13 * ss, "sigma {z:?}: {got} vs {s}");
+            assert!(s.abs() > 1e-6 * ss, "test point too close to sigma = 0");
+            for kappa in [1.0, 2.0, 100.0, 1e6] {
+                let (w, ws) = al.w(&z, kappa);
+                let got = law.eval(&SVector::from(z), kappa);
+                // |sigma|^q with q = 3 amplifies sigma's relative error 3 k times
+                assert!(
+                    (got - w).abs() <= 1e-12 * ws,
+                    "w {z:?} kappa {kappa}: {got} vs {w}"
+                );
+            }
+        }
+        // at the origin: sigma = 0, sign(0) = 0, w = 0 (never NaN)
+        assert_eq!(law.sigma(&SVector::from([0.0, 0.0])), 0.0);
+        assert_eq!(law.eval(&SVector::from([0.0, 0.0]), 1.0), 0.0);
+        assert_eq!(
+            law.switching(&SVector::from([1.0, 1.0])),
+            Some(law.sigma(&SVector::from([1.0, 1.0])))
+        );
+        assert_eq!(law.settling_bound(), Some(al.t1 + al.t2));
+    }
+}
+
+#[test]
+fn redesigned_basin_matches_kappa_n_upsilon() {
+    let ctrl = examples::basin::<f64>().unwrap();
+    let (tc, eta) = (65.0, 1.0 - (-15.0f64).exp());
+    let rho = 578.38 / 15.0;
+    let (e1, e2) = (3.0 / 22.0, 3.0 / 18.0);
+    for x in examples::BASIN_X0
+        .iter()
+        .chain([[0.3, -0.2, 0.1], [-50.0, 3.0, 1e3]].iter())
+    {
+        for t in [0.0, 1.0, 10.0, 32.5, 50.0, 60.0, 64.0, 64.35] {
+            let k = eta / (tc - eta * t); // alpha = 1
+            let y = [x[0], x[1] / k, x[2] / (k * k)];
+            let z = [y[0], y[1], y[2] - y[1]]; // Q^-1 for n = 3, alpha = 1
+            let (w, ws) = basin_ref([3.0, 3.0, 1.0], e1, e2, rho, &z);
+            let ups = w + 2.0 * z[1] + 3.0 * z[2]; // + a3 z1 + a2 z2 + a1 z3, a = (3, 2, 0)
+            let s = k.powi(3) * (ws + 2.0 * z[1].abs() + 3.0 * z[2].abs());
+            let u_ref = k.powi(3) * ups;
+            let u = ctrl.control(t, &SVector::from(*x));
+            assert!(
+                (u - u_ref).abs() <= 1e-11 * s,
+                "x {x:?} t {t}: {u} vs {u_ref}"
+            );
+            let d = ctrl.diagnostics(t, &SVector::from(*x));
+            assert_eq!(d.u, u);
+            assert!((d.upsilon - ups).abs() <= 1e-11 * s / k.powi(3));
+        }
+        // w_L = -6x1 - 11x2 - 6x3 after Tc and before t0
+        let wl = -6.0 * x[0] - 11.0 * x[1] - 6.0 * x[2];
+        for t in [65.0, 100.0, -1.0] {
+            let u = ctrl.control(t, &SVector::from(*x));
+            assert!(
+                (u - wl).abs() <= 1e-14 * (6.0 * x[0].abs() + 11.0 * x[1].abs() + 6.0 * x[2].abs())
+            );
+        }
+    }
+}
+
+#[test]
+fn redesigned_polyakov_matches_kappa_n_upsilon() {
+    let ctrl = examples::polyakov::<f64>().unwrap();
+    let (tc, eta) = (10.0, 1.0 - (-10.0f64).exp());
+    for x in examples::POLYAKOV_X0
+        .iter()
+        .chain([[-2.0, 0.5], [0.1, -3.0]].iter())
+    {
+        for t in [0.0, 0.5, 2.0, 5.0, 8.0, 9.5, 9.9] {
+            let k = eta / (tc - eta * t);
+            let z = [x[0], x[1] / k]; // Q = I for n = 2
+            let (s, ss) = PAPER.sigma(&z);
+            if s.abs() < 1e-6 * ss {
+                continue; // sign() may legitimately differ at the switching surface
+            }
+            let (w, ws) = PAPER.w(&z, k); // zeta = L kappa^-2 (T4)
+            let u_ref = k * k * (w + z[1]); // + a2 z1 + a1 z2, a = (1, 0)
+            let u = ctrl.control(t, &SVector::from(*x));
+            let scale = k * k * (ws + z[1].abs());
+            assert!(
+                (u - u_ref).abs() <= 1e-11 * scale,
+                "x {x:?} t {t}: {u} vs {u_ref}"
+            );
+            // kappa^2 zeta = L: the disturbance-rejection term in u is exactly L
+        }
+        // after Tc: the autonomous law with zeta = L
+        let (s, ss) = PAPER.sigma(x);
+        if s.abs() > 1e-6 * ss {
+            let (w, ws) = PAPER.w(x, 1.0);
+            for t in [10.0, 20.0, -0.5] {
+                let u = ctrl.control(t, &SVector::from(*x));
+                assert!((u - w).abs() <= 1e-12 * ws, "after Tc: {u} vs {w}");
+            }
+        }
+    }
+}
+
+#[test]
+fn design_helpers_closed_forms() {
+    for (alpha, tf, tc) in [
+        (1.0, 15.0, 65.0),
+        (1.0, 10.0, 10.0),
+        (0.3, 2.0, 1.0),
+        (5.0, 0.1, 3.0),
+    ] {
+        let eta = design::eta(alpha, tf).unwrap();
+        let want = 1.0 - (-alpha * tf).exp();
+        assert!(
+            (eta - want).abs() <= 2.0 * f64::EPSILON,
+            "eta {eta} vs {want}"
+        );
+        let b = design::gain_bound(tc, alpha, tf).unwrap().unwrap();
+        let want_b = ((alpha * tf).exp() - 1.0) / (alpha * tc);
+        // exp(x) - 1 loses ~eps/(1 - e^-x) relative for small x
+        let tol = 4.0 * f64::EPSILON * (1.0 + 1.0 / (1.0 - (-alpha * tf).exp()));
+        assert!((b / want_b - 1.0).abs() <= tol, "bound {b} vs {want_b}");
+        // = eta/(alpha Tc (1 - eta)) = TimeBaseGenerator::bound
+        let g = TimeBaseGenerator::new(tc, alpha, eta).unwrap();
+        let gb = g.bound().unwrap();
+        // 1 - eta carries eps/(1 - eta) relative error
+        assert!(
+            (gb / b - 1.0).abs() <= 4.0 * f64::EPSILON / (1.0 - eta) + tol,
+            "{gb} vs {b}"
+        );
+        for t_hat in [tf, 0.5 * tf, 0.1 * tf] {
+            let lu = design::least_ubst(tc, alpha, tf, t_hat).unwrap();
+            let want = tc / eta * (1.0 - (-alpha * t_hat).exp());
+            assert!(
+                (lu - want).abs()
+                    <= 8.0 * f64::EPSILON * tc / eta.min(1.0) / (alpha * t_hat).min(1.0)
+            );
+            let s = design::slack(tc, alpha, tf, t_hat).unwrap();
+            assert!((s - (tc - want)).abs() <= 16.0 * f64::EPSILON * tc / (alpha * t_hat).min(1.0));
+            assert!(s >= -1e-12 * tc);
+        }
+        assert!(design::slack(tc, alpha, tf, tf).unwrap().abs() <= 1e-12 * tc);
+        assert!(design::least_ubst(tc, alpha, tf, 1.01 * tf).is_err());
+    }
+    assert_eq!(design::eta(1.0, f64::INFINITY).unwrap(), 1.0);
+    assert_eq!(design::gain_bound(10.0, 1.0, f64::INFINITY).unwrap(), None);
+    assert!(
+        design::eta(1.0, 0.0).is_err()
+            && design::eta(1.0, f64::NAN).is_err()
+            && design::eta(0.0, 1.0).is_err()
+    );
+}
+
+#[test]
+fn design_inverse_relations() {
+    for (tc, tf, budget) in [(10.0, 10.0, 100.0), (65.0, 15.0, 1e4), (1.0, 2.0, 2.5)] {
+        let a = design::alpha_for_gain_budget(tc, tf, budget).unwrap();
+        let b = design::gain_bound(tc, a, tf).unwrap().unwrap();
+        assert!(
+            b <= budget * (1.0 + 1e-12) && (b / budget - 1.0).abs() < 1e-10,
+            "{b} vs {budget}"
+        );
+        // the largest such alpha: a bit more exceeds the budget
+        assert!(
+            design::gain_bound(tc, a * (1.0 + 1e-9), tf)
+                .unwrap()
+                .unwrap()
+                > budget
+        );
+        // infeasible below the infimum T_f/Tc
+        assert!(matches!(
+            design::alpha_for_gain_budget(tc, tf, 0.99 * tf / tc),
+            Err(Error::Infeasible { name: "budget", .. })
+        ));
+    }
+    for (tc, tf, t_hat, target) in [
+        (10.0, 10.0, 4.0, 0.5),
+        (65.0, 15.0, 3.0, 1.0),
+        (1.0, 5.0, 1.0, 0.01),
+    ] {
+        let a = design::alpha_for_slack(tc, tf, t_hat, target).unwrap();
+        let s = design::slack(tc, a, tf, t_hat).unwrap();
+        assert!(
+            s <= target * (1.0 + 1e-9) && (s / target - 1.0).abs() < 1e-9,
+            "{s} vs {target}"
+        );
+        // the smallest such alpha: a bit less leaves more slack
+        assert!(design::slack(tc, a * (1.0 - 1e-7), tf, t_hat).unwrap() > target);
+        // infeasible: already within target at alpha -> 0, s(0+) = Tc (1 - T^/T_f)
+        let s0 = tc * (1.0 - t_hat / tf);
+        assert!(matches!(
+            design::alpha_for_slack(tc, tf, t_hat, 1.01 * s0),
+            Err(Error::Infeasible { name: "target", .. })
+        ));
+    }
+}
+
+fn msg(e: Error) -> String {
+    e.to_string()
+}
+
+#[test]
+fn error_messages_name_the_parameter() {
+    let m = msg(TimeBaseGenerator::<f64>::new(-1.0, 1.0, 1.0).unwrap_err());
+    assert!(m.contains("`tc`") && m.contains("> 0"), "{m}");
+    let m = msg(TimeBaseGenerator::<f64>::new(1.0, f64::NAN, 1.0).unwrap_err());
+    assert!(m.contains("`alpha`") && m.contains("finite"), "{m}");
+    let m = msg(TimeBaseGenerator::<f64>::new(1.0, 1.0, 1.5).unwrap_err());
+    assert!(m.contains("`eta`") && m.contains("(0, 1]"), "{m}");
+    let m = msg(TimeBaseGenerator::<f64>::new(1.0, 1.0, 1.0)
+        .unwrap()
+        .with_kappa_max(0.5)
+        .unwrap_err());
+    assert!(m.contains("`kappa_max`"), "{m}");
+    let m = msg(LinearLaw::<f64, 2>::new([-1.0, 1.0]).unwrap_err());
+    assert!(m.contains("`k`") && m.contains("Hurwitz"), "{m}");
+    let m = msg(LinearLaw::<f64, 2>::new([f64::INFINITY, 1.0]).unwrap_err());
+    assert!(m.contains("`k`") && m.contains("finite"), "{m}");
+    let m = msg(BasinLaw::<f64, 3>::new([3.0, 3.0, 1.0], 1.5, 0.1).unwrap_err());
+    assert!(m.contains("`eps1`") && m.contains("(0, 1)"), "{m}");
+    let m = msg(BasinLaw::<f64, 3>::new([3.0, 3.0, 1.0], 0.1, 0.1)
+        .unwrap()
+        .with_rho(0.0)
+        .unwrap_err());
+    assert!(m.contains("`rho`"), "{m}");
+    let base = AldanaLopezParams {
+        alpha1: 4.0,
+        beta1: 0.25,
+        alpha2: 4.0,
+        beta2: 0.25,
+        p: 0.5,
+        q: 3.0,
+        k: 1.5,
+        tc1: 5.0,
+        tc2: 5.0,
+        l: 1.0,
+    };
+    let m = msg(AldanaLopezLaw::new(AldanaLopezParams { p: 0.7, ..base }).unwrap_err());
+    assert!(m.contains("`p`") && m.contains("k*p < 1"), "{m}");
+    let m = msg(AldanaLopezLaw::new(AldanaLopezParams { q: 0.6, ..base }).unwrap_err());
+    assert!(m.contains("`q`") && m.contains("k*q > 1"), "{m}");
+    let m = msg(AldanaLopezLaw::new(AldanaLopezParams { l: -1.0, ..base }).unwrap_err());
+    assert!(m.contains("`l`"), "{m}");
+    let m = msg(AldanaLopezLaw::new(AldanaLopezParams { beta2: 0.0, ..base }).unwrap_err());
+    assert!(m.contains("`beta2`"), "{m}");
+    // the root condition and eta
+    let gain = TimeBaseGenerator::new(10.0, 1.0, 1.0).unwrap();
+    let r = ptc_core::PredefinedTimeController::<f64, 2, _, _>::new(
+        gain,
+        LinearLaw::new([3.0, 2.0]).unwrap(),
+        LinearLaw::new([3.0, 2.0]).unwrap(),
+    );
+    let m = msg(r.err().unwrap());
+    assert!(
+        m.contains("`k`") && m.contains("-2") && m.contains("Lemma 2"),
+        "{m}"
+    );
+    let gain = TimeBaseGenerator::new(65.0, 1.0, 0.5).unwrap();
+    let r = ptc_core::PredefinedTimeController::new(
+        gain,
+        examples::basin_law::<f64>(578.38 / 15.0).unwrap(),
+        examples::linear_post_law().unwrap(),
+    );
+    let m = msg(r.err().unwrap());
+    assert!(m.contains("`eta`"), "{m}");
+    let m = msg(ptc_core::AuxiliarySystem::<f64, 0>::new(1.0).unwrap_err());
+    assert!(m.contains("n = 0"), "{m}");
+    let m = msg(design::alpha_for_gain_budget(10.0, 10.0, 0.5).unwrap_err());
+    assert!(m.contains("`budget`"), "{m}");
+}
