@@ -15,8 +15,8 @@
 
 use ptc_core::examples::{BasinExample, LinearExample, PolyakovExample};
 use ptc_core::nalgebra::SVector;
-use ptc_core::{AldanaLopezLaw, AutonomousController, BasinLaw, Controller, LinearLaw};
 use ptc_core::PredefinedTimeController;
+use ptc_core::{AldanaLopezLaw, AutonomousController, BasinLaw, Controller, LinearLaw};
 
 macro_rules! checked {
     ($($name:ident: $ty:ty, $t:ty, $n:literal;)*) => {$(
@@ -44,4 +44,3 @@ checked! {
     basin3_autonomous_f32: AutonomousController<f32, BasinLaw<f32, 3>>, f32, 3;
     aldana2_autonomous_f32: AutonomousController<f32, AldanaLopezLaw<f32>>, f32, 2;
 }
-

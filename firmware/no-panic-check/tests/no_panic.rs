@@ -17,16 +17,46 @@ fn linear2<T: ptc_core::Real>() -> Linear2<T> {
 }
 
 const VALUES: [f64; 12] = [
-    0.0, -0.0, 1.0, -3.5, 1e-40, -1e-310, 1e30, -1e300, f64::MAX, f64::INFINITY, f64::NEG_INFINITY, f64::NAN,
+    0.0,
+    -0.0,
+    1.0,
+    -3.5,
+    1e-40,
+    -1e-310,
+    1e30,
+    -1e300,
+    f64::MAX,
+    f64::INFINITY,
+    f64::NEG_INFINITY,
+    f64::NAN,
 ];
-const TIMES: [f64; 9] = [-1.0, 0.0, 1.0, 9.99, 9.999_999, 10.0, 64.999_999, 65.0, f64::NAN];
+const TIMES: [f64; 9] = [
+    -1.0,
+    0.0,
+    1.0,
+    9.99,
+    9.999_999,
+    10.0,
+    64.999_999,
+    65.0,
+    f64::NAN,
+];
 
 #[test]
 fn every_per_sample_call_links_without_a_panic_path_and_is_finite() {
-    let (l3s, l3d) = (examples::linear::<f32>().unwrap(), examples::linear::<f64>().unwrap());
+    let (l3s, l3d) = (
+        examples::linear::<f32>().unwrap(),
+        examples::linear::<f64>().unwrap(),
+    );
     let (l2s, l2d) = (linear2::<f32>(), linear2::<f64>());
-    let (bs, bd) = (examples::basin::<f32>().unwrap(), examples::basin::<f64>().unwrap());
-    let (as_, ad) = (examples::polyakov::<f32>().unwrap(), examples::polyakov::<f64>().unwrap());
+    let (bs, bd) = (
+        examples::basin::<f32>().unwrap(),
+        examples::basin::<f64>().unwrap(),
+    );
+    let (as_, ad) = (
+        examples::polyakov::<f32>().unwrap(),
+        examples::polyakov::<f64>().unwrap(),
+    );
     let ba = examples::basin_autonomous::<f32>().unwrap();
     let aa = examples::polyakov_autonomous::<f32>().unwrap();
     let mut n = 0usize;
@@ -53,8 +83,14 @@ fn every_per_sample_call_links_without_a_panic_path_and_is_finite() {
                         basin3_f64(&bd, t, &x3d),
                         aldana2_f64(&ad, t, &x2d),
                     ];
-                    assert!(outs32.iter().all(|u| u.is_finite()), "t={t} x=({a},{b},{c}) {outs32:?}");
-                    assert!(outs64.iter().all(|u| u.is_finite()), "t={t} x=({a},{b},{c}) {outs64:?}");
+                    assert!(
+                        outs32.iter().all(|u| u.is_finite()),
+                        "t={t} x=({a},{b},{c}) {outs32:?}"
+                    );
+                    assert!(
+                        outs64.iter().all(|u| u.is_finite()),
+                        "t={t} x=({a},{b},{c}) {outs64:?}"
+                    );
                     n += 1;
                 }
             }

@@ -153,10 +153,34 @@ fn main() -> ! {
         F64_TOL
     );
     let mut ok = true;
-    ok &= check("linear n=3", examples::linear::<f32>(), &examples::LINEAR_X0, TC_LINEAR, &LINEAR3);
-    ok &= check("linear n=2", linear2::<f32>(), &linear2_x0(), TC_LINEAR, &LINEAR2);
-    ok &= check("basin  n=3", examples::basin::<f32>(), &examples::BASIN_X0, TC_BASIN, &BASIN);
-    ok &= check("aldana n=2", examples::polyakov::<f32>(), &examples::POLYAKOV_X0, TC_POLYAKOV, &ALDANA);
+    ok &= check(
+        "linear n=3",
+        examples::linear::<f32>(),
+        &examples::LINEAR_X0,
+        TC_LINEAR,
+        &LINEAR3,
+    );
+    ok &= check(
+        "linear n=2",
+        linear2::<f32>(),
+        &linear2_x0(),
+        TC_LINEAR,
+        &LINEAR2,
+    );
+    ok &= check(
+        "basin  n=3",
+        examples::basin::<f32>(),
+        &examples::BASIN_X0,
+        TC_BASIN,
+        &BASIN,
+    );
+    ok &= check(
+        "aldana n=2",
+        examples::polyakov::<f32>(),
+        &examples::POLYAKOV_X0,
+        TC_POLYAKOV,
+        &ALDANA,
+    );
     hprintln!("{}", if ok { "ALL PASSED" } else { "SOME FAILED" });
     rt::exit(ok)
 }

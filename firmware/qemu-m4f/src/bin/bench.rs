@@ -119,14 +119,7 @@ fn measure<C: Controller<f32, N>, const N: usize>(
         black_box(u);
         let (stack, u2) = stack_used(|| call(black_box(c), black_box(t), black_box(&x)));
         ok &= u.is_finite() && u.to_bits() == u2.to_bits() && u.abs() < f32::MAX;
-        hprintln!(
-            "BENCH {} {} t={} u={:e} stack={}",
-            name,
-            phase,
-            t,
-            u,
-            stack
-        );
+        hprintln!("BENCH {} {} t={} u={:e} stack={}", name, phase, t, u, stack);
     }
     ok
 }
