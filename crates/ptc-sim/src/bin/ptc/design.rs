@@ -8,22 +8,26 @@ use ptc_core::design;
 #[derive(Debug, Args)]
 pub struct DesignArgs {
     /// The predefined time Tc [s].
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub tc: f64,
     /// T_f: the settling-time bound of the z-system (in tau); `inf` allowed.
-    #[arg(long = "t-f")]
+    #[arg(long = "t-f", allow_negative_numbers = true)]
     pub t_f: f64,
     /// The gain's alpha.
-    #[arg(long, default_value_t = 1.0)]
+    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
     pub alpha: f64,
     /// Find the alpha whose gain bound equals this budget.
-    #[arg(long = "gain-budget")]
+    #[arg(long = "gain-budget", allow_negative_numbers = true)]
     pub gain_budget: Option<f64>,
     /// Find the alpha whose slack equals this target (needs --t-hat).
-    #[arg(long = "slack-target", requires = "t_hat")]
+    #[arg(
+        long = "slack-target",
+        requires = "t_hat",
+        allow_negative_numbers = true
+    )]
     pub slack_target: Option<f64>,
     /// T_hat <= T_f: the measured supremum of the z-system's settling time (in tau).
-    #[arg(long = "t-hat")]
+    #[arg(long = "t-hat", allow_negative_numbers = true)]
     pub t_hat: Option<f64>,
     /// Print JSON instead of text.
     #[arg(long)]

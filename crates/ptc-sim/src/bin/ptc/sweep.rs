@@ -1,9 +1,159 @@
-//! `ptc sweep`.
+//! `ptc sweep CONFIG.toml --box lo1,hi1,... (--grid K | --random M --seed S)`:
+//! the empirical least UBST over a box of initial states.
+
+use crate::config::{self, Config};
+use crate::with_n;
 use clap::Args;
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use nalgebra::SVector;
+use ptc_sim::sweep::{grid_box, random_box, sweep};
+use std::io::IsTerminal;
+use std::path::PathBuf;
+use std::time::Instant;
+
 /// Arguments of `ptc sweep`.
 #[derive(Debug, Args)]
-pub struct SweepArgs {}
-/// `ptc sweep`.
-pub fn run(_a: &SweepArgs) -> Result<(), String> {
-    Err("todo".into())
+pub struct SweepArgs {
+    /// The configuration file (x0 is ignored).
+    pub config: PathBuf,
+    /// The box: lo1,hi1,lo2,hi2,... (2n values).
+    #[arg(
+        long = "box",
+        value_delimiter = ',',
+        allow_negative_numbers = true,
+        required = true
+    )]
+    pub bounds: Vec<f64>,
+    /// A regular grid with K points per axis (K^n states).
+    #[arg(long, conflicts_with = "random")]
+    pub grid: Option<usize>,
+    /// M states uniform in the box.
+    #[arg(long, requires = "seed")]
+    pub random: Option<usize>,
+    /// Seed of --random.
+    #[arg(long)]
+    pub seed: Option<u64>,
+    /// Settling threshold.
+    #[arg(long, default_value_t = 1e-6)]
+    pub eps: f64,
+    /// Worker threads (default: all cores).
+    #[arg(long)]
+    pub threads: Option<usize>,
+}
+
+fn run_n<const N: usize>(cfg: &Config, a: &SweepArgs) -> Result<(), String> {
+    if a.bounds.len() != 2 * N {
+        return Err(format!(
+            "--box has {} values; n = {N} needs 2n = {} (lo1,hi1,lo2,hi2,...)",
+            a.bounds.len(),
+            2 * N
+        ));
+    }
+    if a.bounds.iter().any(|v| !v.is_finite()) {
+        return Err("--box values must be finite".into());
+    }
+    if !(a.eps.is_finite() && a.eps > 0.0) {
+        return Err(format!("--eps = {}: must be finite and > 0", a.eps));
+    }
+    let mut lo = [0.0; N];
+    let mut hi = [0.0; N];
+    for (i, pair) in a.bounds.chunks(2).enumerate() {
+        if let (Some(l), Some(h), Some(pl), Some(ph)) =
+            (pair.first(), pair.get(1), lo.get_mut(i), hi.get_mut(i))
+        {
+            if l > h {
+                return Err(format!("--box: axis {} has lo = {l} > hi = {h}", i + 1));
+            }
+            *pl = *l;
+            *ph = *h;
+        }
+    }
+    let x0s: Vec<SVector<f64, N>> = match (a.grid, a.random) {
+        (Some(k), None) => {
+            if k == 0 {
+                return Err("--grid must be >= 1".into());
+            }
+            let total = (k as f64).powi(N as i32);
+            if total > 1e7 {
+                return Err(format!("--grid {k} gives {total:e} states (limit 1e7)"));
+            }
+            grid_box(lo, hi, k)
+        }
+        (None, Some(m)) => {
+            if m == 0 || m > 10_000_000 {
+                return Err("--random must be in 1..=10000000".into());
+            }
+            random_box(lo, hi, m, a.seed.unwrap_or(0))
+        }
+        _ => return Err("give exactly one of --grid K or --random M --seed S".into()),
+    };
+    if a.threads == Some(0) {
+        return Err("--threads must be >= 1".into());
+    }
+    let built = config::build_controller::<N>(cfg)?;
+    let dist = config::build_disturbance(&cfg.disturbance)?;
+    if !matches!(cfg.mode, config::ModeCfg::Continuous) {
+        eprintln!("note: sweeps use the continuous simulator; [mode] is ignored");
+    }
+    let opts = config::sim_options(&cfg.sim)?;
+    let total = x0s.len();
+    let bar = ProgressBar::with_draw_target(Some(total as u64), ProgressDrawTarget::stderr());
+    if !std::io::stderr().is_terminal() || total < 200 {
+        bar.set_draw_target(ProgressDrawTarget::hidden());
+    }
+    if let Ok(style) =
+        ProgressStyle::with_template("{bar:40} {pos}/{len} states, {per_sec}, eta {eta}")
+    {
+        bar.set_style(style);
+    }
+    let progress = |_done: usize, _total: usize| bar.inc(1);
+    let start = Instant::now();
+    let r = sweep(
+        built.ctrl.as_ref(),
+        &dist,
+        &x0s,
+        &opts,
+        a.eps,
+        built.ubst,
+        a.threads,
+        Some(&progress),
+    )
+    .map_err(|e| format!("sweep failed: {e}"))?;
+    bar.finish_and_clear();
+    let wall = start.elapsed().as_secs_f64();
+    println!("states      = {total}");
+    println!(
+        "max t_settle({:e}) = {}",
+        a.eps,
+        r.max_settle
+            .map(|t| format!("{t:.9} s"))
+            .unwrap_or_else(|| "none settled".into())
+    );
+    if let Some(x) = r.argmax {
+        println!("argmax x0   = {:?}", x.as_slice());
+    }
+    match (built.ubst, r.slack) {
+        (Some(b), Some(s)) => println!("bound       = {b} s, slack = {s:.9} s"),
+        (Some(b), None) => println!("bound       = {b} s"),
+        _ => println!("bound       = unknown"),
+    }
+    println!("unsettled   = {}", r.unsettled);
+    if !r.failures.is_empty() {
+        println!("failures    = {}", r.failures.len());
+        if let Some(f) = r.failures.first() {
+            println!("  first: {f}");
+        }
+    }
+    println!("rhs evals   = {}", r.rhs_evals);
+    println!(
+        "throughput  = {:.1} states/s ({total} states in {wall:.3} s)",
+        total as f64 / wall.max(1e-9)
+    );
+    Ok(())
+}
+
+/// `ptc sweep ...`.
+pub fn run(a: &SweepArgs) -> Result<(), String> {
+    let cfg = config::load(&a.config)?;
+    with_n!(cfg.n, run_n(&cfg, a))
 }
