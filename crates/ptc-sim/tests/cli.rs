@@ -1,0 +1,277 @@
+//! The `ptc` command line: reproduce, simulate, design, bad input.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    clippy::indexing_slicing,
+    missing_docs
+)]
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn ptc(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_ptc"))
+        .args(args)
+        .current_dir(repo_root())
+        .output()
+        .expect("run ptc")
+}
+
+fn repo_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("ptc-cli-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+#[test]
+fn reproduce_writes_figures_and_a_summary_where_every_claim_holds() {
+    let out = tmp("reproduce");
+    let o = ptc(&["reproduce", "--out", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    for ex in ["linear", "basin", "polyakov"] {
+        for ext in ["png", "svg"] {
+            let p = out.join(format!("fig_{ex}.{ext}"));
+            assert!(std::fs::metadata(&p).unwrap().len() > 10_000, "{p:?}");
+        }
+    }
+    let png = std::fs::read(out.join("fig_basin.png")).unwrap();
+    assert_eq!(&png[..4], b"\x89PNG");
+    let svg = std::fs::read_to_string(out.join("fig_linear.svg")).unwrap();
+    assert!(svg.contains("<svg") && svg.contains("t [s]") && svg.contains("Tc = 10"));
+    assert!(std::fs::read_to_string(out.join("summary.md"))
+        .unwrap()
+        .contains("| linear |"));
+
+    let j: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let runs = j["runs"].as_array().unwrap();
+    assert_eq!(runs.len(), 15);
+    let keys = [
+        "example",
+        "controller",
+        "x0",
+        "t_settle",
+        "max_abs_u",
+        "max_kappa",
+        "ubst",
+        "rhs_evals",
+        "claim_holds",
+        "claim",
+    ];
+    let count = |ex: &str, c: &str| {
+        runs.iter()
+            .filter(|r| r["example"] == ex && r["controller"] == c)
+            .count()
+    };
+    assert_eq!(count("linear", "redesigned"), 3);
+    assert_eq!(count("linear", "autonomous"), 0);
+    for ex in ["basin", "polyakov"] {
+        assert_eq!(count(ex, "redesigned"), 3);
+        assert_eq!(count(ex, "autonomous"), 3);
+    }
+    for r in runs {
+        for k in keys {
+            assert!(r.get(k).is_some(), "missing {k} in {r}");
+        }
+        let ts = r["t_settle"].as_object().unwrap();
+        assert!(ts.contains_key("1e-3") && ts.contains_key("1e-6"));
+        assert_eq!(r["claim_holds"], true, "{r}");
+        let t6 = ts["1e-6"].as_f64().unwrap();
+        let ubst = r["ubst"].as_f64().unwrap();
+        assert!(t6 <= ubst + 1e-9);
+        let expect = match (
+            r["example"].as_str().unwrap(),
+            r["controller"].as_str().unwrap(),
+        ) {
+            ("linear", _) => 10.0,
+            ("basin", "redesigned") => 65.0,
+            ("basin", _) => 578.38,
+            _ => 10.0,
+        };
+        assert_eq!(ubst, expect);
+        assert!(r["rhs_evals"].as_u64().unwrap() > 0);
+        assert!(r["max_abs_u"].as_f64().unwrap().is_finite());
+    }
+}
+
+#[test]
+fn simulate_runs_every_example_config() {
+    let out = tmp("simulate");
+    for (cfg, bound) in [
+        ("linear", 10.0),
+        ("basin", 65.0),
+        ("basin_autonomous", 50.0),
+        ("polyakov", 10.0),
+        ("polyakov_sampled", 10.0),
+    ] {
+        let path = format!("examples/config/{cfg}.toml");
+        let o = ptc(&["simulate", &path, "--out", out.to_str().unwrap()]);
+        assert!(
+            o.status.success(),
+            "{cfg}: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        for ext in ["csv", "json", "png", "svg"] {
+            assert!(out.join(format!("{cfg}.{ext}")).exists(), "{cfg}.{ext}");
+        }
+        let j: serde_json::Value = serde_json::from_str(
+            &std::fs::read_to_string(out.join(format!("{cfg}.json"))).unwrap(),
+        )
+        .unwrap();
+        let settle = j["t_settle"].as_object().unwrap();
+        let last = settle
+            .values()
+            .filter_map(|v| v.as_f64())
+            .fold(0.0, f64::max);
+        assert!(last > 0.0 && last < bound, "{cfg}: {settle:?}");
+        let csv = std::fs::read_to_string(out.join(format!("{cfg}.csv"))).unwrap();
+        let header = csv.lines().next().unwrap();
+        assert!(header.starts_with("t,x1,x2") && header.ends_with("u,kappa,tau,phase,mode"));
+        assert!(csv.lines().count() > 100);
+    }
+}
+
+fn assert_one_line_error(args: &[&str]) {
+    let o = ptc(args);
+    assert!(!o.status.success(), "{args:?} succeeded");
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
+    assert!(!err.contains("panicked"), "{args:?}: {err}");
+    assert!(!err.trim().is_empty());
+}
+
+fn write_cfg(dir: &Path, name: &str, text: &str) -> String {
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p.to_str().unwrap().to_string()
+}
+
+#[test]
+fn bad_input_gives_one_error_line_and_a_nonzero_exit() {
+    let d = tmp("bad");
+    let base = std::fs::read_to_string(repo_root().join("examples/config/linear.toml")).unwrap();
+    let sampled =
+        std::fs::read_to_string(repo_root().join("examples/config/polyakov_sampled.toml")).unwrap();
+    let cases = [
+        ("unknown_top.toml", format!("{base}\nbogus = 1\n")),
+        (
+            "unknown_law.toml",
+            base.replace("kind = \"linear\"", "kind = \"linear\"\nfoo = 2"),
+        ),
+        (
+            "bad_kind.toml",
+            base.replace("kind = \"linear\"", "kind = \"quadratic\""),
+        ),
+        ("bad_tc.toml", base.replace("tc = 10.0", "tc = -1.0")),
+        (
+            "bad_k.toml",
+            base.replace("k = [21.0, 134.75, 257.25]", "k = [1.0, 1.0, 1.0]"),
+        ),
+        (
+            "bad_len.toml",
+            base.replace("x0 = [50.0, 50.0, 50.0]", "x0 = [1.0]"),
+        ),
+        ("bad_n.toml", base.replace("n = 3 ", "n = 9 ")),
+        ("bad_h.toml", sampled.replace("h = 1e-3", "h = 1e-300")),
+        ("zero_h.toml", sampled.replace("h = 1e-3", "h = 0.0")),
+        ("syntax.toml", "n = = 3".to_string()),
+        (
+            "eta_word.toml",
+            base.replace("eta = 1.0", "eta = \"sometimes\""),
+        ),
+    ];
+    for (name, text) in &cases {
+        let p = write_cfg(&d, name, text);
+        assert_one_line_error(&["simulate", &p, "--out", d.to_str().unwrap()]);
+    }
+    assert_one_line_error(&["simulate", "/definitely/not/here.toml"]);
+    assert_one_line_error(&["design", "--tc", "-1", "--t-f", "2"]);
+    assert_one_line_error(&[
+        "design",
+        "--tc",
+        "10",
+        "--t-f",
+        "2",
+        "--gain-budget",
+        "0.01",
+    ]);
+    assert_one_line_error(&["nonsense"]);
+    let p = repo_root().join("examples/config/basin.toml");
+    assert_one_line_error(&["sweep", p.to_str().unwrap(), "--box", "0,1", "--grid", "2"]);
+}
+
+#[test]
+fn design_prints_the_values_of_ptc_core_design() {
+    let o = ptc(&[
+        "design",
+        "--tc",
+        "65",
+        "--t-f",
+        "15",
+        "--alpha",
+        "1",
+        "--t-hat",
+        "10",
+        "--gain-budget",
+        "1000",
+        "--slack-target",
+        "5",
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let j: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    use ptc_core::design;
+    let close = |k: &str, v: f64| {
+        let got = j[k].as_f64().unwrap();
+        assert!(
+            (got - v).abs() <= 1e-12 * v.abs().max(1.0),
+            "{k}: {got} vs {v}"
+        );
+    };
+    close("eta", design::eta(1.0, 15.0).unwrap());
+    close(
+        "gain_bound",
+        design::gain_bound(65.0, 1.0, 15.0).unwrap().unwrap(),
+    );
+    close(
+        "least_ubst",
+        design::least_ubst(65.0, 1.0, 15.0, 10.0).unwrap(),
+    );
+    close("slack", design::slack(65.0, 1.0, 15.0, 10.0).unwrap());
+    close(
+        "alpha_for_gain_budget",
+        design::alpha_for_gain_budget(65.0, 15.0, 1000.0).unwrap(),
+    );
+    close(
+        "alpha_for_slack",
+        design::alpha_for_slack(65.0, 15.0, 10.0, 5.0).unwrap(),
+    );
+}
+
+#[test]
+fn sweep_reports_the_empirical_ubst() {
+    let p = repo_root().join("examples/config/basin.toml");
+    let o = ptc(&[
+        "sweep",
+        p.to_str().unwrap(),
+        "--box",
+        "0,5,0,10,-10,0",
+        "--random",
+        "50",
+        "--seed",
+        "3",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let s = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        s.contains("max t_settle") && s.contains("slack") && s.contains("states/s"),
+        "{s}"
+    );
+    assert!(s.contains("unsettled   = 0"), "{s}");
+}
