@@ -11,9 +11,10 @@ use std::fmt::Write as _;
 use std::path::Path;
 use std::time::Instant;
 
-fn run_n<const N: usize>(
-    cfg: &Config,
-) -> Result<(Run, Option<f64>, Option<f64>, Option<f64>), String> {
+/// A run with `t0 + Tc`, the bound that applies and `eta` (if redesigned).
+type RunInfo = (Run, Option<f64>, Option<f64>, Option<f64>);
+
+fn run_n<const N: usize>(cfg: &Config) -> Result<RunInfo, String> {
     let built = config::build_controller::<N>(cfg)?;
     let dist = config::build_disturbance(&cfg.disturbance)?;
     let opts = config::sim_options(&cfg.sim)?;
