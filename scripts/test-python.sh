@@ -22,7 +22,8 @@ fi
 py="$venv/bin/python"
 # Test requirements (no network traffic when they are already satisfied).
 "$py" -m pip install --quiet --disable-pip-version-check \
-    "maturin>=1.9,<2" "numpy>=1.24" "pytest>=8" "hypothesis>=6.100" "mypy>=1.10"
+    "maturin>=1.9,<2" "numpy>=1.24" "pytest>=8" "hypothesis>=6.100" "mypy>=1.10" \
+    "matplotlib>=3.7" "pandas>=2.0"
 
 start=$(date +%s)
 if [ "${PTC_PY_DEVELOP:-0}" = 1 ]; then

@@ -157,6 +157,22 @@ pub struct PyPredefinedTimeController {
     u_max: Option<f64>,
 }
 
+impl PyPredefinedTimeController {
+    /// The type-erased controller (for the simulator bindings).
+    pub(crate) fn dyn_inner(&self) -> Arc<dyn DynController> {
+        Arc::clone(&self.inner)
+    }
+    /// `true` if the law or the post-law is a Python callable.
+    pub(crate) fn has_python_law(&self, py: Python<'_>) -> PyResult<bool> {
+        Ok(is_python(self.law.bind(py))? || is_python(self.post_law.bind(py))?)
+    }
+}
+
+/// `true` if `law` is a Python-callable law.
+fn is_python(law: &Bound<'_, PyAny>) -> PyResult<bool> {
+    Ok(matches!(extract_law(law, "law")?, LawSpec::Python(..)))
+}
+
 #[pymethods]
 impl PyPredefinedTimeController {
     #[new]
@@ -273,6 +289,17 @@ pub struct PyAutonomousController {
     inner: Arc<dyn DynController>,
     law: Py<PyAny>,
     u_max: Option<f64>,
+}
+
+impl PyAutonomousController {
+    /// The type-erased controller (for the simulator bindings).
+    pub(crate) fn dyn_inner(&self) -> Arc<dyn DynController> {
+        Arc::clone(&self.inner)
+    }
+    /// `true` if the law is a Python callable.
+    pub(crate) fn has_python_law(&self, py: Python<'_>) -> PyResult<bool> {
+        is_python(self.law.bind(py))
+    }
 }
 
 #[pymethods]

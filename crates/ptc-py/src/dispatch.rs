@@ -6,10 +6,15 @@
 //!   simulator, add its entry points to this trait and implement them in the
 //!   same generic impl: every controller of every order then has them.
 
+use crate::gain::phase_name;
 use crate::laws::pending;
+use crate::sim::SimDisturbance;
 use numpy::ndarray::{ArrayView1, ArrayView2};
 use ptc_core::nalgebra::SVector;
 use ptc_core::{Controller, Diagnostics};
+use ptc_sim::closed_loop::{
+    simulate, simulate_sampled, SampledOptions, SimError, SimOptions, SimStats, Trajectory,
+};
 
 /// The largest plant order the bindings monomorphise.
 pub const N_MAX: usize = 8;
@@ -76,6 +81,88 @@ pub fn row_vector<const N: usize>(row: ArrayView1<'_, f64>) -> SVector<f64, N> {
     v
 }
 
+/// A slice as a `SVector` (zeros past its end).
+#[inline]
+fn slice_vector<const N: usize>(s: &[f64]) -> SVector<f64, N> {
+    SVector::<f64, N>::from_fn(|i, _| s.get(i).copied().unwrap_or(0.0))
+}
+
+/// A recorded trajectory of some order `n`, its type erased.
+#[derive(Debug, Clone, Default)]
+pub struct TrajOut {
+    /// The plant order.
+    pub n: usize,
+    /// Times.
+    pub t: Vec<f64>,
+    /// States, row-major `(len, n)`.
+    pub x: Vec<f64>,
+    /// Control applied.
+    pub u: Vec<f64>,
+    /// Gain `kappa(t)`.
+    pub kappa: Vec<f64>,
+    /// Scaled time `tau`.
+    pub tau: Vec<f64>,
+    /// Controller phase names.
+    pub phase: Vec<&'static str>,
+    /// Simulator mode names.
+    pub mode: Vec<&'static str>,
+}
+
+impl TrajOut {
+    fn from_traj<const N: usize>(tr: Trajectory<N>) -> Self {
+        Self {
+            n: N,
+            x: tr.x.iter().flat_map(|v| v.iter().copied()).collect(),
+            t: tr.t,
+            u: tr.u,
+            kappa: tr.kappa,
+            tau: tr.tau,
+            phase: tr.phase.into_iter().map(phase_name).collect(),
+            mode: tr.mode.iter().map(|m| m.name()).collect(),
+        }
+    }
+}
+
+/// A simulation result of some order `n`, its type erased.
+#[derive(Debug, Clone)]
+pub struct SimOut {
+    /// Every accepted step (or sample).
+    pub steps: TrajOut,
+    /// The uniform grid, if asked for.
+    pub grid: Option<TrajOut>,
+    /// `(eps, first time with |x| <= eps)` per requested `eps`.
+    pub settling: Vec<(f64, Option<f64>)>,
+    /// `max |u|`.
+    pub max_abs_u: f64,
+    /// `max kappa`.
+    pub max_kappa: f64,
+    /// The state at `t_end`.
+    pub x_end: Vec<f64>,
+    /// Work counts.
+    pub stats: SimStats,
+    /// The simulator's notes.
+    pub notes: Vec<String>,
+}
+
+/// A sweep result of some order `n`, its type erased.
+#[derive(Debug, Clone, Default)]
+pub struct SweepOut {
+    /// Settling time of each initial state (`None`: not settled or failed).
+    pub settle: Vec<Option<f64>>,
+    /// The largest settling time.
+    pub max_settle: Option<f64>,
+    /// The initial state attaining it.
+    pub argmax: Option<Vec<f64>>,
+    /// `ubst - max_settle`.
+    pub slack: Option<f64>,
+    /// Runs that did not settle.
+    pub unsettled: usize,
+    /// Messages of failed runs (at most 10).
+    pub failures: Vec<String>,
+    /// Total RHS evaluations.
+    pub rhs_evals: usize,
+}
+
 /// A controller of some order `n`, its type erased.
 pub trait DynController: Send + Sync {
     /// The plant order `n`.
@@ -93,6 +180,28 @@ pub trait DynController: Send + Sync {
         x: ArrayView2<'_, f64>,
         m: usize,
     ) -> Vec<Diagnostics<f64>>;
+
+    /// One closed-loop run from `x0` (length `n`): continuous, or sampled
+    /// when `sampling` is given.
+    fn simulate(
+        &self,
+        dist: &SimDisturbance,
+        x0: &[f64],
+        opts: &SimOptions,
+        sampling: Option<&SampledOptions>,
+    ) -> Result<SimOut, SimError>;
+
+    /// `ptc_sim::sweep::sweep` over the rows of `x0s` (row-major, `n`
+    /// columns), in parallel over `threads` threads (all cores if `None`).
+    fn sweep(
+        &self,
+        dist: &SimDisturbance,
+        x0s: &[f64],
+        opts: &SimOptions,
+        eps: f64,
+        ubst: Option<f64>,
+        threads: Option<usize>,
+    ) -> Result<SweepOut, String>;
 }
 
 /// Wraps a `Controller<f64, N>` as a [`DynController`].
@@ -149,5 +258,51 @@ where
             }
         }
         out
+    }
+
+    fn simulate(
+        &self,
+        dist: &SimDisturbance,
+        x0: &[f64],
+        opts: &SimOptions,
+        sampling: Option<&SampledOptions>,
+    ) -> Result<SimOut, SimError> {
+        let x0 = slice_vector::<N>(x0);
+        let r = match sampling {
+            Some(s) => simulate_sampled(&self.0, dist, x0, opts, s)?,
+            None => simulate(&self.0, dist, x0, opts)?,
+        };
+        Ok(SimOut {
+            steps: TrajOut::from_traj(r.steps),
+            grid: r.grid.map(TrajOut::from_traj),
+            settling: r.settling.iter().map(|s| (s.eps, s.t)).collect(),
+            max_abs_u: r.max_abs_u,
+            max_kappa: r.max_kappa,
+            x_end: r.x_end.iter().copied().collect(),
+            stats: r.stats,
+            notes: r.notes,
+        })
+    }
+
+    fn sweep(
+        &self,
+        dist: &SimDisturbance,
+        x0s: &[f64],
+        opts: &SimOptions,
+        eps: f64,
+        ubst: Option<f64>,
+        threads: Option<usize>,
+    ) -> Result<SweepOut, String> {
+        let states: Vec<SVector<f64, N>> = x0s.chunks_exact(N).map(slice_vector::<N>).collect();
+        let r = ptc_sim::sweep::sweep(&self.0, dist, &states, opts, eps, ubst, threads, None)?;
+        Ok(SweepOut {
+            settle: r.settle,
+            max_settle: r.max_settle,
+            argmax: r.argmax.map(|v| v.iter().copied().collect()),
+            slack: r.slack,
+            unsettled: r.unsettled,
+            failures: r.failures,
+            rhs_evals: r.rhs_evals,
+        })
     }
 }

@@ -28,6 +28,7 @@ pub mod errors;
 pub mod functions;
 pub mod gain;
 pub mod laws;
+pub mod sim;
 
 use pyo3::prelude::*;
 
@@ -44,5 +45,6 @@ fn _ptc(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<controller::PyPredefinedTimeController>()?;
     m.add_class::<controller::PyAutonomousController>()?;
     functions::register(m)?;
+    sim::register(m)?;
     Ok(())
 }

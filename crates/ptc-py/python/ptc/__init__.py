@@ -18,7 +18,11 @@ Contents:
   :class:`AutonomousController`, with ``.control(t, x)`` and
   ``.diagnostics(t, x)``;
 * :mod:`ptc.examples`: the paper's configurations; :mod:`ptc.design`: the
-  design helpers (``eta``, the gain bound, the slack, choosing ``alpha``).
+  design helpers (``eta``, the gain bound, the slack, choosing ``alpha``);
+* :func:`simulate` (one closed-loop run, continuous or sampled, giving a
+  :class:`SimulationResult` with ``.plot()`` and ``.to_pandas()``) and
+  :func:`sweep` (many initial states in parallel, giving a
+  :class:`SweepResult`); :mod:`ptc.disturbance`: the built-in disturbances.
 
 The plant order ``n`` is chosen at run time, from 1 to :data:`N_MAX` (8).
 Every object is picklable and has a repr that rebuilds it.
@@ -26,12 +30,13 @@ Every object is picklable and has a repr that rebuilds it.
 
 from __future__ import annotations
 
-from . import design, examples
+from . import design, disturbance, examples
 from ._ptc import (
     N_MAX,
     AldanaLopezLaw,
     AutonomousController,
     BasinLaw,
+    Disturbance,
     LinearLaw,
     PredefinedTimeController,
     PythonLaw,
@@ -41,20 +46,28 @@ from ._ptc import (
     q_inverse,
     q_matrix,
 )
+from .simulation import SimulationResult, SweepResult, Trajectory, simulate, sweep
 
 __all__ = [
     "N_MAX",
     "AldanaLopezLaw",
     "AutonomousController",
     "BasinLaw",
+    "Disturbance",
     "LinearLaw",
     "PredefinedTimeController",
     "PythonLaw",
+    "SimulationResult",
+    "SweepResult",
     "TimeBaseGenerator",
+    "Trajectory",
     "__version__",
     "aux_coefficients",
     "design",
+    "disturbance",
     "examples",
     "q_inverse",
     "q_matrix",
+    "simulate",
+    "sweep",
 ]

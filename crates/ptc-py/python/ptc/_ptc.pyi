@@ -7,7 +7,7 @@ numpy scalars, numpy arrays of a real dtype (bool, int, float) and anything
 it. Invalid parameters raise ``ValueError`` with ptc-core's message.
 """
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from typing import Any, SupportsFloat, TypeAlias, final, overload
 
 import numpy as np
@@ -22,6 +22,7 @@ __all__ = [
     "AldanaLopezLaw",
     "AutonomousController",
     "BasinLaw",
+    "Disturbance",
     "LinearLaw",
     "PredefinedTimeController",
     "PythonLaw",
@@ -381,3 +382,58 @@ def design_alpha_for_gain_budget(tc: float, t_f: float, budget: float) -> float:
 
 def design_alpha_for_slack(tc: float, t_f: float, t_hat: float, target: float) -> float:
     """See :func:`ptc.design.alpha_for_slack`."""
+
+@final
+class Disturbance:
+    """A built-in matched disturbance ``delta(t)`` (build one with the
+    :mod:`ptc.disturbance` functions: ``zero()``, ``sine(amplitude, period,
+    phase=0.0)``, ``constant(value)``, ``random(bound, interval, seed)``).
+
+    Evaluated natively by the simulators; callable, picklable, comparable,
+    hashable; the repr rebuilds it.
+    """
+
+    def __new__(cls, kind: str, params: Sequence[float], seed: int = 0) -> Disturbance: ...
+    @property
+    def kind(self) -> str:
+        """``"zero"``, ``"sine"``, ``"constant"`` or ``"random"``."""
+    @property
+    def bound(self) -> float:
+        """The bound ``L`` with ``|delta(t)| <= L``."""
+    def __call__(self, t: float) -> float:
+        """``delta(t)``."""
+    def __eq__(self, other: object) -> bool: ...
+    def __hash__(self) -> int: ...
+    def __reduce__(self) -> tuple[type[Disturbance], tuple[str, list[float], int]]: ...
+
+def _simulate(
+    controller: PredefinedTimeController | AutonomousController,
+    x0: _ArrayLike,
+    t_end: float,
+    disturbance: Disturbance | Callable[[float], SupportsFloat] | None = None,
+    mode: str = "continuous",
+    h: float | None = None,
+    rtol: float = 1e-10,
+    atol: float = 1e-12,
+    t_start: float = 0.0,
+    origin_cutoff: float | None = None,
+    grid_dt: float | None = None,
+    noise: tuple[float, int] | None = None,
+    u_sat: float | None = None,
+    settle_eps: Sequence[float] = ...,
+) -> dict[str, Any]:
+    """One closed-loop run as a dict (use :func:`ptc.simulate`)."""
+
+def _sweep(
+    controller: PredefinedTimeController | AutonomousController,
+    x0s: _ArrayLike,
+    t_end: float,
+    disturbance: Disturbance | Callable[[float], SupportsFloat] | None = None,
+    eps: float = 1e-6,
+    ubst: float | None = None,
+    threads: int | None = None,
+    rtol: float = 1e-8,
+    atol: float = 1e-10,
+    origin_cutoff: float | None = None,
+) -> dict[str, Any]:
+    """A sweep as a dict (use :func:`ptc.sweep`)."""

@@ -1,0 +1,326 @@
+"""Closed-loop simulation: :func:`simulate` (one run) and :func:`sweep`
+(many initial states, in parallel), on the Rust simulators of ``ptc-sim``.
+
+The plant is the chain of integrators ``x_i' = x_{i+1}``,
+``x_n' = u(t, x) + delta(t)``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from typing import Any, SupportsFloat
+
+import numpy as np
+import numpy.typing as npt
+
+from . import _ptc
+from ._ptc import AutonomousController, Disturbance, PredefinedTimeController
+
+__all__ = ["SimulationResult", "SweepResult", "Trajectory", "simulate", "sweep"]
+
+_Array = npt.NDArray[np.float64]
+_Controller = PredefinedTimeController | AutonomousController
+_Dist = Disturbance | Callable[[float], SupportsFloat] | None
+
+
+class Trajectory:
+    """Recorded samples of a run: ``t``, ``x`` (shape ``(len(t), n)``),
+    ``u`` (the control applied; the equivalent control while sliding),
+    ``kappa``, ``tau`` (numpy arrays), ``phase`` (``"before"``, ``"window"``,
+    ``"after"``) and ``mode`` (``"free"``, ``"sliding"``, ``"at_origin"``,
+    ``"sampled"``) (lists of str).
+    """
+
+    t: _Array
+    x: _Array
+    u: _Array
+    kappa: _Array
+    tau: _Array
+    phase: list[str]
+    mode: list[str]
+    #: ``t0 + Tc`` of a predefined-time controller (``None`` for an autonomous one).
+    tc: float | None
+
+    def __init__(self, data: dict[str, Any], tc: float | None = None) -> None:
+        self.t = data["t"]
+        self.x = data["x"]
+        self.u = data["u"]
+        self.kappa = data["kappa"]
+        self.tau = data["tau"]
+        self.phase = data["phase"]
+        self.mode = data["mode"]
+        self.tc = tc
+
+    def __len__(self) -> int:
+        return len(self.t)
+
+    @property
+    def n(self) -> int:
+        """The plant order."""
+        return int(self.x.shape[1])
+
+    def settling_time(self, eps: float) -> float | None:
+        """The first recorded time with ``||x(t)||_2 <= eps`` (``None``: never).
+
+        Resolution: the recorded samples. The true first crossing lies in
+        ``(t[k-1], t[k]]``, so the value is an upper bound within one recorded
+        step (or grid spacing). :meth:`SimulationResult.settling_time` returns
+        the simulator's event-located time instead for the ``settle_eps`` the
+        run was asked for.
+        """
+        if len(self.t) == 0:
+            return None
+        norms = np.sqrt(np.sum(self.x * self.x, axis=1))
+        hit = np.nonzero(norms <= eps)[0]
+        return float(self.t[hit[0]]) if hit.size else None
+
+    def plot(self, title: str | None = None) -> Any:
+        """A matplotlib figure: one row per ``x_i(t)``, then ``u(t)`` on a
+        symlog axis, with a dashed line at ``t0 + Tc``. Needs matplotlib
+        (``pip install matplotlib``, or the ``ptc[plot]`` extra).
+        """
+        try:
+            import matplotlib.pyplot as plt
+        except ImportError as e:  # pragma: no cover - depends on the venv
+            raise ImportError(
+                "plot() needs matplotlib, which is not installed: "
+                "pip install matplotlib (or the ptc[plot] extra)"
+            ) from e
+        n = self.n
+        fig, axes = plt.subplots(n + 1, 1, sharex=True, figsize=(7.0, 1.7 * (n + 1)), squeeze=False)
+        rows = [axes[i, 0] for i in range(n + 1)]
+        for i in range(n):
+            rows[i].plot(self.t, self.x[:, i], lw=1.2)
+            rows[i].set_ylabel(f"$x_{i + 1}$")
+        rows[n].plot(self.t, self.u, lw=1.0, color="C3")
+        rows[n].set_yscale("symlog", linthresh=1.0)
+        rows[n].set_ylabel("$u$")
+        rows[n].set_xlabel("$t$")
+        if self.tc is not None:
+            for ax in rows:
+                ax.axvline(self.tc, ls="--", lw=0.8, color="k")
+            rows[0].annotate(
+                "$T_c$", (self.tc, 1.0), xycoords=("data", "axes fraction"), ha="right", va="top"
+            )
+        for ax in rows:
+            ax.grid(True, alpha=0.3)
+        if title is not None:
+            rows[0].set_title(title)
+        fig.tight_layout()
+        return fig
+
+    def to_pandas(self) -> Any:
+        """A pandas DataFrame with columns ``t``, ``x1`` ... ``xn``, ``u``,
+        ``kappa``, ``tau``, ``phase``, ``mode``. Needs pandas."""
+        try:
+            import pandas as pd
+        except ImportError as e:  # pragma: no cover - depends on the venv
+            raise ImportError(
+                "to_pandas() needs pandas, which is not installed: "
+                "pip install pandas (or the ptc[pandas] extra)"
+            ) from e
+        cols: dict[str, Any] = {"t": self.t}
+        for i in range(self.n):
+            cols[f"x{i + 1}"] = self.x[:, i]
+        cols.update(u=self.u, kappa=self.kappa, tau=self.tau, phase=self.phase, mode=self.mode)
+        return pd.DataFrame(cols)
+
+    def __repr__(self) -> str:
+        return f"{type(self).__name__}(n={self.n}, samples={len(self)})"
+
+
+class SimulationResult(Trajectory):
+    """The result of :func:`simulate`: the recorded steps (the
+    :class:`Trajectory` attributes), and
+
+    * ``settling``: ``{eps: first time with ||x||_2 <= eps, or None}`` for
+      each requested ``settle_eps`` (located by the simulator);
+    * ``max_abs_u``, ``max_kappa``; ``x_end`` (the state at ``t_end``);
+    * ``stats``: ``rhs_evals``, ``accepted``, ``rejected``, ``starts``,
+      ``control_evals``, ``sigma_evals``, ``mode_changes``, ``samples``;
+    * ``notes``: what the simulator noted (collapse before a switch time, the
+      cut-off firing, sliding), in order;
+    * ``grid``: the uniform-grid :class:`Trajectory` (``grid_dt``) or ``None``;
+    * ``sim_mode``: ``"continuous"`` or ``"sampled"``.
+    """
+
+    settling: dict[float, float | None]
+    max_abs_u: float
+    max_kappa: float
+    x_end: _Array
+    stats: dict[str, int]
+    notes: list[str]
+    grid: Trajectory | None
+    sim_mode: str
+
+    def __init__(self, data: dict[str, Any], tc: float | None = None) -> None:
+        super().__init__(data["steps"], tc)
+        self.settling = dict(data["settling"])
+        self.max_abs_u = float(data["max_abs_u"])
+        self.max_kappa = float(data["max_kappa"])
+        self.x_end = data["x_end"]
+        self.stats = dict(data["stats"])
+        self.notes = list(data["notes"])
+        self.grid = None if data["grid"] is None else Trajectory(data["grid"], tc)
+        self.sim_mode = str(data["mode"])
+
+    def settling_time(self, eps: float) -> float | None:
+        """The first time with ``||x(t)||_2 <= eps`` (``None``: not within the run).
+
+        For an ``eps`` in the run's ``settle_eps``, the simulator's value
+        (located on the dense output, continuous mode; the first sample,
+        sampled mode); otherwise from the recorded samples (and the grid, if
+        any), an upper bound within one recorded step: see
+        :meth:`Trajectory.settling_time`.
+        """
+        if eps in self.settling:
+            return self.settling[eps]
+        found = [s for s in (super().settling_time(eps),) if s is not None]
+        if self.grid is not None:
+            g = self.grid.settling_time(eps)
+            if g is not None:
+                found.append(g)
+        return min(found) if found else None
+
+    def __repr__(self) -> str:
+        st = ", ".join(f"{e:g}: {t}" for e, t in self.settling.items())
+        return (
+            f"SimulationResult(n={self.n}, mode={self.sim_mode!r}, samples={len(self)}, "
+            f"t_end={float(self.t[-1]) if len(self.t) else None}, settling={{{st}}}, "
+            f"max_abs_u={self.max_abs_u:g})"
+        )
+
+
+def _tc_of(controller: _Controller) -> float | None:
+    if isinstance(controller, PredefinedTimeController):
+        g = controller.gain
+        return g.t0 + g.tc
+    return None
+
+
+def simulate(
+    controller: _Controller,
+    x0: npt.ArrayLike,
+    t_end: float,
+    disturbance: _Dist = None,
+    mode: str = "continuous",
+    h: float | None = None,
+    rtol: float = 1e-10,
+    atol: float = 1e-12,
+    t_start: float = 0.0,
+    origin_cutoff: float | None = None,
+    grid_dt: float | None = None,
+    noise: tuple[float, int] | None = None,
+    u_sat: float | None = None,
+    settle_eps: float | Sequence[float] = (1e-3, 1e-6),
+) -> SimulationResult:
+    """Simulates the closed loop from ``x0`` (shape ``(n,)``, finite) over
+    ``[t_start, t_end]``.
+
+    * ``mode="continuous"``: the ideal (Filippov) simulator, adaptive
+      Dormand-Prince with tolerances ``rtol``/``atol``, switch times hit
+      exactly, sliding handled with the equivalent control.
+      ``origin_cutoff``: once ``||x||_2 <= origin_cutoff`` (and the law can
+      hold the origin) the state is set to 0 and held there.
+    * ``mode="sampled"``: what firmware does; requires ``h`` (the control
+      period); ``noise=(amplitude, seed)`` adds uniform measurement noise,
+      ``u_sat`` saturates the actuator.
+
+    ``disturbance``: ``None`` (zero), a :mod:`ptc.disturbance` built-in, or a
+    Python callable ``f(t) -> float`` (slower: the run then holds the GIL, and
+    an exception raised by ``f`` propagates as itself). ``grid_dt`` also
+    records on a uniform grid (``result.grid``). ``settle_eps``: the
+    thresholds of the settling times the simulator locates.
+
+    Raises ``ValueError`` for a bad ``x0`` (shape, NaN or inf, naming
+    ``x0``) or invalid options (the simulator's message), ``RuntimeError``
+    when the integration fails.
+    """
+    eps = [float(settle_eps)] if isinstance(settle_eps, (int, float)) else [float(e) for e in settle_eps]
+    data = _ptc._simulate(
+        controller,
+        x0,
+        float(t_end),
+        disturbance,
+        mode,
+        h,
+        rtol,
+        atol,
+        t_start,
+        origin_cutoff,
+        grid_dt,
+        noise,
+        u_sat,
+        eps,
+    )
+    return SimulationResult(data, _tc_of(controller))
+
+
+class SweepResult:
+    """The result of :func:`sweep`.
+
+    * ``x0``: the initial states, shape ``(m, n)``;
+    * ``settle``: their settling times for ``eps`` (NaN: not settled within
+      the run, or the run failed), shape ``(m,)``;
+    * ``max_settle``: the empirical least UBST (the largest settling time),
+      ``argmax``: the state attaining it, ``slack``: ``ubst - max_settle``;
+    * ``unsettled``: runs that did not settle; ``failures``: messages of runs
+      that failed (at most 10); ``rhs_evals``: total work.
+    """
+
+    x0: _Array
+    settle: _Array
+    max_settle: float | None
+    argmax: _Array | None
+    slack: float | None
+    unsettled: int
+    failures: list[str]
+    rhs_evals: int
+    eps: float
+    ubst: float | None
+
+    def __init__(self, data: dict[str, Any]) -> None:
+        self.x0 = data["x0"]
+        self.settle = data["settle"]
+        self.max_settle = data["max_settle"]
+        self.argmax = data["argmax"]
+        self.slack = data["slack"]
+        self.unsettled = int(data["unsettled"])
+        self.failures = list(data["failures"])
+        self.rhs_evals = int(data["rhs_evals"])
+        self.eps = float(data["eps"])
+        self.ubst = data["ubst"]
+
+    def __repr__(self) -> str:
+        return (
+            f"SweepResult(runs={len(self.settle)}, eps={self.eps:g}, max_settle={self.max_settle}, "
+            f"slack={self.slack}, unsettled={self.unsettled}, failures={len(self.failures)})"
+        )
+
+
+def sweep(
+    controller: _Controller,
+    x0s: npt.ArrayLike,
+    t_end: float,
+    disturbance: _Dist = None,
+    eps: float = 1e-6,
+    ubst: float | None = None,
+    threads: int | None = None,
+    rtol: float = 1e-8,
+    atol: float = 1e-10,
+    origin_cutoff: float | None = None,
+) -> SweepResult:
+    """Simulates (continuous mode, over ``[0, t_end]``) from every row of
+    ``x0s`` (shape ``(m, n)``) and reports the settling times for ``eps``.
+
+    With a native law and disturbance the GIL is released and the runs go in
+    parallel on ``threads`` threads (all cores if ``None``). With a Python
+    callable law or disturbance the runs go one after the other on the
+    calling thread, holding the GIL (``threads`` is then ignored), and an
+    exception of the callable propagates. ``ubst``: the bound to report the
+    slack against (e.g. ``Tc``).
+    """
+    data = _ptc._sweep(
+        controller, x0s, float(t_end), disturbance, eps, ubst, threads, rtol, atol, origin_cutoff
+    )
+    return SweepResult(data)
