@@ -28,6 +28,8 @@ __all__ = [
     "PythonLaw",
     "TimeBaseGenerator",
     "__version__",
+    "_simulate",
+    "_sweep",
     "aux_coefficients",
     "design_alpha_for_gain_budget",
     "design_alpha_for_slack",
@@ -402,7 +404,7 @@ class Disturbance:
         """The bound ``L`` with ``|delta(t)| <= L``."""
     def __call__(self, t: float) -> float:
         """``delta(t)``."""
-    def __eq__(self, other: object) -> bool: ...
+    def __eq__(self, value: object, /) -> bool: ...
     def __hash__(self) -> int: ...
     def __reduce__(self) -> tuple[type[Disturbance], tuple[str, list[float], int]]: ...
 

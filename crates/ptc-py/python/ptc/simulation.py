@@ -113,7 +113,7 @@ class Trajectory:
         """A pandas DataFrame with columns ``t``, ``x1`` ... ``xn``, ``u``,
         ``kappa``, ``tau``, ``phase``, ``mode``. Needs pandas."""
         try:
-            import pandas as pd
+            import pandas as pd  # type: ignore[import-untyped,unused-ignore]
         except ImportError as e:  # pragma: no cover - depends on the venv
             raise ImportError(
                 "to_pandas() needs pandas, which is not installed: "
