@@ -46,7 +46,7 @@ enum EventKind {
     Cutoff,
     /// `x_1` crossed 0 while sliding (`n = 2`): the origin.
     OriginSliding,
-    /// `|x_1| <= 10 atol` while sliding (`n = 2`): finish in closed form.
+    /// `|x_1| <= 1e3 atol` while sliding (`n = 2`): finish in closed form.
     SlidingFinish,
 }
 
@@ -481,10 +481,18 @@ where
             // For n = 2 the sliding motion reaches the origin in finite time
             // along x_2 ≈ −C √x_1, a non-Lipschitz approach on which an
             // explicit solver stalls (its map has spurious fixed points near
-            // x_1 = 0). Once |x_1| <= 10·atol the rest is finished in closed
+            // x_1 = 0). Once |x_1| <= 1e3·atol the rest is finished in closed
             // form (see `sqrt_finish`); a located sign change of x_1 is the
             // origin itself.
-            let tiny = 10.0 * opts.atol;
+            // The threshold is 1e3·atol, not ~atol: on x_1' ≈ −C √x_1 the
+            // error in √x_1 is not damped, so local errors of size atol made
+            // at x_1 ~ atol become time errors ~ atol/(C √x_1) per step
+            // (10·atol gave 1.8e-6 relative error in t_settle on Ex:Polyakov
+            // autonomous, x0 = (1, 1), rtol 1e-10, atol 1e-12; 1e3·atol gives
+            // 3e-10, and the closed form's own error, from the neglected
+            // variation of κ(t) over the remaining ~√x_1/(C κ), stays below
+            // that; tests/accuracy.rs).
+            let tiny = 1e3 * opts.atol;
             kinds.push(EventKind::SlidingFinish);
             events.push(Event::new(
                 move |_t, x: &SVector<f64, N>| x.iter().next().copied().unwrap_or(0.0).abs() - tiny,

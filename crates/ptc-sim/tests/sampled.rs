@@ -1,0 +1,260 @@
+//! The sampled-data mode (SPEC §7): what a zero-order hold costs. The state
+//! gets small before `Tc` but stalls at a floor that falls with `h`; the
+//! redesigned Aldana-López law chatters with an amplitude that grows with `κ`
+//! and whose effect on the state shrinks with `h`; with `δ = 0` the exact
+//! ZOH step equals an integration of the plant under the held control; noise
+//! and saturation are seeded and reproducible.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    clippy::indexing_slicing,
+    missing_docs
+)]
+
+use nalgebra::SVector;
+use ptc_core::examples::{self, BASIN_X0, LINEAR_X0, POLYAKOV_X0};
+use ptc_core::Controller;
+use ptc_sim::closed_loop::{chain, simulate_sampled, SampledOptions, SimOptions, SimResult};
+use ptc_sim::disturbance::BuiltinDisturbance;
+use ptc_sim::ode::{Control, Dopri5, Options, Outcome};
+
+fn opts(t_end: f64) -> SimOptions {
+    SimOptions {
+        settle_eps: vec![1e-3, 1e-6],
+        ..SimOptions::new(0.0, t_end)
+    }
+}
+
+/// `min ‖x‖` over the samples with `t <= tc`, and `‖x(Tc)‖` (the sample at
+/// `Tc`, which exists because `Tc` is a multiple of the `h` used).
+fn floor_and_at_tc<const N: usize>(r: &SimResult<N>, tc: f64) -> (f64, f64) {
+    let mut floor = f64::INFINITY;
+    let mut at_tc = f64::NAN;
+    for (t, x) in r.steps.t.iter().zip(&r.steps.x) {
+        if *t <= tc + 1e-9 {
+            floor = floor.min(x.norm());
+        }
+        if (*t - tc).abs() < 1e-9 {
+            at_tc = x.norm();
+        }
+    }
+    (floor, at_tc)
+}
+
+fn stalls_at_a_floor<C: Controller<f64, 3>>(
+    name: &str,
+    ctrl: &C,
+    x0: [f64; 3],
+    tc: f64,
+    ends_finite: bool,
+) {
+    let x0 = SVector::from(x0);
+    let mut floors = Vec::new();
+    for h in [1e-2, 1e-3] {
+        let r = simulate_sampled(
+            ctrl,
+            &BuiltinDisturbance::Zero,
+            x0,
+            &opts(tc),
+            &SampledOptions::new(h),
+        )
+        .unwrap();
+        let (floor, at_tc) = floor_and_at_tc(&r, tc);
+        eprintln!(
+            "{name} x0 = {:?}, h = {h:e}: min ||x|| before Tc = {floor:.3e}, ||x(Tc)|| = {at_tc:.3e}, max|u| = {:.3e}",
+            x0.as_slice(),
+            r.max_abs_u
+        );
+        // Small before Tc: at least five decades below ‖x0‖ (the continuous
+        // loop reaches 0; measured: linear 3.4e-6·‖x0‖ at h = 1e-2).
+        assert!(
+            floor < 1e-5 * x0.norm(),
+            "{name}: never got small ({floor})"
+        );
+        // ...but not 0: the ZOH loop has a precision floor.
+        assert!(
+            floor > 0.0 && at_tc > 0.0,
+            "{name}: sampled state reached 0 exactly"
+        );
+        if ends_finite {
+            assert!(at_tc.is_finite());
+            floors.push(at_tc);
+        } else {
+            // Ex:Basin1 (η = 1 − e⁻¹⁵, κ(Tc) ≈ 5e4): once κ·h is large the
+            // ZOH loop is unstable and the state grows again before Tc
+            // (measured at h = 1e-2: min 3.6e-34, then |u| hits u_max =
+            // f64::MAX and ‖x(Tc)‖ overflows). The floor is the minimum.
+            floors.push(floor);
+        }
+    }
+    assert!(
+        floors[1] < floors[0],
+        "{name}: the floor at Tc does not fall with h: {floors:?}"
+    );
+}
+
+#[test]
+fn linear_and_basin_stall_at_a_floor_that_falls_with_h() {
+    let lin = examples::linear::<f64>().unwrap();
+    stalls_at_a_floor("linear", &lin, LINEAR_X0[0], 10.0, true);
+    let basin = examples::basin::<f64>().unwrap();
+    stalls_at_a_floor("basin", &basin, BASIN_X0[0], 65.0, false);
+}
+
+/// `max |u|` and `max ‖x‖` over the samples with `t` in `[a, b)`.
+fn maxima<const N: usize>(r: &SimResult<N>, a: f64, b: f64) -> (f64, f64) {
+    let mut mu = 0.0f64;
+    let mut mx = 0.0f64;
+    for ((t, x), u) in r.steps.t.iter().zip(&r.steps.x).zip(&r.steps.u) {
+        if *t >= a && *t < b {
+            mu = mu.max(u.abs());
+            mx = mx.max(x.norm());
+        }
+    }
+    (mu, mx)
+}
+
+#[test]
+fn polyakov_chattering_grows_with_kappa_and_shrinks_with_h() {
+    let ctrl = examples::polyakov::<f64>().unwrap();
+    let dist = BuiltinDisturbance::Sine {
+        amplitude: 1.0,
+        period: 5.0,
+        phase: 0.0,
+    };
+    let tc = 10.0;
+    let x0 = SVector::from(POLYAKOV_X0[0]);
+    let mut late_state = Vec::new();
+    let mut late_u = Vec::new();
+    for h in [2e-3, 5e-4] {
+        let o = SimOptions {
+            rtol: 1e-9,
+            atol: 1e-12,
+            ..opts(tc)
+        };
+        let r = simulate_sampled(&ctrl, &dist, x0, &o, &SampledOptions::new(h)).unwrap();
+        // "Settled" for the sampled loop: the first sample with ‖x‖ <= 1e-3.
+        let ts = r
+            .settling_time(1e-3)
+            .expect("the sampled loop gets within 1e-3");
+        let span = tc - ts;
+        let (u_first, x_first) = maxima(&r, ts, ts + 0.1 * span);
+        let (u_last, x_last) = maxima(&r, tc - 0.1 * span, tc);
+        // A window common to both h at a fixed gain level (κ(9.5) ≈ 2,
+        // κ(9.9) ≈ 10): the very end (κ up to 1/(Tc(1−η)/η + h) at the last
+        // sample) depends on where the last sample falls.
+        let (u_fix, x_fix) = maxima(&r, 9.5, 9.9);
+        eprintln!(
+            "polyakov sampled h = {h:e}: settled (1e-3) at {ts:.4}; first 10 %: max|u| = {u_first:.3e}, max||x|| = {x_first:.3e}; last 10 %: max|u| = {u_last:.3e}, max||x|| = {x_last:.3e}; t in [9.5, 9.9): max|u| = {u_fix:.3e}, max||x|| = {x_fix:.3e}"
+        );
+        // The discontinuous term is κ² (γ1²/(2 Tc1²)(α1 + 3 β1 z1²) + ζ):
+        // |u| while chattering grows like κ², and κ grows by orders of
+        // magnitude from the first to the last tenth; a factor 10 is far
+        // below that.
+        assert!(
+            u_last > 10.0 * u_first,
+            "h = {h}: chattering does not grow with kappa: {u_first} -> {u_last}"
+        );
+        late_state.push(x_fix);
+        late_u.push(u_fix);
+    }
+    // At a fixed gain the state's chattering amplitude (~ h κ² M0 in x2)
+    // shrinks with h (here h / 4: required to shrink by at least 2); the
+    // amplitude of u does not (it is the size of the discontinuity, κ² M0):
+    // it stays within a factor 2.
+    assert!(
+        late_state[1] < 0.5 * late_state[0],
+        "state chattering does not shrink with h: {late_state:?}"
+    );
+    assert!(
+        late_u[1] < 2.0 * late_u[0] && late_u[0] < 2.0 * late_u[1],
+        "{late_u:?}"
+    );
+}
+
+#[test]
+fn exact_zoh_matches_integrating_the_held_control() {
+    let ctrl = examples::basin::<f64>().unwrap();
+    let x0 = SVector::from(BASIN_X0[1]);
+    let h = 1e-2;
+    let t_end = 5.0;
+    let r = simulate_sampled(
+        &ctrl,
+        &BuiltinDisturbance::Zero,
+        x0,
+        &opts(t_end),
+        &SampledOptions::new(h),
+    )
+    .unwrap();
+    // Replay the recorded held controls through Dormand-Prince (tight
+    // tolerances), restarting at every sample.
+    let mut ode = Dopri5::new(
+        0.0,
+        x0,
+        Options::<3>::new().with_rtol(1e-13).with_atol(1e-14),
+    )
+    .unwrap();
+    let mut worst = 0.0f64;
+    for k in 0..r.steps.len() - 1 {
+        let (t1, u) = (r.steps.t[k + 1], r.steps.u[k]);
+        ode.invalidate_derivative();
+        let mut rhs = |_t: f64, x: &SVector<f64, 3>| chain(x, u);
+        let out = ode
+            .advance(&mut rhs, t1, &mut [], |_| Control::Continue)
+            .unwrap();
+        assert!(matches!(out, Outcome::Finished));
+        let xs = r.steps.x[k + 1];
+        let err = (ode.y() - xs).norm() / xs.norm().max(1e-3);
+        worst = worst.max(err);
+        // Keep both on the same trajectory (the control would otherwise see
+        // diverging states): compare one interval at a time.
+        ode.reset_state(t1, xs).unwrap();
+    }
+    eprintln!("ZOH vs held-control integration: worst relative error {worst:.2e}");
+    // Polynomial (exact up to rounding) vs a 1e-13 integration.
+    assert!(worst < 1e-10, "ZOH step disagrees: {worst:e}");
+}
+
+#[test]
+fn noise_and_saturation_are_seeded() {
+    let ctrl = examples::linear::<f64>().unwrap();
+    let x0 = SVector::from(LINEAR_X0[0]);
+    let run = |seed: u64| {
+        let s = SampledOptions {
+            h: 1e-2,
+            noise: Some((1e-2, seed)),
+            u_sat: Some(200.0),
+        };
+        simulate_sampled(&ctrl, &BuiltinDisturbance::Zero, x0, &opts(12.0), &s).unwrap()
+    };
+    let (a, b, c) = (run(7), run(7), run(8));
+    assert_eq!(a.steps, b.steps, "same seed, different runs");
+    assert_eq!(a.x_end, b.x_end);
+    assert_ne!(a.steps.x, c.steps.x, "different seeds, same run");
+    assert!(a.max_abs_u <= 200.0);
+    assert!(
+        a.notes.iter().any(|n| n.contains("saturated")),
+        "saturation not reported: {:?}",
+        a.notes
+    );
+    // With a disturbance (integrated by Dormand-Prince between samples).
+    let dist = BuiltinDisturbance::Random {
+        bound: 0.5,
+        interval: 0.1,
+        seed: 3,
+    };
+    let ctrl = examples::polyakov::<f64>().unwrap();
+    let x0 = SVector::from(POLYAKOV_X0[0]);
+    let run = |seed: u64| {
+        let s = SampledOptions {
+            h: 1e-2,
+            noise: Some((1e-3, seed)),
+            u_sat: Some(100.0),
+        };
+        simulate_sampled(&ctrl, &dist, x0, &opts(10.0), &s).unwrap()
+    };
+    let (a, b, c) = (run(1), run(1), run(2));
+    assert_eq!(a.steps, b.steps);
+    assert_ne!(a.steps.x, c.steps.x);
+}
