@@ -36,15 +36,15 @@ impl Disturbance for SimDisturbance {
                 if pending::is_set() {
                     return f64::NAN;
                 }
-                Python::attach(|py| {
-                    match f.bind(py).call1((t,)).and_then(|r| r.extract::<f64>()) {
+                Python::attach(
+                    |py| match f.bind(py).call1((t,)).and_then(|r| r.extract::<f64>()) {
                         Ok(v) => v,
                         Err(e) => {
                             pending::set(e);
                             f64::NAN
                         }
-                    }
-                })
+                    },
+                )
             }
         }
     }
