@@ -1,0 +1,98 @@
+//! Wall time and RHS evaluations of each paper example in continuous mode
+//! (rtol 1e-10, atol 1e-12), and sweep throughput (initial states per second)
+//! for Ex:Basin1 on one thread and on all threads.
+//!
+//! `cargo bench -p ptc-benches --bench sim`
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    missing_docs
+)]
+
+use nalgebra::SVector;
+use ptc_core::examples;
+use ptc_sim::closed_loop::{simulate, SimOptions};
+use ptc_sim::disturbance::BuiltinDisturbance;
+use ptc_sim::sweep::{random_box, sweep};
+use std::time::Instant;
+
+/// Best-of-`reps` wall time (ms) and RHS evaluations of one run.
+fn time_sim<C, const N: usize>(
+    ctrl: &C,
+    dist: &BuiltinDisturbance,
+    x0: [f64; N],
+    t_end: f64,
+    reps: usize,
+) -> (f64, usize, usize, Option<f64>)
+where
+    C: ptc_core::Controller<f64, N>,
+{
+    let mut opts = SimOptions::new(0.0, t_end);
+    opts.rtol = 1e-10;
+    opts.atol = 1e-12;
+    opts.record_steps = false;
+    let mut best = f64::INFINITY;
+    let mut out = (0, 0, None);
+    for _ in 0..reps {
+        let start = Instant::now();
+        let r = simulate(ctrl, dist, SVector::from(x0), &opts).expect("simulate");
+        best = best.min(start.elapsed().as_secs_f64() * 1e3);
+        out = (
+            r.stats.ode.rhs_evals,
+            r.stats.ode.steps(),
+            r.settling_time(1e-6),
+        );
+        std::hint::black_box(&r);
+    }
+    (best, out.0, out.1, out.2)
+}
+
+fn main() {
+    let reps = 5;
+    println!("## Continuous mode, rtol 1e-10, atol 1e-12 (best of {reps})\n");
+    println!("| example | x0 | t_end | wall ms | RHS evals | steps | settle(1e-6) |");
+    println!("|---|---|---:|---:|---:|---:|---:|");
+    let zero = BuiltinDisturbance::Zero;
+    let sine = BuiltinDisturbance::Sine {
+        amplitude: examples::POLYAKOV_L,
+        period: 5.0,
+        phase: 0.0,
+    };
+    let lin = examples::linear::<f64>().unwrap();
+    for x0 in examples::LINEAR_X0 {
+        let (ms, ev, st, s) = time_sim(&lin, &zero, x0, 15.0, reps);
+        println!("| Ex:Linear | {x0:?} | 15 | {ms:.3} | {ev} | {st} | {s:?} |");
+    }
+    let bas = examples::basin::<f64>().unwrap();
+    for x0 in examples::BASIN_X0 {
+        let (ms, ev, st, s) = time_sim(&bas, &zero, x0, 80.0, reps);
+        println!("| Ex:Basin1 | {x0:?} | 80 | {ms:.3} | {ev} | {st} | {s:?} |");
+    }
+    let pol = examples::polyakov::<f64>().unwrap();
+    for x0 in examples::POLYAKOV_X0 {
+        let (ms, ev, st, s) = time_sim(&pol, &sine, x0, 15.0, reps);
+        println!("| Ex:Polyakov | {x0:?} | 15 | {ms:.3} | {ev} | {st} | {s:?} |");
+    }
+
+    let count = 256;
+    let x0s = random_box([-10.0, -10.0, -10.0], [10.0, 10.0, 10.0], count, 1);
+    let mut opts = SimOptions::new(0.0, 80.0);
+    opts.rtol = 1e-10;
+    opts.atol = 1e-12;
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+    println!("\n## Sweep, Ex:Basin1, {count} random x0 in [-10, 10]^3, t_end 80\n");
+    println!("| threads | wall s | states/s | RHS evals | max settle(1e-3) |");
+    println!("|---:|---:|---:|---:|---:|");
+    for th in [1, threads] {
+        let start = Instant::now();
+        let r = sweep(&bas, &zero, &x0s, &opts, 1e-3, Some(65.0), Some(th), None).expect("sweep");
+        let s = start.elapsed().as_secs_f64();
+        println!(
+            "| {th} | {s:.3} | {:.0} | {} | {:?} |",
+            count as f64 / s,
+            r.rhs_evals,
+            r.max_settle
+        );
+    }
+}
