@@ -143,6 +143,18 @@ impl<const N: usize> Law<f64, N> for AnyLaw<N> {
             _ => None,
         }
     }
+    /// Forwarded so that the simulator can hold a discontinuous law on one
+    /// side of its switching surface (without it the Filippov simulation
+    /// stalls at `σ = 0`, SPEC §7).
+    fn eval_on_side(&self, z: &SVector<f64, N>, kappa: f64, side: f64) -> f64 {
+        match self {
+            AnyLaw::AldanaLopez(l) => match as2(z) {
+                Some(z2) => l.eval_on_side(&z2, kappa, side),
+                None => f64::NAN,
+            },
+            _ => self.eval(z, kappa),
+        }
+    }
 }
 
 /// A built-in law of some order, its `N` erased.

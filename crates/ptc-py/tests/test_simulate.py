@@ -47,11 +47,11 @@ def test_ex_basin1_settles_before_65_and_autonomous_before_50(x0: np.ndarray) ->
 
 @pytest.mark.parametrize("x0", POLYAKOV_X0, ids=["1", "10", "100"])
 def test_ex_polyakov_settles_before_10_despite_the_disturbance(x0: np.ndarray) -> None:
-    # rtol 1e-6: at rtol <= 1e-8 the redesigned run from (1, 1) stalls near
-    # t = 1.06 (ptc-sim hits max_steps before detecting sliding; reported).
+    # The paper's tolerances; the Filippov simulation needs the law's
+    # one-sided evaluation (eval_on_side) forwarded through the bindings.
     d = ptc.disturbance.sine(1.0, 5.0)
     for ctrl in (examples.polyakov(), examples.polyakov_autonomous()):
-        r = ptc.simulate(ctrl, x0, 12.0, disturbance=d, rtol=1e-6, atol=1e-9, origin_cutoff=1e-12)
+        r = ptc.simulate(ctrl, x0, 12.0, disturbance=d, rtol=1e-10, atol=1e-12)
         ts = r.settling_time(1e-6)
         assert ts is not None and ts < 10.0, (ctrl, ts, r.notes)
 
@@ -294,7 +294,7 @@ def test_sweep_unsettled_is_nan_and_one_thread_equals_default() -> None:
 
 def test_sweep_with_a_python_disturbance_runs_serially_and_agrees() -> None:
     ctrl = examples.polyakov()
-    x0s = np.array(POLYAKOV_X0[1:])
+    x0s = np.array(POLYAKOV_X0)
     native = ptc.sweep(ctrl, x0s, 12.0, disturbance=ptc.disturbance.sine(1.0, 5.0))
     py = ptc.sweep(ctrl, x0s, 12.0, disturbance=lambda t: math.sin(2 * math.pi * t / 5.0))
     np.testing.assert_allclose(py.settle, native.settle, rtol=1e-9)
