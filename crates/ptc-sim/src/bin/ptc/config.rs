@@ -148,9 +148,9 @@ pub enum DistCfg {
     Sine {
         /// Amplitude.
         amplitude: f64,
-        /// Period [s].
+        /// Period (s).
         period: f64,
-        /// Phase [rad].
+        /// Phase (rad).
         #[serde(default)]
         phase: f64,
     },
@@ -164,7 +164,7 @@ pub enum DistCfg {
     Random {
         /// The bound.
         bound: f64,
-        /// Knot spacing [s].
+        /// Knot spacing (s).
         interval: f64,
         /// Seed.
         #[serde(default)]
@@ -181,7 +181,7 @@ pub enum ModeCfg {
     Continuous,
     /// Sampled-data: zero-order hold every `h` seconds.
     Sampled {
-        /// Control period [s].
+        /// Control period (s).
         h: f64,
         /// Uniform measurement noise amplitude.
         noise: Option<f64>,

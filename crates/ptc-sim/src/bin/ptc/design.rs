@@ -7,7 +7,7 @@ use ptc_core::design;
 /// Arguments of `ptc design`.
 #[derive(Debug, Args)]
 pub struct DesignArgs {
-    /// The predefined time Tc [s].
+    /// The predefined time Tc (s).
     #[arg(long, allow_negative_numbers = true)]
     pub tc: f64,
     /// T_f: the settling-time bound of the z-system (in tau); `inf` allowed.
