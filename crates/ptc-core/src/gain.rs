@@ -212,7 +212,16 @@ impl<T: Real> TimeBaseGenerator<T> {
     #[inline]
     pub fn kappa_dot(&self, t: T) -> T {
         match self.kappa_inv_in_window(t) {
-            Some((kinv, false)) => self.alpha / (kinv * kinv),
+            Some((kinv, false)) => {
+                // (α/κ⁻¹)/κ⁻¹ avoids the underflow of κ⁻² for tiny α; an
+                // overflow saturates at MAX (never inf).
+                let v = (self.alpha / kinv) / kinv;
+                if v.finite() {
+                    v
+                } else {
+                    T::MAX
+                }
+            }
             _ => T::zero(),
         }
     }
