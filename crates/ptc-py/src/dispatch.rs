@@ -16,12 +16,13 @@ use ptc_sim::closed_loop::{
     simulate, simulate_sampled, SampledOptions, SimError, SimOptions, SimStats, Trajectory,
 };
 
-/// The largest plant order the bindings monomorphise.
-pub const N_MAX: usize = 8;
+/// The largest plant order the bindings monomorphise (ptc-sim's dispatch).
+pub use ptc_sim::dispatch::N_MAX;
 
 /// Evaluates `$body` with `const $N: usize` equal to the run-time `$n`
-/// (`1..=8`); any other `$n` gives `Err(errors::unsupported(n))`. `$body`
-/// must be a `PyResult<_>`.
+/// (`1..=N_MAX`); any other `$n` gives `Err(errors::unsupported(n))`. `$body`
+/// must be a `PyResult<_>`. A thin front to `ptc_sim::with_n!` with the
+/// bindings' error.
 ///
 /// ```ignore
 /// let coeffs = with_n!(n, N => {
@@ -32,41 +33,7 @@ pub const N_MAX: usize = 8;
 #[macro_export]
 macro_rules! with_n {
     ($n:expr, $N:ident => $body:expr) => {
-        match $n {
-            1 => {
-                const $N: usize = 1;
-                $body
-            }
-            2 => {
-                const $N: usize = 2;
-                $body
-            }
-            3 => {
-                const $N: usize = 3;
-                $body
-            }
-            4 => {
-                const $N: usize = 4;
-                $body
-            }
-            5 => {
-                const $N: usize = 5;
-                $body
-            }
-            6 => {
-                const $N: usize = 6;
-                $body
-            }
-            7 => {
-                const $N: usize = 7;
-                $body
-            }
-            8 => {
-                const $N: usize = 8;
-                $body
-            }
-            other => Err($crate::errors::unsupported(other)),
-        }
+        ::ptc_sim::with_n!($n, $N => $body, other => Err($crate::errors::unsupported(other)))
     };
 }
 

@@ -28,6 +28,7 @@
 //! The integrator never panics: every failure is an [`ode::OdeError`].
 
 pub mod closed_loop;
+pub mod dispatch;
 pub mod disturbance;
 pub mod ode;
 pub mod plot;

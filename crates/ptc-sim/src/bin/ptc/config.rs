@@ -311,8 +311,8 @@ pub fn load(path: &Path) -> Result<Config, String> {
             None => format!("{}: {m}", path.display()),
         }
     })?;
-    if !(1..=8).contains(&cfg.n) {
-        return Err(format!("n = {}: the plant order must be in 1..=8", cfg.n));
+    if !(1..=ptc_sim::dispatch::N_MAX).contains(&cfg.n) {
+        return Err(plant_order_error(cfg.n));
     }
     if cfg.output.csv_rows != "steps" && cfg.output.csv_rows != "grid" {
         return Err(format!(
@@ -584,20 +584,10 @@ pub fn sampled_options(m: &ModeCfg, span: f64) -> Result<Option<SampledOptions>,
     }
 }
 
-/// Calls `$f::<N>($args)` for the run-time plant order `$n` (1..=8).
-#[macro_export]
-macro_rules! with_n {
-    ($n:expr, $f:ident ( $($args:expr),* )) => {
-        match $n {
-            1 => $f::<1>($($args),*),
-            2 => $f::<2>($($args),*),
-            3 => $f::<3>($($args),*),
-            4 => $f::<4>($($args),*),
-            5 => $f::<5>($($args),*),
-            6 => $f::<6>($($args),*),
-            7 => $f::<7>($($args),*),
-            8 => $f::<8>($($args),*),
-            n => Err(format!("n = {n}: the plant order must be in 1..=8")),
-        }
-    };
+/// The error for a plant order outside `1..=N_MAX`.
+pub fn plant_order_error(n: usize) -> String {
+    format!(
+        "n = {n}: the plant order must be in 1..={}",
+        ptc_sim::dispatch::N_MAX
+    )
 }

@@ -3,7 +3,6 @@
 
 use crate::common::{fmt_opt, make_dir, run_panels, write_file, Run};
 use crate::config::{self, Config};
-use crate::with_n;
 use ptc_sim::closed_loop::{simulate, simulate_sampled};
 use ptc_sim::plot::Figure;
 use serde_json::json;
@@ -72,7 +71,7 @@ fn csv(run: &Run, grid: bool) -> String {
 /// `ptc simulate CONFIG --out DIR`.
 pub fn run(config_path: &Path, out: &Path) -> Result<(), String> {
     let cfg = config::load(config_path)?;
-    let (run, tc_end, ubst, eta) = with_n!(cfg.n, run_n(&cfg))?;
+    let (run, tc_end, ubst, eta) = ptc_sim::with_n!(cfg.n, N => run_n::<N>(&cfg), n => Err(crate::config::plant_order_error(n)))?;
     make_dir(out)?;
     let stem = cfg.output.name.clone().unwrap_or_else(|| {
         config_path

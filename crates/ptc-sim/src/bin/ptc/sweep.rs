@@ -2,7 +2,6 @@
 //! the empirical least UBST over a box of initial states.
 
 use crate::config::{self, Config};
-use crate::with_n;
 use clap::Args;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use nalgebra::SVector;
@@ -155,5 +154,5 @@ fn run_n<const N: usize>(cfg: &Config, a: &SweepArgs) -> Result<(), String> {
 /// `ptc sweep ...`.
 pub fn run(a: &SweepArgs) -> Result<(), String> {
     let cfg = config::load(&a.config)?;
-    with_n!(cfg.n, run_n(&cfg, a))
+    ptc_sim::with_n!(cfg.n, N => run_n::<N>(&cfg, a), n => Err(crate::config::plant_order_error(n)))
 }
