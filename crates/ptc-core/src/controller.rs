@@ -217,12 +217,10 @@ impl<T: Real, const N: usize, W0: Law<T, N>, WL: Law<T, N>> PredefinedTimeContro
         let linear = match w0.linear_row() {
             Some(f) => {
                 // k_i = −f_{n+1−i}
-                let mut k = [0.0; N];
-                for (ki, fi) in k.iter_mut().zip(f.iter().rev()) {
-                    *ki = -fi.as_f64();
-                }
+                let mut k = -f;
+                k.as_mut_slice().reverse();
                 let margin = alpha * N as f64;
-                if !crate::hurwitz::roots_left_of(&k, margin) {
+                if !crate::hurwitz::roots_left_of(&crate::hurwitz::to_f64_array(&k), margin) {
                     return Err(Error::RootCondition { required: margin });
                 }
                 let g = aux.q_inv().transpose() * (f + aux.coefficients_rev());

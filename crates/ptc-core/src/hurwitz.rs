@@ -5,6 +5,10 @@
 //! `k = (k_1, …, k_n)`. The tests run in `f64` whatever the controller's
 //! float type, with no root finding: the Routh array's first column decides.
 
+use crate::error::{check_finite, Error};
+use crate::Real;
+use nalgebra::SVector;
+
 /// `true` if every root of `sⁿ + k_1 sⁿ⁻¹ + … + k_n` has `Re λ < 0`.
 ///
 /// Routh's reduction: a polynomial `c_0 s^m + c_1 s^(m−1) + … + c_m` with
@@ -63,6 +67,33 @@ pub fn shift<const N: usize>(k: &[f64; N], c: f64) -> [f64; N] {
                 prev = *cj;
             }
         }
+    }
+    out
+}
+
+/// The validation every law with gains `k = (k_1, …, k_n)` shares: `n >= 1`,
+/// every `k_i` finite, and `sⁿ + k_1 sⁿ⁻¹ + … + k_n` Hurwitz.
+pub(crate) fn check_hurwitz_gains<T: Real, const N: usize>(k: &SVector<T, N>) -> Result<(), Error> {
+    if N == 0 {
+        return Err(Error::UnsupportedDimension {
+            n: N,
+            supported: "n >= 1",
+        });
+    }
+    for c in k.iter() {
+        check_finite("k", *c)?;
+    }
+    if !is_hurwitz(&to_f64_array(k)) {
+        return Err(Error::NotHurwitz { name: "k" });
+    }
+    Ok(())
+}
+
+/// The components of `v` as `f64`.
+pub(crate) fn to_f64_array<T: Real, const N: usize>(v: &SVector<T, N>) -> [f64; N] {
+    let mut out = [0.0; N];
+    for (o, c) in out.iter_mut().zip(v.iter()) {
+        *o = c.as_f64();
     }
     out
 }

@@ -2,8 +2,7 @@
 
 use super::Law;
 use crate::error::{check_positive, Error};
-use crate::hurwitz::is_hurwitz;
-use crate::law::linear::to_f64_array;
+use crate::hurwitz::check_hurwitz_gains;
 use crate::real::sig;
 use crate::Real;
 use nalgebra::SVector;
@@ -48,18 +47,7 @@ impl<T: Real, const N: usize> BasinLaw<T, N> {
     /// ```
     pub fn new(k: impl Into<SVector<T, N>>, eps1: T, eps2: T) -> Result<Self, Error> {
         let k: SVector<T, N> = k.into();
-        if N == 0 {
-            return Err(Error::UnsupportedDimension {
-                n: N,
-                supported: "n >= 1",
-            });
-        }
-        for c in k.iter() {
-            crate::error::check_finite("k", *c)?;
-        }
-        if !is_hurwitz(&to_f64_array(&k)) {
-            return Err(Error::NotHurwitz { name: "k" });
-        }
+        check_hurwitz_gains(&k)?;
         let eps1 = check_positive("eps1", eps1)?;
         if eps1 >= T::one() {
             return Err(Error::OutOfRange {

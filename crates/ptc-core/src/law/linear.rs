@@ -1,8 +1,8 @@
 //! The linear law (Corollary 3, Lemma 2).
 
 use super::Law;
-use crate::error::{check_finite, Error};
-use crate::hurwitz::is_hurwitz;
+use crate::error::Error;
+use crate::hurwitz::check_hurwitz_gains;
 use crate::Real;
 use nalgebra::SVector;
 
@@ -34,18 +34,7 @@ impl<T: Real, const N: usize> LinearLaw<T, N> {
     /// ```
     pub fn new(k: impl Into<SVector<T, N>>) -> Result<Self, Error> {
         let k: SVector<T, N> = k.into();
-        if N == 0 {
-            return Err(Error::UnsupportedDimension {
-                n: N,
-                supported: "n >= 1",
-            });
-        }
-        for c in k.iter() {
-            check_finite("k", *c)?;
-        }
-        if !is_hurwitz(&to_f64_array(&k)) {
-            return Err(Error::NotHurwitz { name: "k" });
-        }
+        check_hurwitz_gains(&k)?;
         let mut row = -k;
         row.as_mut_slice().reverse();
         Ok(Self { k, row })
@@ -55,15 +44,6 @@ impl<T: Real, const N: usize> LinearLaw<T, N> {
     pub fn gains(&self) -> &SVector<T, N> {
         &self.k
     }
-}
-
-/// The components of `v` as `f64`.
-pub(crate) fn to_f64_array<T: Real, const N: usize>(v: &SVector<T, N>) -> [f64; N] {
-    let mut out = [0.0; N];
-    for (o, c) in out.iter_mut().zip(v.iter()) {
-        *o = c.as_f64();
-    }
-    out
 }
 
 impl<T: Real, const N: usize> Law<T, N> for LinearLaw<T, N> {
