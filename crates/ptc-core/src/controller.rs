@@ -96,6 +96,15 @@ pub trait Controller<T: Real, const N: usize> {
     /// The times at which the controller's formula changes (`t0 + Tc` for
     /// the predefined-time controller): a simulator must not step across them.
     fn switch_times(&self) -> [Option<T>; 2];
+
+    /// The gain `κ(t)` the controller applies at `t` (saturated at
+    /// `kappa_max`; `1` outside the window and for an autonomous
+    /// controller): what [`Controller::diagnostics`] reports as `kappa`,
+    /// without evaluating the law.
+    fn kappa(&self, t: T) -> T {
+        let _ = t;
+        T::one()
+    }
 }
 
 /// The output stage: clamps to `±u_max`, and maps a NaN to the fallback.
@@ -418,6 +427,11 @@ impl<T: Real, const N: usize, W0: Law<T, N>, WL: Law<T, N>> Controller<T, N>
 
     fn switch_times(&self) -> [Option<T>; 2] {
         [Some(self.gain.t0()), Some(self.gain.t0() + self.gain.tc())]
+    }
+
+    #[inline]
+    fn kappa(&self, t: T) -> T {
+        self.gain.kappa(t)
     }
 }
 
