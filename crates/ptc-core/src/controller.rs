@@ -154,6 +154,53 @@ fn sanitized<T: Real, const N: usize>(
     T::zero()
 }
 
+/// `κ (g_n x_n + κ (g_{n−1} x_{n−1} + … + κ g_1 x_1))`: the linear law in
+/// the window by Horner's rule in `κ` (2n flops).
+#[inline]
+fn horner<T: Real, const N: usize>(g: &SVector<T, N>, x: &SVector<T, N>, kappa: T) -> T {
+    let mut terms = g.iter().zip(x.iter()).map(|(gi, xi)| *gi * *xi);
+    let Some(first) = terms.next() else {
+        return T::zero();
+    };
+    terms.fold(first, |acc, term| acc * kappa + term) * kappa
+}
+
+/// The fast path of a law that is linear in `x` (a dot product or
+/// [`horner`] with finite coefficients and a finite `κ >= 0`): `u` itself if
+/// `|u| <= u_max`, else `None` (the caller then takes the [`sanitized`] path,
+/// which re-evaluates).
+///
+/// One comparison replaces the state check and the output stage: a NaN or
+/// ±inf component of `x` makes such a `u` NaN or ±inf (`0 · inf` is NaN,
+/// `inf + finite` is inf, `inf − inf` is NaN, and nothing maps them back to
+/// a finite value), and `|NaN| <= u_max` is false; so a `u` that passes came
+/// from a finite state and needs neither clamping nor the NaN fallback.
+#[inline]
+fn within<T: Real>(u: T, u_max: T) -> Option<T> {
+    if u.abs() <= u_max {
+        Some(u)
+    } else {
+        None
+    }
+}
+
+/// `w(x)` for a law used autonomously (`κ = 1`), sanitised; by the
+/// [`within`] fast path if the law is linear. `eval` is the law's evaluation
+/// (`eval` or `eval_on_side`, which agree for a linear law).
+#[inline]
+fn sanitized_law<T: Real, const N: usize, W: Law<T, N>>(
+    law: &W,
+    x: &SVector<T, N>,
+    u_max: T,
+    sat: &mut Saturation,
+    eval: impl Fn(&SVector<T, N>) -> T,
+) -> T {
+    if let Some(u) = law.linear_row().and_then(|f| within(f.dot(x), u_max)) {
+        return u;
+    }
+    sanitized(x, u_max, sat, eval)
+}
+
 /// `(κ, 1/κ, saturated)` inside the window.
 #[inline]
 fn window_gain<T: Real>(gain: &TimeBaseGenerator<T>, t: T) -> Option<(T, T, bool)> {
@@ -233,6 +280,12 @@ impl<T: Real, const N: usize, W0: Law<T, N>, WL: Law<T, N>> PredefinedTimeContro
                     return Err(Error::RootCondition { required: margin });
                 }
                 let g = aux.q_inv().transpose() * (f + aux.coefficients_rev());
+                if !all_finite(&g) {
+                    return Err(Error::OutOfRange {
+                        name: "k",
+                        range: "values with g = (f + a)ᵀ Q⁻¹ finite",
+                    });
+                }
                 Some(g)
             }
             None => None,
@@ -324,13 +377,7 @@ impl<T: Real, const N: usize, W0: Law<T, N>, WL: Law<T, N>> PredefinedTimeContro
         w: impl Fn(&SVector<T, N>) -> T,
     ) -> T {
         match self.linear {
-            Some(g) => {
-                let mut acc = T::zero();
-                for (gi, xi) in g.iter().zip(x.iter()) {
-                    acc = acc * kappa + *gi * *xi;
-                }
-                acc * kappa
-            }
+            Some(g) => horner(&g, x, kappa),
             None => {
                 let mut u = self.upsilon(x, kinv, w);
                 for _ in 0..N {
@@ -354,11 +401,17 @@ impl<T: Real, const N: usize, W0: Law<T, N>, WL: Law<T, N>> PredefinedTimeContro
         match window_gain(&self.gain, t) {
             Some((kappa, kinv, ksat)) => {
                 sat.kappa = ksat;
+                if let Some(u) = self
+                    .linear
+                    .and_then(|g| within(horner(&g, x, kappa), self.u_max))
+                {
+                    return u;
+                }
                 sanitized(x, self.u_max, sat, |x| {
                     self.window_law(x, kinv, kappa, |z| w0(z, kappa))
                 })
             }
-            None => sanitized(x, self.u_max, sat, wl),
+            None => sanitized_law(&self.wl, x, self.u_max, sat, wl),
         }
     }
 }
@@ -474,19 +527,21 @@ impl<T: Real, const N: usize, W: Law<T, N>> Controller<T, N> for AutonomousContr
     #[inline]
     fn control(&self, _t: T, x: &SVector<T, N>) -> T {
         let mut sat = Saturation::default();
-        sanitized(x, self.u_max, &mut sat, |x| self.law.eval(x, T::one()))
+        sanitized_law(&self.law, x, self.u_max, &mut sat, |x| {
+            self.law.eval(x, T::one())
+        })
     }
 
     fn control_on_side(&self, _t: T, x: &SVector<T, N>, side: T) -> T {
         let mut sat = Saturation::default();
-        sanitized(x, self.u_max, &mut sat, |x| {
+        sanitized_law(&self.law, x, self.u_max, &mut sat, |x| {
             self.law.eval_on_side(x, T::one(), side)
         })
     }
 
     fn diagnostics(&self, _t: T, x: &SVector<T, N>) -> Diagnostics<T> {
         let mut saturation = Saturation::default();
-        let u = sanitized(x, self.u_max, &mut saturation, |x| {
+        let u = sanitized_law(&self.law, x, self.u_max, &mut saturation, |x| {
             self.law.eval(x, T::one())
         });
         Diagnostics {

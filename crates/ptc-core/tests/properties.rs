@@ -485,3 +485,70 @@ proptest! {
         }
     }
 }
+
+/// A state component: ordinary and extreme values, and the non-finite ones a
+/// failed sensor delivers.
+fn sensor_component() -> impl Strategy<Value = f64> {
+    prop_oneof![
+        4 => component(),
+        1 => Just(f64::NAN),
+        1 => Just(f64::INFINITY),
+        1 => Just(f64::NEG_INFINITY),
+        1 => Just(f64::MAX),
+        1 => Just(-f64::MAX),
+    ]
+}
+
+/// The output contract of the module docs, for one controller at `(t, x)`:
+/// `u` finite with `|u| <= u_max`; a non-finite state gives exactly `u = 0`
+/// and is flagged; `diagnostics` agrees with `control` bit for bit.
+fn output_contract<const N: usize, C: Controller<f64, N>>(
+    c: &C,
+    u_max: f64,
+    t: f64,
+    x: [f64; N],
+) -> Result<(), TestCaseError> {
+    let xv = SVector::from(x);
+    let u = c.control(t, &xv);
+    let d = c.diagnostics(t, &xv);
+    prop_assert!(
+        u.is_finite() && u.abs() <= u_max,
+        "u({}, {:?}) = {}",
+        t,
+        x,
+        u
+    );
+    prop_assert_eq!(u.to_bits(), d.u.to_bits(), "control and diagnostics differ");
+    let finite = x.iter().all(|v| v.is_finite());
+    prop_assert_eq!(d.saturation.non_finite_state, !finite);
+    if !finite {
+        prop_assert_eq!(u, 0.0, "non-finite state {:?} gave u = {}", x, u);
+    }
+    for side in [1.0, -1.0] {
+        let us = c.control_on_side(t, &xv, side);
+        prop_assert!(us.is_finite() && us.abs() <= u_max);
+        prop_assert!(finite || us == 0.0);
+    }
+    prop_assert_eq!(
+        c.kappa(t).to_bits(),
+        d.kappa.to_bits(),
+        "kappa(t) != diagnostics"
+    );
+    Ok(())
+}
+
+proptest! {
+    #[test]
+    fn output_contract_holds_for_any_state(
+        t in time_in(10.0), x in proptest::array::uniform3(sensor_component()))
+    {
+        let lin = examples::linear::<f64>().unwrap();
+        output_contract(&lin, f64::MAX, t, x)?;
+        output_contract(&lin.with_u_max(100.0).unwrap(), 100.0, t, x)?;
+        let auto = ptc_core::AutonomousController::new(LinearLaw::<f64, 3>::new([6.0, 11.0, 6.0]).unwrap());
+        output_contract(&auto, f64::MAX, t, x)?;
+        output_contract(&auto.with_u_max(100.0).unwrap(), 100.0, t, x)?;
+        let basin = examples::basin::<f64>().unwrap();
+        output_contract(&basin, f64::MAX, 6.5 * t, x)?;
+    }
+}

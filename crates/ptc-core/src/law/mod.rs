@@ -33,7 +33,9 @@ pub trait Law<T: Real, const N: usize> {
     fn eval(&self, z: &SVector<T, N>, kappa: T) -> T;
 
     /// If the law is linear, `w(z) = f · z`, its row `f` (the controller then
-    /// uses a Horner fast path, and checks Lemma 2's root condition).
+    /// uses a Horner fast path instead of [`Law::eval`], and checks Lemma 2's
+    /// root condition). A law that returns `Some(f)` must have
+    /// `eval(z, κ) = eval_on_side(z, κ, ±1) = f · z` for every `z` and `κ`.
     fn linear_row(&self) -> Option<SVector<T, N>> {
         None
     }
