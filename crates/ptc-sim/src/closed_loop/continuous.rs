@@ -670,6 +670,7 @@ where
             samples: 0,
         },
         notes: rec.notes,
+        divergence: None,
     })
 }
 

@@ -30,6 +30,13 @@ pub struct SimOptions {
     pub grid_dt: Option<f64>,
     /// Record every accepted step (the default).
     pub record_steps: bool,
+    /// Sampled-data runs only (the continuous simulator ignores it): the run
+    /// is stopped as diverged once a state component has `|x_i|` above this
+    /// bound (or is not finite, or the held control is at the float limit),
+    /// see [`crate::closed_loop::Divergence`]. `None` (the default):
+    /// `1e12 · max(1, ‖x0‖∞)`. `Some(f64::INFINITY)`: only a non-finite
+    /// state or control counts.
+    pub divergence_bound: Option<f64>,
 }
 
 impl Default for SimOptions {
@@ -46,6 +53,7 @@ impl Default for SimOptions {
             collapse_window: 1e-6,
             grid_dt: None,
             record_steps: true,
+            divergence_bound: None,
         }
     }
 }
@@ -79,6 +87,11 @@ impl SimOptions {
         if let Some(c) = self.origin_cutoff {
             if !pos(c) {
                 return Err("origin_cutoff must be finite and > 0".into());
+            }
+        }
+        if let Some(b) = self.divergence_bound {
+            if b.is_nan() || b <= 0.0 {
+                return Err("divergence_bound must be > 0 (inf: only non-finite values)".into());
             }
         }
         if !(0.0..1.0).contains(&self.collapse_window) {

@@ -118,13 +118,17 @@ pub struct SimResult<const N: usize> {
     pub max_abs_u: f64,
     /// `max κ` over the recorded samples.
     pub max_kappa: f64,
-    /// The state at `t_end`.
+    /// The state at `t_end` (at the last sample before the divergence, if
+    /// the run diverged).
     pub x_end: SVector<f64, N>,
     /// Work counts.
     pub stats: SimStats,
     /// Notable things that happened (a phase ended by step-size collapse, the
     /// cut-off fired, sliding started), in order, for the user to read.
     pub notes: Vec<String>,
+    /// A sampled-data run that diverged: when, where and why it was stopped
+    /// (`None` for a run that went to `t_end`, and for continuous runs).
+    pub divergence: Option<super::sampled::Divergence>,
 }
 
 impl<const N: usize> SimResult<N> {

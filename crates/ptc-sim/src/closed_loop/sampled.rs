@@ -16,6 +16,49 @@ use crate::ode::{Control, Dopri5, Options, Outcome, Stats};
 use nalgebra::SVector;
 use ptc_core::Controller;
 
+/// Why a sampled-data run was stopped as diverged (component indices are
+/// 0-based: index `i` is the paper's `x_(i+1)`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DivergenceReason {
+    /// The state component is ±inf or NaN.
+    NonFiniteState(usize),
+    /// `|x_i|` exceeded the bound ([`SimOptions::divergence_bound`]).
+    BeyondBound(usize),
+    /// The law's value overflowed: the controller returned its float-limit
+    /// clamp `±f64::MAX` (or its NaN fallback). Held for one period it would
+    /// move `x_n` by `|u| h`, beyond any bound.
+    ControlOverflow,
+}
+
+/// Where, when and why a sampled-data run diverged. The run stops at `t`;
+/// the samples up to the last one within the bound are recorded (settling
+/// times reached before are kept: a sampled loop can get within `eps` and
+/// then blow up).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Divergence {
+    /// The sample time at which the criterion held.
+    pub t: f64,
+    /// Which criterion.
+    pub reason: DivergenceReason,
+    /// The state at `t` (beyond the bound or non-finite; for
+    /// [`DivergenceReason::ControlOverflow`], the last recorded state).
+    pub x: Vec<f64>,
+    /// The control held over the last period (for `ControlOverflow`, the
+    /// overflowed control at `t`).
+    pub u: f64,
+    /// The bound `|x_i|` was checked against.
+    pub bound: f64,
+    /// The gain `κ` at the last recorded sample.
+    pub kappa: f64,
+    /// The sampling period `h`: `κ h` is the loop's sampled-data gain.
+    pub h: f64,
+    /// The smallest `‖x‖₂` over the recorded samples, and its time: where
+    /// the state stopped converging and began to grow.
+    pub min_norm: f64,
+    /// The time of `min_norm`.
+    pub t_min: f64,
+}
+
 /// The sampling, sensing and actuation of a sampled-data run.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SampledOptions {
@@ -192,5 +235,6 @@ where
             samples,
         },
         notes,
+        divergence: None,
     })
 }
