@@ -15,7 +15,9 @@
 use nalgebra::SVector;
 use ptc_core::examples::{self, BASIN_X0, LINEAR_X0, POLYAKOV_X0};
 use ptc_core::Controller;
-use ptc_sim::closed_loop::{chain, simulate_sampled, SampledOptions, SimOptions, SimResult};
+use ptc_sim::closed_loop::{
+    chain, simulate_sampled, DivergenceReason, SampledOptions, SimOptions, SimResult,
+};
 use ptc_sim::disturbance::BuiltinDisturbance;
 use ptc_sim::ode::{Control, Dopri5, Options, Outcome};
 
@@ -73,18 +75,20 @@ fn stalls_at_a_floor<C: Controller<f64, 3>>(
             "{name}: never got small ({floor})"
         );
         // ...but not 0: the ZOH loop has a precision floor.
-        assert!(
-            floor > 0.0 && at_tc > 0.0,
-            "{name}: sampled state reached 0 exactly"
-        );
+        assert!(floor > 0.0, "{name}: sampled state reached 0 exactly");
         if ends_finite {
-            assert!(at_tc.is_finite());
+            assert!(at_tc.is_finite() && at_tc > 0.0, "{name}: {at_tc}");
+            assert_eq!(r.divergence, None, "{name}");
             floors.push(at_tc);
         } else {
-            // Ex:Basin1 (η = 1 − e⁻¹⁵, κ(Tc) ≈ 5e4): once κ·h is large the
-            // ZOH loop is unstable and the state grows again before Tc
-            // (measured at h = 1e-2: min 3.6e-34, then |u| hits u_max =
-            // f64::MAX and ‖x(Tc)‖ overflows). The floor is the minimum.
+            // Ex:Basin1 (η = 1 − e⁻¹⁵, κ(Tc) ≈ 5e4): as κ grows (the ZOH
+            // step in τ is κ·h) the loop turns unstable and the state grows
+            // again before Tc (measured at h = 1e-2: min 3.6e-34 at t =
+            // 44.36, stopped as diverged at t = 64.35). The floor is the
+            // minimum.
+            if let Some(d) = &r.divergence {
+                assert!(d.t < tc && d.min_norm == floor, "{name}: {d:?}");
+            }
             floors.push(floor);
         }
     }
@@ -257,4 +261,132 @@ fn noise_and_saturation_are_seeded() {
     let (a, b, c) = (run(1), run(1), run(2));
     assert_eq!(a.steps, b.steps);
     assert_ne!(a.steps.x, c.steps.x);
+}
+
+/// Every recorded sample of a run is finite and within the divergence
+/// bound; `x_end` is the last one.
+fn recorded_within<const N: usize>(what: &str, r: &SimResult<N>, bound: f64) {
+    for (t, x) in r.steps.t.iter().zip(&r.steps.x) {
+        assert!(
+            x.iter().all(|v| v.is_finite() && v.abs() <= bound),
+            "{what}: recorded x({t}) = {x:?} beyond {bound:e}"
+        );
+    }
+    assert!(r.steps.u.iter().all(|u| u.is_finite()), "{what}: u");
+    assert_eq!(Some(&r.x_end), r.steps.x.last(), "{what}: x_end");
+}
+
+#[test]
+fn a_converging_sampled_loop_reports_no_divergence() {
+    // Ex:Linear sampled every 1 ms, on to t = 12 under w_L after Tc = 10.
+    let ctrl = examples::linear::<f64>().unwrap();
+    let x0 = SVector::from(LINEAR_X0[0]);
+    let r = simulate_sampled(
+        &ctrl,
+        &BuiltinDisturbance::Zero,
+        x0,
+        &opts(12.0),
+        &SampledOptions::new(1e-3),
+    )
+    .unwrap();
+    let (t3, t6) = (r.settling_time(1e-3), r.settling_time(1e-6));
+    eprintln!(
+        "linear h = 1e-3: t_settle(1e-3) = {t3:?}, t_settle(1e-6) = {t6:?}, ||x(12)|| = {:.3e}, notes {:?}",
+        r.x_end.norm(),
+        r.notes
+    );
+    assert_eq!(r.divergence, None);
+    assert!(
+        !r.notes.iter().any(|n| n.contains("diverged")),
+        "{:?}",
+        r.notes
+    );
+    // Within 1e-3 before Tc; below the sampled floor at Tc only under w_L
+    // (measured: 1e-6 at t = 11.265).
+    assert!(t3.is_some_and(|t| t < 10.0), "{t3:?}");
+    assert!(t6.is_some_and(|t| t < 12.0), "{t6:?}");
+    assert_eq!(*r.steps.t.last().unwrap(), 12.0);
+    assert!(r.x_end.norm() < 1e-6, "{}", r.x_end.norm());
+    recorded_within("linear", &r, 1e12 * 50.0);
+}
+
+#[test]
+fn a_slowly_sampled_loop_is_stopped_as_diverged_with_where_and_when() {
+    // The Aldana-López law of Ex:Polyakov, autonomous, from x0 = (10, 10):
+    // its gain grows with |x| (q = 3, k = 1.5), so a ZOH loop is stable only
+    // where h times that gain is small. h = 1e-4 settles; h = 1e-3 blows up
+    // within a few samples (measured: stopped at t = 3 ms).
+    let ctrl = examples::polyakov_autonomous::<f64>().unwrap();
+    let x0 = SVector::from(POLYAKOV_X0[1]);
+    let zero = BuiltinDisturbance::Zero;
+    let fast = simulate_sampled(&ctrl, &zero, x0, &opts(5.0), &SampledOptions::new(1e-4)).unwrap();
+    assert_eq!(fast.divergence, None);
+    assert!(fast.settling_time(1e-3).is_some_and(|t| t < 5.0));
+    let r = simulate_sampled(&ctrl, &zero, x0, &opts(5.0), &SampledOptions::new(1e-3)).unwrap();
+    let d = r.divergence.as_ref().expect("h = 1e-3 diverges");
+    eprintln!("polyakov autonomous h = 1e-3: {d}");
+    let bound = 1e12 * 10.0; // the default: 1e12 max(1, ||x0||_inf)
+    assert_eq!(d.bound, bound);
+    assert!(d.t > 0.0 && d.t < 0.01, "{d:?}");
+    let i = d.component().unwrap();
+    assert!(matches!(d.reason, DivergenceReason::BeyondBound(_)));
+    assert!(d.x[i].abs() > bound && d.x.len() == 2);
+    assert_eq!(d.h, 1e-3);
+    // Stopped there: the samples before it are recorded, within the bound.
+    assert!(*r.steps.t.last().unwrap() < d.t);
+    assert!((d.t - r.steps.t.last().unwrap() - 1e-3).abs() < 1e-12);
+    recorded_within("polyakov autonomous", &r, bound);
+    assert_eq!(r.settling_time(1e-3), None);
+    assert!(
+        r.notes.iter().any(|n| n.contains("diverged at t =")),
+        "{:?}",
+        r.notes
+    );
+
+    // The redesigned Ex:Basin1: in tau the ZOH step is kappa h, which grows
+    // with t. Measured: the state falls to 3.6e-34 at t = 44.36, then grows
+    // again and is stopped at t = 64.35 (kappa = 1.5), before Tc = 65.
+    let basin = examples::basin::<f64>().unwrap();
+    let r = simulate_sampled(
+        &basin,
+        &zero,
+        SVector::from(BASIN_X0[0]),
+        &opts(70.0),
+        &SampledOptions::new(1e-2),
+    )
+    .unwrap();
+    let d = r
+        .divergence
+        .as_ref()
+        .expect("Ex:Basin1 at h = 1e-2 diverges");
+    eprintln!("basin h = 1e-2: {d}");
+    assert!(d.t < 65.0 && d.t > d.t_min, "{d:?}");
+    assert!(d.min_norm < 1e-20, "{d:?}");
+    assert!(d.max_kappa > 1.0 && d.kappa == d.max_kappa, "{d:?}");
+    assert!(r.settling_time(1e-6).is_some_and(|t| t < d.t));
+    recorded_within("basin", &r, d.bound);
+
+    // A user bound stops it earlier; an infinite one only at a non-finite
+    // state or an overflowed control.
+    let with_bound = |b: f64| {
+        let o = SimOptions {
+            divergence_bound: Some(b),
+            ..opts(70.0)
+        };
+        let s = SampledOptions::new(1e-2);
+        let r = simulate_sampled(&basin, &zero, SVector::from(BASIN_X0[0]), &o, &s).unwrap();
+        r.divergence.unwrap()
+    };
+    let e = with_bound(1e3);
+    assert!(e.t <= d.t && e.bound == 1e3, "{e:?}");
+    let f = with_bound(f64::INFINITY);
+    eprintln!("basin h = 1e-2, no bound: {f}");
+    assert!(f.t >= d.t, "{f:?}");
+    assert!(
+        matches!(
+            f.reason,
+            DivergenceReason::NonFiniteState(_) | DivergenceReason::ControlOverflow
+        ),
+        "{f:?}"
+    );
 }

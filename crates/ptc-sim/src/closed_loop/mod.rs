@@ -12,4 +12,6 @@ pub use continuous::simulate;
 pub use options::SimOptions;
 pub use plant::{chain, chain_zoh_step};
 pub use result::{Mode, Settling, SimError, SimResult, SimStats, Trajectory};
-pub use sampled::{simulate_sampled, Divergence, DivergenceReason, SampledOptions};
+pub use sampled::{
+    simulate_sampled, Divergence, DivergenceReason, SampledOptions, DEFAULT_DIVERGENCE_RATIO,
+};

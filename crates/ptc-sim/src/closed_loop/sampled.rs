@@ -15,6 +15,14 @@ use crate::disturbance::{uniform_pm1, Disturbance};
 use crate::ode::{Control, Dopri5, Options, Outcome, Stats};
 use nalgebra::SVector;
 use ptc_core::Controller;
+use std::fmt;
+
+/// The default divergence bound, relative: `|x_i| > 1e12 · max(1, ‖x0‖∞)`.
+/// A converging loop's transient stays many decades below it (the paper's
+/// examples peak within a factor 1e3 of `‖x0‖∞`), and an unstable ZOH loop
+/// grows geometrically, so it crosses the bound a few dozen samples after the
+/// growth becomes visible, long before `f64` overflows.
+pub const DEFAULT_DIVERGENCE_RATIO: f64 = 1e12;
 
 /// Why a sampled-data run was stopped as diverged (component indices are
 /// 0-based: index `i` is the paper's `x_(i+1)`).
@@ -50,6 +58,9 @@ pub struct Divergence {
     pub bound: f64,
     /// The gain `κ` at the last recorded sample.
     pub kappa: f64,
+    /// The largest `κ` over the recorded samples (`max_kappa · h` near or
+    /// above 1 is where a ZOH predefined-time loop loses stability).
+    pub max_kappa: f64,
     /// The sampling period `h`: `κ h` is the loop's sampled-data gain.
     pub h: f64,
     /// The smallest `‖x‖₂` over the recorded samples, and its time: where
@@ -109,10 +120,106 @@ impl SampledOptions {
     }
 }
 
+impl Divergence {
+    /// The index (0-based) of the offending state component, if a state
+    /// criterion fired.
+    pub fn component(&self) -> Option<usize> {
+        match self.reason {
+            DivergenceReason::NonFiniteState(i) | DivergenceReason::BeyondBound(i) => Some(i),
+            DivergenceReason::ControlOverflow => None,
+        }
+    }
+}
+
+impl fmt::Display for Divergence {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let value = |i: usize| self.x.get(i).copied().unwrap_or(f64::NAN);
+        write!(f, "the sampled loop diverged at t = {}: ", self.t)?;
+        match self.reason {
+            DivergenceReason::NonFiniteState(i) => write!(f, "x{} = {}", i + 1, value(i))?,
+            DivergenceReason::BeyondBound(i) => write!(
+                f,
+                "|x{}| = {:.3e} > {:.3e} (divergence_bound)",
+                i + 1,
+                value(i).abs(),
+                self.bound
+            )?,
+            DivergenceReason::ControlOverflow => write!(f, "the control overflowed")?,
+        }
+        write!(
+            f,
+            "; held u = {:.3e}, kappa = {:.4e} at the last sample; h = {}, max kappa h = {:.3e}; \
+             ||x|| was smallest ({:.3e}) at t = {}",
+            self.u,
+            self.kappa,
+            self.h,
+            self.max_kappa * self.h,
+            self.min_norm,
+            self.t_min,
+        )
+    }
+}
+
+/// The divergence criterion on a state: the first non-finite component,
+/// else the first with `|x_i| > bound`.
+fn state_diverged<const N: usize>(x: &SVector<f64, N>, bound: f64) -> Option<DivergenceReason> {
+    if let Some(i) = x.iter().position(|v| !v.is_finite()) {
+        return Some(DivergenceReason::NonFiniteState(i));
+    }
+    x.iter()
+        .position(|v| v.abs() > bound)
+        .map(DivergenceReason::BeyondBound)
+}
+
+/// What a divergence report needs from the samples so far.
+struct Watch {
+    bound: f64,
+    h: f64,
+    /// The control and gain of the last recorded sample, the largest gain.
+    u: f64,
+    kappa: f64,
+    max_kappa: f64,
+    /// The smallest `‖x‖₂` so far, and when.
+    min_norm: f64,
+    t_min: f64,
+}
+
+impl Watch {
+    fn report<const N: usize>(
+        &self,
+        t: f64,
+        reason: DivergenceReason,
+        x: &SVector<f64, N>,
+        u: f64,
+    ) -> Divergence {
+        Divergence {
+            t,
+            reason,
+            x: x.iter().copied().collect(),
+            u,
+            bound: self.bound,
+            kappa: self.kappa,
+            max_kappa: self.max_kappa,
+            h: self.h,
+            min_norm: self.min_norm,
+            t_min: self.t_min,
+        }
+    }
+}
+
 /// Simulates the sampled-data loop over `[opts.t_start, opts.t_end]`.
 /// Every sample is recorded (`steps`); settling times are the first sample
 /// with `‖x‖₂ <= eps` (sample resolution). `rtol`/`atol` apply to the
 /// integration between samples when `δ ≢ 0`.
+///
+/// A sampled loop can diverge (a predefined-time law sampled too slowly near
+/// `Tc`, where `κ h ≫ 1`; a fixed-time law sampled at a large state). The
+/// run then stops at the first sample where a state component is not
+/// finite or exceeds [`SimOptions::divergence_bound`] (default
+/// `1e12 · max(1, ‖x0‖∞)`), or where the controller's output overflowed,
+/// and returns `Ok` with [`SimResult::divergence`] set (and a note): the
+/// samples up to there are kept. `Err` is for invalid input and integrator
+/// failures only.
 pub fn simulate_sampled<C, D, const N: usize>(
     ctrl: &C,
     dist: &D,
@@ -130,6 +237,14 @@ where
         .map_err(SimError::InvalidInput)?;
     if x0.iter().any(|v| !v.is_finite()) {
         return Err(SimError::InvalidInput("x0 must be finite".into()));
+    }
+    let bound = opts
+        .divergence_bound
+        .unwrap_or(DEFAULT_DIVERGENCE_RATIO * x0.amax().max(1.0));
+    if x0.amax() > bound {
+        return Err(SimError::InvalidInput(format!(
+            "x0 is beyond divergence_bound = {bound:e}"
+        )));
     }
     let h = sampling.h;
     let exact = dist.is_zero();
@@ -152,19 +267,41 @@ where
         .map(|&eps| Settling { eps, t: None })
         .collect();
     let (mut max_abs_u, mut max_kappa) = (0.0f64, 0.0f64);
+    let mut watch = Watch {
+        bound,
+        h,
+        u: 0.0,
+        kappa: 1.0,
+        max_kappa: 0.0,
+        min_norm: f64::INFINITY,
+        t_min: opts.t_start,
+    };
     let mut x = x0;
     let mut k: u64 = 0;
     let mut samples = 0usize;
     let mut saturated = 0usize;
+    let mut divergence = None;
     loop {
         let t = opts.t_start + h * k as f64;
-        if t > opts.t_end + 1e-12 * h {
+        // Past the end: `x` is the state at `t_end` (not a sample time when
+        // `t_end` is not a multiple of `h`), checked but not recorded.
+        let past_end = t > opts.t_end + 1e-12 * h;
+        if let Some(reason) = state_diverged(&x, bound) {
+            let t = if past_end { opts.t_end } else { t };
+            divergence = Some(watch.report(t, reason, &x, watch.u));
             break;
         }
+        if past_end {
+            break;
+        }
+        let norm = x.norm();
         for s in settling.iter_mut() {
-            if s.t.is_none() && x.norm() <= s.eps {
+            if s.t.is_none() && norm <= s.eps {
                 s.t = Some(t);
             }
+        }
+        if norm < watch.min_norm {
+            (watch.min_norm, watch.t_min) = (norm, t);
         }
         let mut measured = x;
         if let Some((a, seed)) = sampling.noise {
@@ -185,6 +322,12 @@ where
         max_abs_u = max_abs_u.max(u.abs());
         max_kappa = max_kappa.max(d.kappa);
         steps.push(t, x, u, d.kappa, d.tau, d.phase, Mode::Sampled);
+        (watch.u, watch.kappa, watch.max_kappa) = (u, d.kappa, max_kappa);
+        if u.is_nan() || u.abs() >= f64::MAX || d.saturation.nan_fallback {
+            let reason = DivergenceReason::ControlOverflow;
+            divergence = Some(watch.report(t, reason, &x, u));
+            break;
+        }
         let t_next = opts.t_start + h * (k + 1) as f64;
         if t >= opts.t_end {
             break;
@@ -206,12 +349,6 @@ where
                 }
             }
         };
-        if x.iter().any(|v| !v.is_finite()) {
-            return Err(SimError::Integrator {
-                t: t_next,
-                message: "the sampled loop diverged to a non-finite state (h too large?)".into(),
-            });
-        }
         k += 1;
     }
     let mut notes = Vec::new();
@@ -220,13 +357,20 @@ where
             "{saturated} of {samples} samples saturated at u_sat"
         ));
     }
+    if let Some(d) = &divergence {
+        notes.push(d.to_string());
+    }
+    let x_end = match divergence {
+        Some(_) => steps.x.last().copied().unwrap_or(x0),
+        None => x,
+    };
     Ok(SimResult {
         steps,
         grid: None,
         settling,
         max_abs_u,
         max_kappa,
-        x_end: x,
+        x_end,
         stats: SimStats {
             ode: ode.as_ref().map(|o| o.stats()).unwrap_or(Stats::default()),
             control_evals: samples,
@@ -235,6 +379,6 @@ where
             samples,
         },
         notes,
-        divergence: None,
+        divergence,
     })
 }

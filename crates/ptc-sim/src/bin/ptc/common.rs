@@ -1,6 +1,6 @@
 //! Size-erased run records and figure building shared by the subcommands.
 
-use ptc_sim::closed_loop::{SimResult, Trajectory};
+use ptc_sim::closed_loop::{Divergence, SimResult, Trajectory};
 use ptc_sim::plot::{Figure, Panel, Scale, Series};
 use std::path::Path;
 
@@ -54,6 +54,8 @@ pub struct Run {
     pub samples: usize,
     /// The simulator's notes.
     pub notes: Vec<String>,
+    /// A sampled-data run that diverged: where, when and why it stopped.
+    pub divergence: Option<Divergence>,
     /// Wall time of the simulation in seconds.
     pub wall_s: f64,
 }
@@ -100,6 +102,7 @@ impl Run {
             mode_changes: r.stats.mode_changes,
             samples: r.stats.samples,
             notes: r.notes.clone(),
+            divergence: r.divergence.clone(),
             wall_s,
         }
     }

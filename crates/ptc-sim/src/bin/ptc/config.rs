@@ -190,6 +190,9 @@ pub enum ModeCfg {
         noise_seed: u64,
         /// Actuator saturation.
         u_sat: Option<f64>,
+        /// Stop as diverged once some `|x_i|` exceeds this (default
+        /// `1e12 max(1, ||x0||_inf)`).
+        divergence_bound: Option<f64>,
     },
 }
 
@@ -563,8 +566,12 @@ pub fn sim_options(s: &SimCfg) -> Result<SimOptions, String> {
     Ok(o)
 }
 
-/// The sampled-data options, if sampled (validated against the span).
-pub fn sampled_options(m: &ModeCfg, span: f64) -> Result<Option<SampledOptions>, String> {
+/// The sampled-data options, if sampled (validated against the span of
+/// `opts`, which gets the mode's `divergence_bound`).
+pub fn sampled_options(
+    m: &ModeCfg,
+    opts: &mut SimOptions,
+) -> Result<Option<SampledOptions>, String> {
     match *m {
         ModeCfg::Continuous => Ok(None),
         ModeCfg::Sampled {
@@ -572,13 +579,17 @@ pub fn sampled_options(m: &ModeCfg, span: f64) -> Result<Option<SampledOptions>,
             noise,
             noise_seed,
             u_sat,
+            divergence_bound,
         } => {
             let s = SampledOptions {
                 h,
                 noise: noise.map(|a| (a, noise_seed)),
                 u_sat,
             };
-            s.validate(span).map_err(|e| format!("mode: {e}"))?;
+            s.validate(opts.t_end - opts.t_start)
+                .map_err(|e| format!("mode: {e}"))?;
+            opts.divergence_bound = divergence_bound;
+            opts.validate().map_err(|e| format!("mode: {e}"))?;
             Ok(Some(s))
         }
     }

@@ -3,7 +3,7 @@
 
 use crate::common::{fmt_opt, make_dir, run_panels, write_file, Run};
 use crate::config::{self, Config};
-use ptc_sim::closed_loop::{simulate, simulate_sampled};
+use ptc_sim::closed_loop::{simulate, simulate_sampled, Divergence, DivergenceReason};
 use ptc_sim::plot::Figure;
 use serde_json::json;
 use std::fmt::Write as _;
@@ -16,8 +16,8 @@ type RunInfo = (Run, Option<f64>, Option<f64>, Option<f64>);
 fn run_n<const N: usize>(cfg: &Config) -> Result<RunInfo, String> {
     let built = config::build_controller::<N>(cfg)?;
     let dist = config::build_disturbance(&cfg.disturbance)?;
-    let opts = config::sim_options(&cfg.sim)?;
-    let sampled = config::sampled_options(&cfg.mode, opts.t_end - opts.t_start)?;
+    let mut opts = config::sim_options(&cfg.sim)?;
+    let sampled = config::sampled_options(&cfg.mode, &mut opts)?;
     let x0v = cfg
         .x0
         .as_ref()
@@ -68,6 +68,37 @@ fn csv(run: &Run, grid: bool) -> String {
     s
 }
 
+/// The JSON record of a divergence (components 1-based, as in the CSV).
+fn divergence_json(d: &Divergence) -> serde_json::Value {
+    let reason = match d.reason {
+        DivergenceReason::NonFiniteState(_) => "non_finite_state",
+        DivergenceReason::BeyondBound(_) => "beyond_bound",
+        DivergenceReason::ControlOverflow => "control_overflow",
+    };
+    // JSON has no inf/NaN: non-finite components are written as strings.
+    let x: Vec<serde_json::Value> =
+        d.x.iter()
+            .map(|v| match serde_json::Number::from_f64(*v) {
+                Some(n) => serde_json::Value::Number(n),
+                None => json!(v.to_string()),
+            })
+            .collect();
+    json!({
+        "t": d.t,
+        "reason": reason,
+        "component": d.component().map(|i| i + 1),
+        "x": x,
+        "u": d.u,
+        "bound": d.bound,
+        "kappa": d.kappa,
+        "max_kappa": d.max_kappa,
+        "h": d.h,
+        "min_norm": d.min_norm,
+        "t_min": d.t_min,
+        "message": d.to_string(),
+    })
+}
+
 /// `ptc simulate CONFIG --out DIR`.
 pub fn run(config_path: &Path, out: &Path) -> Result<(), String> {
     let cfg = config::load(config_path)?;
@@ -112,6 +143,7 @@ pub fn run(config_path: &Path, out: &Path) -> Result<(), String> {
                 "wall_time_s": run.wall_s,
             },
             "notes": run.notes,
+            "divergence": run.divergence.as_ref().map(divergence_json),
         });
         let p = out.join(format!("{stem}.json"));
         let text = serde_json::to_string_pretty(&j).map_err(|e| e.to_string())?;
@@ -119,7 +151,10 @@ pub fn run(config_path: &Path, out: &Path) -> Result<(), String> {
         files.push(p.display().to_string());
     }
     if cfg.output.png || cfg.output.svg {
-        let title = cfg.title.clone().unwrap_or_else(|| stem.clone());
+        let mut title = cfg.title.clone().unwrap_or_else(|| stem.clone());
+        if let Some(d) = &run.divergence {
+            let _ = write!(title, " (diverged at t = {})", d.t);
+        }
         let vline = tc_end.map(|t| (t, format!("t0 + Tc = {t}")));
         let panels = run_panels(&run, &title, (cfg.sim.t_start, cfg.sim.t_end), vline);
         let fig = Figure {
@@ -155,7 +190,13 @@ pub fn run(config_path: &Path, out: &Path) -> Result<(), String> {
         run.rejected,
         run.wall_s * 1e3
     );
-    for n in &run.notes {
+    match &run.divergence {
+        Some(d) => println!("outcome   = {d}"),
+        None => println!("outcome   = ran to t_end = {}", cfg.sim.t_end),
+    }
+    // The divergence note is the outcome line above.
+    let outcome = run.divergence.as_ref().map(|d| d.to_string());
+    for n in run.notes.iter().filter(|n| Some(*n) != outcome.as_ref()) {
         println!("note: {n}");
     }
     for f in &files {
