@@ -125,7 +125,7 @@ macro_rules! hand {
             }
 
             /// Ex:Basin1 written out: `y = Ω⁻¹ x`, `z = Q⁻¹ y`, the six signed
-            /// powers, `υ = w + ā·z`, `u = κ³ υ`, the output clamp; `w_L`
+            /// powers (three `ln`, six `exp`), `υ = w + ā·z`, `u = κ³ υ`, the output clamp; `w_L`
             /// after the window.
             #[derive(Debug, Clone, Copy)]
             pub struct HandBasin3 {
@@ -211,9 +211,9 @@ macro_rules! hand {
                         let s1 = z1 * self.scale[0];
                         let s2 = z2 * self.scale[1];
                         let s3 = z3 * self.scale[2];
-                        let w = self.coef[0] * (sig(s1, self.pl[0]) + sig(s1, self.ph[0]))
-                            + self.coef[1] * (sig(s2, self.pl[1]) + sig(s2, self.ph[1]))
-                            + self.coef[2] * (sig(s3, self.pl[2]) + sig(s3, self.ph[2]));
+                        let w = self.coef[0] * sig_pair(s1, self.pl[0], self.ph[0])
+                            + self.coef[1] * sig_pair(s2, self.pl[1], self.ph[1])
+                            + self.coef[2] * sig_pair(s3, self.pl[2], self.ph[2]);
                         let ups = w + self.a_rev[0] * z1 + self.a_rev[1] * z2 + self.a_rev[2] * z3;
                         ups * kappa * kappa * kappa
                     } else {
@@ -224,14 +224,23 @@ macro_rules! hand {
                 }
             }
 
-            /// `|s|^p sign(s)`, `0` at `0`.
+            /// `(|s|^a + |s|^b) sign(s)` sharing `L = ln|s|`: `e^(aL) + e^(bL)`
+            /// (as `ptc_core::real::sig_pair`), `0` at `0`; `powf` if that
+            /// overflows.
             #[inline(always)]
-            fn sig(s: $t, p: $t) -> $t {
+            fn sig_pair(s: $t, a: $t, b: $t) -> $t {
                 if s == 0.0 {
-                    0.0
-                } else {
-                    s.abs().powf(p).copysign(s)
+                    return 0.0;
                 }
+                let m = s.abs();
+                let l = m.ln();
+                let r = (a * l).exp() + (b * l).exp();
+                let r = if r.is_finite() || s.is_nan() {
+                    r
+                } else {
+                    m.powf(a) + m.powf(b)
+                };
+                r.copysign(s)
             }
 
             /// Clamp to `±u_max`, NaN → 0.

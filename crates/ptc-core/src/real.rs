@@ -88,6 +88,44 @@ pub fn sig<T: Real>(s: T, p: T) -> T {
     }
 }
 
+/// `sig(s, a) + sig(s, b)` with one logarithm: `sign(s) (e^(a L) + e^(b L))`,
+/// `L = ln|s|` (1 `ln` + 2 `exp` instead of 2 `powf`).
+///
+/// Accuracy, for finite `a`, `b` and `s ≠ 0`: `L` is rounded once (relative
+/// error ≤ ε) and `a·L` once more, so each exponent is off by at most
+/// `2 ε |a L|` absolutely, which `exp` turns into a relative error of each
+/// term of at most `(2 |a L| + 1) ε` (first order; ε the machine epsilon).
+/// The sum of the two same-signed terms has relative error at most
+/// `(2 max(|a|, |b|) |L| + 2) ε`: `≤ 100 ε` for `|s| ∈ [1e-20, 1e20]` and
+/// exponents `≤ 1`, `≤ 3200 ε` (7e-13 in f64) for `|s| ∈ [1e-300, 1e300]`
+/// and exponents `≤ 2.3` (the Basin law's tests check this bound against
+/// `powf` over that range in f64 and f32; worst seen in f64: 553 ε). `powf`
+/// itself is accurate to about 1 ulp: this is the price of sharing the
+/// logarithm.
+///
+/// Never NaN or ∞ where `sig(s, a) + sig(s, b)` is finite: `s = 0` gives 0,
+/// and a non-finite result (an exponent at the overflow threshold, where the
+/// rounded exponent may cross it) is recomputed with `powf`. A NaN `s` gives
+/// NaN, as `sig` does.
+#[inline]
+pub fn sig_pair<T: Real>(s: T, a: T, b: T) -> T {
+    if s == T::zero() {
+        return T::zero();
+    }
+    let l = s.abs().ln();
+    let m = (a * l).exp() + (b * l).exp();
+    let m = if m.finite() || s.nan() {
+        m
+    } else {
+        s.abs().powf(a) + s.abs().powf(b)
+    };
+    if s < T::zero() {
+        -m
+    } else {
+        m
+    }
+}
+
 /// `sign(s)` with `sign(0) = 0` (and `sign(NaN) = 0`).
 #[inline]
 pub fn sign<T: Real>(s: T) -> T {

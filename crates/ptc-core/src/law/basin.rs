@@ -3,7 +3,7 @@
 use super::Law;
 use crate::error::{check_positive, Error};
 use crate::hurwitz::check_hurwitz_gains;
-use crate::real::sig;
+use crate::real::sig_pair;
 use crate::Real;
 use nalgebra::SVector;
 
@@ -157,12 +157,118 @@ impl<T: Real, const N: usize> Law<T, N> for BasinLaw<T, N> {
             ) else {
                 continue;
             };
-            let s = zi * si;
-            w += ci * (sig(s, pl) + sig(s, ph));
+            // `sig(s, pl) + sig(s, ph)` sharing `ln|s|` (3 ln + 6 exp per
+            // call for n = 3 instead of 6 powf; accuracy in `sig_pair`).
+            w += ci * sig_pair(zi * si, pl, ph);
         }
         w
     }
     fn settling_bound(&self) -> Option<T> {
         self.t_bbf.map(|t| t / self.rho)
+    }
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used, clippy::indexing_slicing)]
+mod tests {
+    extern crate std;
+    use crate::real::{sig, sig_pair};
+    use crate::Real;
+    use std::eprintln;
+
+    /// Exponent pairs spanning the Basin exponents' range: `p_low` in
+    /// `(0, 1]`, `p_high` in `[1, n]` (here up to 2.3), Ex:Basin1's included.
+    const PAIRS: [(f64, f64); 6] = [
+        (0.8636363636363636, 1.1666666666666667),
+        (0.9090909090909091, 1.105263157894737),
+        (0.95, 1.05),
+        (0.05, 2.3),
+        (0.5, 1.0),
+        (1.0, 1.0),
+    ];
+
+    /// `sig_pair(s, a, b)` against `sig(s, a) + sig(s, b)` (two `powf`):
+    /// equal if that is not finite, else within the documented bound
+    /// `(2 max(a, b) |ln|s|| + 2) ε` plus 2 ε for `powf`'s own rounding.
+    /// Returns the relative error in units of ε.
+    fn check_against_powf<T: Real>(s: T, a: T, b: T) -> f64 {
+        let want = sig(s, a) + sig(s, b);
+        let got = sig_pair(s, a, b);
+        if !want.finite() {
+            assert!(
+                got == want,
+                "s = {}: {} vs {}",
+                s.as_f64(),
+                got.as_f64(),
+                want.as_f64()
+            );
+            return 0.0;
+        }
+        let rel = ((got - want).abs() / want.abs()).as_f64() / T::EPSILON.as_f64();
+        let bound = 2.0 * a.max(b).as_f64() * s.abs().ln().abs().as_f64() + 4.0;
+        assert!(
+            rel <= bound,
+            "s = {:e}, ({}, {}): {rel} eps > {bound} eps",
+            s.as_f64(),
+            a.as_f64(),
+            b.as_f64()
+        );
+        rel
+    }
+
+    /// Over `|s|` from 1e-300 to 1e300 (f64) and 1e-37 to 1e37 (f32), both
+    /// signs.
+    #[test]
+    fn sig_pair_matches_powf_within_its_bound() {
+        let mut worst = 0.0f64;
+        for &(a, b) in &PAIRS {
+            for k in -30_000..=30_000 {
+                let m = 10f64.powf(f64::from(k) * 0.01);
+                for s in [m, -m] {
+                    worst = worst.max(check_against_powf(s, a, b));
+                }
+            }
+            for k in -3_700..=3_700 {
+                let m = 10f32.powf(k as f32 * 0.01);
+                for s in [m, -m] {
+                    check_against_powf(s, a as f32, b as f32);
+                }
+            }
+        }
+        eprintln!("worst relative error (f64): {worst:.0} eps");
+    }
+
+    /// No NaN or ∞ where `sig + sig` has none: zero, subnormal, huge and
+    /// extreme arguments; NaN and ∞ propagate as with `sig`.
+    #[test]
+    fn sig_pair_is_total_like_sig() {
+        let specials = [
+            0.0,
+            -0.0,
+            f64::MIN_POSITIVE,
+            5e-324,
+            -1e-310,
+            1e300,
+            -1e308,
+            f64::MAX,
+            -f64::MAX,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+        ];
+        for &(a, b) in &PAIRS {
+            for s in specials {
+                let want = sig(s, a) + sig(s, b);
+                let got = sig_pair(s, a, b);
+                assert_eq!(got.is_finite(), want.is_finite(), "s = {s:e}, ({a}, {b})");
+                if want.is_finite() && want != 0.0 {
+                    assert!((got - want).abs() <= 1e-12 * want.abs(), "s = {s:e}");
+                } else {
+                    assert_eq!(got, want, "s = {s:e}, ({a}, {b})");
+                }
+            }
+            assert!(sig_pair(f64::NAN, a, b).is_nan());
+        }
+        assert_eq!(sig_pair(0.0f32, 0.9, 1.1), 0.0);
+        assert!(sig_pair(f32::MAX, 1.0, 0.5).is_finite());
     }
 }
