@@ -68,6 +68,19 @@ struct Run<'a, C: ?Sized, D: ?Sized, const N: usize> {
     sigma_evals: Cell<usize>,
     /// Last solution of the sliding surface for `x_n` (initial guess).
     guess: Cell<f64>,
+    /// The last law evaluation `(t, x, side, u)`: the integrator's last
+    /// stage is `f(t_new, x_new)` (FSAL), so the recorder's `u` at the end
+    /// of a step is this value, not a second evaluation of the law.
+    last_u: Cell<Option<LastControl<N>>>,
+}
+
+/// One evaluation of the law: `u` at `(t, x)` with the law held on `side`.
+#[derive(Debug, Clone, Copy)]
+struct LastControl<const N: usize> {
+    t: f64,
+    x: SVector<f64, N>,
+    side: f64,
+    u: f64,
 }
 
 impl<C: Controller<f64, N> + ?Sized, D: Disturbance + ?Sized, const N: usize> Run<'_, C, D, N> {
@@ -77,8 +90,15 @@ impl<C: Controller<f64, N> + ?Sized, D: Disturbance + ?Sized, const N: usize> Ru
     }
 
     fn control(&self, t: f64, x: &SVector<f64, N>, side: f64) -> f64 {
+        if let Some(last) = self.last_u.get() {
+            if last.t == t && last.side == side && last.x == *x {
+                return last.u;
+            }
+        }
         self.control_evals.set(self.control_evals.get() + 1);
-        self.ctrl.control_on_side(t, x, side)
+        let u = self.ctrl.control_on_side(t, x, side);
+        self.last_u.set(Some(LastControl { t, x: *x, side, u }));
+        u
     }
 
     /// `x' = f(t, x)` with the law held on `side`.
@@ -263,8 +283,10 @@ impl<const N: usize> Recorder<N> {
                 mode,
             );
         } else {
+            // Only the maxima: `kappa(t)` costs no law evaluation (the
+            // diagnostics would cost one more, and a logarithm for `τ`).
             self.max_abs_u = self.max_abs_u.max(u.abs());
-            self.max_kappa = self.max_kappa.max(ctrl.diagnostics(t, x).kappa);
+            self.max_kappa = self.max_kappa.max(ctrl.kappa(t));
         }
     }
 
@@ -358,6 +380,7 @@ where
         control_evals: Cell::new(0),
         sigma_evals: Cell::new(0),
         guess: Cell::new(f64::NAN),
+        last_u: Cell::new(None),
     };
     let mut rec = Recorder {
         steps: Trajectory::default(),
