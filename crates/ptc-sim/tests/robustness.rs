@@ -1,7 +1,8 @@
 //! Robustness of the continuous and sampled simulators: Ex:Linear ends phase
 //! 1 cleanly at the expected step-size collapse (a note, no error); no run
-//! of the paper's examples records a NaN or an infinity; invalid options and
-//! initial states are errors, not panics.
+//! of the paper's examples records a NaN or an infinity (a diverging sampled
+//! run stops first); invalid options and initial states are errors, not
+//! panics.
 #![allow(
     clippy::unwrap_used,
     clippy::expect_used,
@@ -118,6 +119,27 @@ fn no_run_records_a_non_finite_value() {
     )
     .unwrap();
     all_finite("linear sampled", &r.steps);
+    // Sampled runs that diverge stop before any value is non-finite.
+    let r = simulate_sampled(
+        &basin,
+        &zero,
+        SVector::from(BASIN_X0[0]),
+        &SimOptions::new(0.0, 70.0),
+        &SampledOptions::new(1e-2),
+    )
+    .unwrap();
+    assert!(r.divergence.is_some());
+    all_finite("basin sampled (diverges)", &r.steps);
+    let r = simulate_sampled(
+        &pol,
+        &sine(),
+        SVector::from(POLYAKOV_X0[0]),
+        &SimOptions::new(0.0, 12.0),
+        &SampledOptions::new(1e-3),
+    )
+    .unwrap();
+    assert!(r.divergence.is_some());
+    all_finite("polyakov sampled (diverges)", &r.steps);
 }
 
 fn invalid<T: std::fmt::Debug>(what: &str, r: Result<T, SimError>) {
@@ -192,6 +214,13 @@ fn invalid_input_is_an_error_not_a_panic() {
                 ..base.clone()
             },
         ),
+        (
+            "divergence_bound 0",
+            SimOptions {
+                divergence_bound: Some(0.0),
+                ..base.clone()
+            },
+        ),
     ];
     for (what, o) in &cases {
         invalid(what, simulate(&ctrl, &zero, x0, o));
@@ -238,6 +267,15 @@ fn invalid_input_is_an_error_not_a_panic() {
     for (what, s) in &sampled {
         invalid(what, simulate_sampled(&ctrl, &zero, x0, &base, s));
     }
+    // x0 = (50, 50, 50) is already beyond a bound of 10.
+    let o = SimOptions {
+        divergence_bound: Some(10.0),
+        ..base.clone()
+    };
+    invalid(
+        "x0 beyond divergence_bound",
+        simulate_sampled(&ctrl, &zero, x0, &o, &SampledOptions::new(1e-2)),
+    );
     // Too small a step budget is an integrator error (with t), not a panic.
     let r = simulate(
         &ctrl,

@@ -119,14 +119,19 @@ fn maxima<const N: usize>(r: &SimResult<N>, a: f64, b: f64) -> (f64, f64) {
     (mu, mx)
 }
 
-#[test]
-fn polyakov_chattering_grows_with_kappa_and_shrinks_with_h() {
-    let ctrl = examples::polyakov::<f64>().unwrap();
-    let dist = BuiltinDisturbance::Sine {
+/// Ex:Polyakov's `δ(t) = sin(2π t/5)`.
+fn polyakov_disturbance() -> BuiltinDisturbance {
+    BuiltinDisturbance::Sine {
         amplitude: 1.0,
         period: 5.0,
         phase: 0.0,
-    };
+    }
+}
+
+#[test]
+fn polyakov_chattering_grows_with_kappa_and_shrinks_with_h() {
+    let ctrl = examples::polyakov::<f64>().unwrap();
+    let dist = polyakov_disturbance();
     let tc = 10.0;
     let x0 = SVector::from(POLYAKOV_X0[0]);
     let mut late_state = Vec::new();
@@ -389,4 +394,76 @@ fn a_slowly_sampled_loop_is_stopped_as_diverged_with_where_and_when() {
         ),
         "{f:?}"
     );
+}
+
+#[test]
+fn sampled_polyakov_with_a_disturbance_diverges_past_tc_unless_h_is_tiny() {
+    // Ex:Polyakov redesigned, delta = sin(2 pi t / 5), on past Tc = 10. Near
+    // Tc the sampled window law chatters with an x2 amplitude ~ h kappa^2
+    // (kappa(Tc - h) ~ 1/(Tc e^-10 + h)); at Tc the law switches to w_L
+    // (kappa = 1), whose gain grows with |x| (q = 3, k = 1.5; see the
+    // autonomous case above), and from that residue its ZOH loop blows up
+    // unless h is tiny. This run used to end in a step-size underflow error
+    // at t = 10.003.
+    let ctrl = examples::polyakov::<f64>().unwrap();
+    let dist = polyakov_disturbance();
+    let o = SimOptions {
+        rtol: 1e-9,
+        ..opts(12.0)
+    };
+    let x0 = SVector::from(POLYAKOV_X0[0]);
+    let r = simulate_sampled(&ctrl, &dist, x0, &o, &SampledOptions::new(1e-3)).unwrap();
+    let d = r.divergence.as_ref().expect("h = 1e-3 diverges past Tc");
+    eprintln!("polyakov + sine, h = 1e-3: {d}");
+    let k_tc = r.steps.t.iter().position(|&t| t >= 10.0).unwrap();
+    eprintln!(
+        "  x(Tc) = {:?}, u(Tc) = {:e}",
+        r.steps.x[k_tc].as_slice(),
+        r.steps.u[k_tc]
+    );
+    assert!(d.t > 10.0 && d.t <= 10.0 + 3e-3, "{d:?}");
+    assert!(
+        matches!(d.reason, DivergenceReason::BeyondBound(_)),
+        "{d:?}"
+    );
+    assert!(d.kappa == 1.0 && d.max_kappa > 600.0, "{d:?}");
+    assert!(r.settling_time(1e-3).is_some_and(|t| t < 10.0));
+    assert!(d.t_min < 10.0 && d.min_norm < 1e-5, "{d:?}");
+    assert!(r.steps.x[k_tc].amax() > 100.0, "{:?}", r.steps.x[k_tc]);
+    recorded_within("polyakov + sine", &r, d.bound);
+
+    // Where it works: from the origin at t = 9.9 (where the sampled loop is
+    // by then: its floor), h = 1e-5 still diverges just past Tc, h = 5e-6
+    // does not: the residue kicks the state and w_L brings it back.
+    // (Measured with `ptc simulate` from the paper's x0 = (1, 1) over
+    // [0, 12]: every h in 2e-5..1e-2 diverges within 3 samples of Tc, h in
+    // 5e-7..1.5e-5 runs to the end; from x0 = (100, 100) even h = 1e-7
+    // diverges in the first samples.)
+    let late = |h: f64| {
+        let o = SimOptions {
+            max_steps: 10_000_000,
+            ..SimOptions::new(9.9, 12.0)
+        };
+        let s = SampledOptions::new(h);
+        simulate_sampled(&ctrl, &dist, SVector::zeros(), &o, &s).unwrap()
+    };
+    let r = late(1e-5);
+    let d = r
+        .divergence
+        .as_ref()
+        .expect("h = 1e-5 diverges from the origin");
+    eprintln!("polyakov + sine from 0 at t = 9.9, h = 1e-5: {d}");
+    assert!(d.t > 10.0 && d.t < 10.001, "{d:?}");
+    let r = late(5e-6);
+    let kick = maxima(&r, 10.0, 12.0).1;
+    eprintln!(
+        "polyakov + sine from 0 at t = 9.9, h = 5e-6: max ||x|| after Tc = {kick:.3e}, ||x(12)|| = {:.3e}",
+        r.x_end.norm()
+    );
+    assert_eq!(r.divergence, None);
+    assert_eq!(*r.steps.t.last().unwrap(), 12.0);
+    // Kicked (measured: max ||x|| = 0.31; the continuous loop stays at 0),
+    // then back under w_L (measured: ||x(12)|| = 1.6e-5).
+    assert!(kick > 0.1, "{kick}");
+    assert!(r.x_end.norm() < 1e-3, "{}", r.x_end.norm());
 }

@@ -6,7 +6,9 @@
 //!
 //! It shows what sampling costs: a discontinuous law chatters with an
 //! amplitude that grows like `h κ²` near `Tc` for the redesigned law, and the
-//! state stalls at a precision floor set by `h` and the gain.
+//! state stalls at a precision floor set by `h` and the gain. Sampled too
+//! slowly, the loop diverges: the run is then stopped and the result says
+//! where, when and why ([`Divergence`]).
 
 use super::options::SimOptions;
 use super::plant::{chain, chain_zoh_step};
