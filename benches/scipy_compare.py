@@ -8,8 +8,24 @@ Usage: scipy_compare.py [SIM_BENCH_OUTPUT]  -- if given the output of
 wall-time and RHS-evaluation ratios against ptc-sim.
 
 The integration is split at Tc (the user knows the controller switches
-there), as ptc-sim's hard stop does. Ex:Polyakov (discontinuous sign(sigma)
-law, sliding mode) is not included yet: see BENCHMARKS.md.
+there), as ptc-sim's hard stop does.
+
+Ex:Polyakov (the discontinuous Aldana-Lopez law sign(sigma), sliding mode,
+delta = sin(2 pi t/5); redesigned with Tc = 10, and autonomous) is compared
+against the best scipy could do. First every plain setting a Python user would
+try on the discontinuous RHS (RK45 at 1e-10/1e-12, looser RK45 tolerances,
+LSODA, Radau, BDF), each given up after POL_CAP RHS evaluations: none finishes,
+they all stall on the sliding surface sigma = 0 (step size collapse as the
+sign chatters; Radau/BDF stop with "required step size is less than spacing
+between numbers"). "Best" is then the fastest setting that finishes with the
+right settling time (|x| <= 1e-6 first reached, compared to ptc's to ~1e-9):
+the Filippov solution written by hand (pol_filippov): RK45 at the same
+1e-10/1e-12 with the sign held per segment, a terminal event on sigma, a
+sliding test by the one-sided rates of sigma at each crossing, and the
+reduced sliding motion integrated in w = sig(z1, 1/2) (in z1 itself the
+sqrt-like approach to the origin makes RK45 crawl: 1.9e7 nfev for x0 = (1, 1)).
+That is what ptc-sim does internally; it takes knowing the sliding-mode theory
+and the law's surface in closed form.
 """
 import math
 import re
@@ -101,6 +117,291 @@ def parse_ptc(path):
     return rows
 
 
+
+# --- Ex:Polyakov -----------------------------------------------------------
+#
+# The Aldana-López law of Ex:Polyakov (n = 2, SPEC.md; ptc-core
+# law/aldana_lopez.rs), with delta(t) = sin(2 pi t / 5) as in benches/sim.rs:
+#   sigma(z) = z2 + sig(z2 |z2| + c_sigma (a1 z1 + b1 z1^3), 1/2)
+#   w(z, kappa) = -[c_reach (a2 |s|^p + b2 |s|^q)^k + c_z1 (a1 + 3 b1 z1^2)
+#                   + L / kappa^2] sign(sigma)
+# Redesigned (Tc = 10, alpha = 1, eta = 1 - e^-10): in the window z = Omega^-1 x
+# = (x1, x2 / kappa) (Q = I for n = 2) and u = kappa^2 (w(z, kappa) + alpha z2);
+# after Tc (and for the autonomous controller) u = w(x, 1).
+
+A1, B1, A2, B2, P, Q, KP, TC1, TC2, LP = 4.0, 0.25, 4.0, 0.25, 0.5, 3.0, 1.5, 5.0, 5.0, 1.0
+G1 = math.gamma(0.25) ** 2 / (2 * math.sqrt(A1) * math.gamma(0.5)) * (A1 / B1) ** 0.25
+MP, MQ = (1 - KP * P) / (Q - P), (KP * Q - 1) / (Q - P)
+G2 = math.gamma(MP) * math.gamma(MQ) / (A2**KP * math.gamma(KP) * (Q - P)) * (A2 / B2) ** MP
+C_SIGMA, C_REACH, C_Z1 = 2 * G1**2 / TC1**2, G2 / TC2, G1**2 / (2 * TC1**2)
+POL_TC, POL_ALPHA, POL_ETA = 10.0, 1.0, -math.expm1(-10.0)
+POL_X0 = [[1.0, 1.0], [10.0, 10.0], [100.0, 100.0]]
+POL_T_END = 15.0
+SETTLE_EPS = 1e-6
+
+
+def ssig(v, p):
+    return math.copysign(abs(v) ** p, v)
+
+
+def al_sigma(z1, z2):
+    return z2 + ssig(z2 * abs(z2) + C_SIGMA * (A1 * z1 + B1 * z1**3), 0.5)
+
+
+def al_law(z1, z2, kappa, side=None):
+    """w(z, kappa); `side` (+-1) holds the sign of sigma fixed instead."""
+    s = al_sigma(z1, z2)
+    m = abs(s)
+    mag = (C_REACH * (A2 * m**P + B2 * m**Q) ** KP + C_Z1 * (A1 + 3 * B1 * z1 * z1)
+           + LP / kappa**2)
+    return -mag * (np.sign(s) if side is None else side)
+
+
+class Polyakov:
+    """The closed loop x' = (x2, u + delta) of Ex:Polyakov, redesigned
+    (`autonomous=False`) or autonomous."""
+
+    def __init__(self, autonomous):
+        self.autonomous = autonomous
+        self.tc = -math.inf if autonomous else POL_TC  # the window [0, tc)
+        self.kinv0 = POL_ALPHA * POL_TC / POL_ETA
+
+    def kinv(self, t):
+        """1 / kappa(t) (1 outside the window, and for the autonomous law)."""
+        if t < self.tc:
+            return max(self.kinv0 - POL_ALPHA * t, self.kinv0 * EPS)
+        return 1.0
+
+    def u(self, t, x, side=None):
+        if t < self.tc:
+            kinv = self.kinv(t)
+            kappa = 1.0 / kinv
+            z2 = x[1] * kinv
+            return kappa**2 * (al_law(x[0], z2, kappa, side) + POL_ALPHA * z2)
+        return al_law(x[0], x[1], 1.0, side)
+
+    def sigma(self, t, x):
+        return al_sigma(x[0], x[1] * self.kinv(t))
+
+    def rhs(self, t, x, side=None):
+        return [x[1], self.u(t, x, side) + math.sin(2 * math.pi * t / 5)]
+
+    def pieces(self, t_end):
+        return [(0.0, t_end)] if self.autonomous else [(0.0, self.tc), (self.tc, t_end)]
+
+
+class Budget(Exception):
+    """Raised by the RHS after `cap` evaluations: the run is given up."""
+
+
+def settle_event(t, x):
+    return math.hypot(x[0], x[1]) - SETTLE_EPS
+
+
+def pol_plain(sys_, x0, method, rtol, atol, cap):
+    """The discontinuous RHS as is (sign(sigma) per evaluation), split at Tc,
+    with an event for |x| = 1e-6. Returns (nfev, finished, settle, note)."""
+    nfev = [0]
+
+    def f(t, x):
+        nfev[0] += 1
+        if nfev[0] > cap:
+            raise Budget(t)
+        return sys_.rhs(t, x)
+
+    y, ts = np.array(x0, float), None
+    try:
+        for a, b in sys_.pieces(POL_T_END):
+            s = solve_ivp(f, (a, b), y, method=method, rtol=rtol, atol=atol, events=settle_event)
+            if ts is None and len(s.t_events[0]):
+                ts = float(s.t_events[0][0])
+            y = s.y[:, -1]
+            if s.status != 0:
+                return nfev[0], False, ts, f"status {s.status} at t = {s.t[-1]:.4g}: {s.message}"
+    except Budget as e:
+        return nfev[0], False, ts, f"given up after {cap} nfev, at t = {e.args[0]:.4g}"
+    return nfev[0], True, ts, ""
+
+
+def surface_z2(z1):
+    """z2 on sigma = 0: z2 = -sig(c_sigma (a1 z1 + b1 z1^3) / 2, 1/2)."""
+    return -ssig(C_SIGMA * (A1 * z1 + B1 * z1**3) / 2, 0.5)
+
+
+def pol_filippov(sys_, x0, rtol=1e-10, atol=1e-12, t_end=POL_T_END):
+    """The best scipy setting found: the Filippov solution by hand with RK45.
+
+    * Free motion: the sign of sigma is held for a whole segment (the RHS is
+      smooth), and a terminal event on sigma (with its crossing direction)
+      ends the segment; the integration is split at Tc.
+    * At a crossing, the one-sided rates d sigma/dt (forward differences
+      with the law held on each side) decide: both pointing back to the
+      surface means sliding; otherwise the sign flips and free motion goes on.
+    * Sliding: the reduced motion on sigma = 0, z2 = surface_z2(z1),
+      integrated in w = sig(z1, 1/2) (z1 = w |w|), in which the approach to
+      the origin is smooth: dw/dtau = -sign(w) (1/2) sqrt(c_sigma (a1 + b1 z1^2)
+      / 2) and dt = kinv dtau. A terminal event w = 0 is the origin, where the
+      state stays (zeta >= L dominates delta).
+    Returns (nfev, finished, settle, note)."""
+    nfev = [0]
+
+    def free(side):
+        def f(t, x):
+            nfev[0] += 1
+            return sys_.rhs(t, x, side)
+        return f
+
+    def slide(t, w):
+        nfev[0] += 1
+        z1 = w[0] * abs(w[0])
+        return [-np.sign(w[0]) * 0.5 * math.sqrt(C_SIGMA * (A1 + B1 * z1 * z1) / 2) / sys_.kinv(t)]
+
+    def on_surface(t, w):
+        z1 = w[0] * abs(w[0])
+        return z1, surface_z2(z1) / sys_.kinv(t)
+
+    def rate(t, x, side, h=1e-9):
+        dx = np.array(sys_.rhs(t, x, side))
+        return sys_.sigma(t + h, x + h * dx) - sys_.sigma(t, x)
+
+    t, x, ts, hit = 0.0, np.array(x0, float), None, False
+    while t < t_end:
+        stop = sys_.tc if t < sys_.tc else t_end
+        s0 = 0.0 if hit else sys_.sigma(t, x)
+        side = 1.0 if s0 > 0 else -1.0
+        if s0 == 0.0:
+            up, down = rate(t, x, 1.0), rate(t, x, -1.0)
+            side = 0.0 if (up < 0 < down) else (1.0 if down > 0 else -1.0)
+        hit = False
+        if side != 0.0:
+            def sig_ev(t, x):
+                return sys_.sigma(t, x)
+            sig_ev.terminal, sig_ev.direction = True, -side
+            s = solve_ivp(free(side), (t, stop), x, method="RK45", rtol=rtol, atol=atol,
+                          events=[sig_ev, settle_event])
+            if ts is None and len(s.t_events[1]):
+                ts = float(s.t_events[1][0])
+            if s.status < 0:
+                return nfev[0], False, ts, f"free segment failed at t = {s.t[-1]:.4g}"
+            if s.status == 1:
+                t, hit = float(s.t_events[0][0]), True
+                x = np.array([s.y_events[0][0][0], surface_z2(s.y_events[0][0][0]) / sys_.kinv(t)])
+            else:
+                t, x = float(s.t[-1]), s.y[:, -1]
+        else:
+            def origin(t, w):
+                return w[0]
+            origin.terminal = True
+
+            def settle_on(t, w):
+                return math.hypot(*on_surface(t, w)) - SETTLE_EPS
+            s = solve_ivp(slide, (t, stop), [ssig(x[0], 0.5)], method="RK45", rtol=rtol,
+                          atol=atol, events=[origin, settle_on])
+            if ts is None and len(s.t_events[1]):
+                ts = float(s.t_events[1][0])
+            if s.status < 0:
+                return nfev[0], False, ts, f"sliding segment failed at t = {s.t[-1]:.4g}"
+            if s.status == 1:
+                return nfev[0], True, ts if ts is not None else float(s.t_events[0][0]), ""
+            # Reached Tc while sliding: leave the surface of the window law.
+            t = float(s.t[-1])
+            x = np.array(on_surface(np.nextafter(t, -math.inf), s.y[:, -1]))
+    return nfev[0], True, ts, ""
+
+
+POL_PLAIN = [  # (label, method, rtol, atol)
+    ("RK45 1e-10/1e-12", "RK45", 1e-10, 1e-12),
+    ("RK45 1e-6/1e-9", "RK45", 1e-6, 1e-9),
+    ("RK45 1e-3/1e-6", "RK45", 1e-3, 1e-6),
+    ("LSODA 1e-10/1e-12", "LSODA", 1e-10, 1e-12),
+    ("Radau 1e-10/1e-12", "Radau", 1e-10, 1e-12),
+    ("BDF 1e-10/1e-12", "BDF", 1e-10, 1e-12),
+]
+POL_CAP = 50_000
+
+
+def ptc_polyakov_autonomous():
+    """ptc's autonomous Ex:Polyakov settle(1e-6) and wall ms from Python
+    (`ptc.simulate`, best of 3), if the ptc package is importable; the sim
+    bench has the redesigned rows only."""
+    try:
+        import ptc
+    except ImportError:
+        return {}
+    ctrl, dist, out = ptc.examples.polyakov_autonomous(), ptc.disturbance.sine(1.0, 5.0), {}
+    for j, x0 in enumerate(POL_X0):
+        best = math.inf
+        for _ in range(3):
+            t = time.perf_counter()
+            r = ptc.simulate(ctrl, np.array(x0), POL_T_END, disturbance=dist)
+            best = min(best, (time.perf_counter() - t) * 1e3)
+        out[j] = (best, r.stats["rhs_evals"], r.settling_time(SETTLE_EPS))
+    return out
+
+
+def parse_ptc_polyakov(path):
+    """The Ex:Polyakov rows of the sim bench output: (ms, RHS evals, settle)."""
+    rows = {}
+    if not path:
+        return rows
+    pat = re.compile(r"^\| Ex:Polyakov \| \[.*?\] \| [\d.]+ \| ([\d.]+) \| (\d+) \| \d+ \| "
+                     r"(?:Some\(([\d.e+-]+)\)|None) \|")
+    with open(path) as fh:
+        for line in fh:
+            m = pat.match(line)
+            if m:
+                ts = float(m.group(3)) if m.group(3) else None
+                rows[len(rows)] = (float(m.group(1)), int(m.group(2)), ts)
+    return rows
+
+
+def fmt_settle(ts):
+    return "-" if ts is None else f"{ts:.9f}"
+
+
+def polyakov(path):
+    print("\n## Ex:Polyakov (discontinuous sign(sigma), delta = sin(2 pi t/5)): what scipy can do\n")
+    print(f"Plain solve_ivp on the discontinuous RHS, split at Tc, given up after {POL_CAP} nfev "
+          "(settle: first |x| <= 1e-6, by an event; ptc's: 7.664, 9.642, 9.885).\n")
+    print("| controller | x0 | setting | s | nfev | finished | settle(1e-6) | note |")
+    print("|---|---|---|---:|---:|---|---:|---|")
+    for auto in (False, True):
+        sys_ = Polyakov(auto)
+        label = "autonomous" if auto else "redesigned"
+        for x0 in POL_X0:
+            for name, method, rtol, atol in POL_PLAIN:
+                t = time.perf_counter()
+                with np.errstate(all="ignore"):
+                    nfev, ok, ts, note = pol_plain(sys_, x0, method, rtol, atol, POL_CAP)
+                s = time.perf_counter() - t
+                print(f"| {label} | {x0} | {name} | {s:.2f} | {nfev} | {ok} | {fmt_settle(ts)} | {note} |")
+    auto_rows = ptc_polyakov_autonomous()
+    ptc_rows = parse_ptc_polyakov(path)
+    print("\n### Best scipy: the Filippov solution by hand (RK45 1e-10/1e-12, events on sigma, "
+          "reduced sliding motion), best of 3\n")
+    print("| controller | x0 | scipy ms | scipy nfev | finished | scipy settle(1e-6) | ptc settle(1e-6) "
+          "| ptc ms | ptc RHS | wall ratio scipy/ptc | nfev ratio ptc/scipy |")
+    print("|---|---|---:|---:|---|---:|---:|---:|---:|---:|---:|")
+    for auto in (False, True):
+        sys_ = Polyakov(auto)
+        label = "autonomous" if auto else "redesigned"
+        for j, x0 in enumerate(POL_X0):
+            best = math.inf
+            for _ in range(3):
+                t = time.perf_counter()
+                nfev, ok, ts, note = pol_filippov(sys_, x0)
+                best = min(best, (time.perf_counter() - t) * 1e3)
+            p = auto_rows.get(j) if auto else ptc_rows.get(j)
+            if p:
+                extra = (f"{fmt_settle(p[2])} | {p[0]:.3f} | {p[1]} | {best / p[0]:.0f}x "
+                         f"| {p[1] / nfev:.2f}x")
+            else:
+                extra = "- | - | - | - | -"
+            print(f"| {label} | {x0} | {best:.1f} | {nfev} | {ok} | {fmt_settle(ts)} | {extra} |")
+    print("\nptc rows: redesigned from the sim bench (Rust, same run); autonomous from "
+          "`ptc.simulate` called from Python (the sim bench has no autonomous row).")
+
+
 def main():
     ptc = parse_ptc(sys.argv[1] if len(sys.argv) > 1 else None)
     print("## scipy solve_ivp RK45, rtol 1e-10, atol 1e-12, numpy RHS (best of 3)\n")
@@ -119,6 +420,7 @@ def main():
             else:
                 extra = "- | - | - | -"
             print(f"| {name} | {x0} | {best:.1f} | {nfev} | {ok} | {extra} |")
+    polyakov(sys.argv[1] if len(sys.argv) > 1 else None)
 
 
 if __name__ == "__main__":
