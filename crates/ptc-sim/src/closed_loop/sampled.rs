@@ -20,10 +20,13 @@ use ptc_core::Controller;
 use std::fmt;
 
 /// The default divergence bound, relative: `|x_i| > 1e12 · max(1, ‖x0‖∞)`.
-/// A converging loop's transient stays many decades below it (the paper's
-/// examples peak within a factor 1e3 of `‖x0‖∞`), and an unstable ZOH loop
-/// grows geometrically, so it crosses the bound a few dozen samples after the
-/// growth becomes visible, long before `f64` overflows.
+/// A converging loop's transient stays many decades below it (measured: the
+/// paper's examples, continuous, from each of their initial states, peak
+/// within a factor 3 of `max(1, ‖x0‖∞)`; peaking of a high-gain design
+/// would need a factor 1e12), and an unstable ZOH loop grows geometrically,
+/// so it crosses the bound a few dozen samples after the growth becomes
+/// visible, long before `f64` overflows and before the integrator between
+/// samples fails on absurd values.
 pub const DEFAULT_DIVERGENCE_RATIO: f64 = 1e12;
 
 /// Why a sampled-data run was stopped as diverged (component indices are
