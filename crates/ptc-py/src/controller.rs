@@ -6,6 +6,7 @@ use crate::errors::{check_order, core_err, value_err};
 use crate::gain::{phase_name, PyTimeBaseGenerator};
 use crate::laws::{extract_law, fmt_f, pending, AnyLaw, LawSpec};
 use crate::with_n;
+use numpy::ndarray::{s, ArrayView1, ArrayView2};
 use numpy::IntoPyArray;
 use ptc_core::{AutonomousController, Diagnostics, PredefinedTimeController, TimeBaseGenerator};
 use pyo3::prelude::*;
@@ -80,11 +81,60 @@ pub fn build_autonomous(
     })
 }
 
-/// `control(t, x)` for any [`DynController`].
+/// A batch of at least this many rows with native laws is computed with the
+/// GIL released (so other Python threads run meanwhile; below it, releasing
+/// and taking back the GIL would cost more than the work).
+const DETACH_ROWS: usize = 4096;
+/// Rows per chunk of a GIL-released batch: between chunks the GIL is taken
+/// back to check for signals, so Ctrl-C stops a long batch (a chunk is about
+/// 0.3-10 ms of work).
+const CHUNK_ROWS: usize = 1 << 16;
+
+/// Evaluates `f` over a broadcast batch (`t` of length 1 or `m`, `x` with 1
+/// or `m` rows). Large batches of a native controller (`python_law()` is
+/// false) go in chunks of [`CHUNK_ROWS`] rows with the GIL released and
+/// `py.check_signals()` between chunks; the rest is one call holding the GIL
+/// (a Python law needs it; it stops early once the law has raised).
+fn batched<T: Send>(
+    py: Python<'_>,
+    tv: ArrayView1<'_, f64>,
+    xv: ArrayView2<'_, f64>,
+    m: usize,
+    python_law: impl FnOnce() -> PyResult<bool>,
+    f: impl Fn(ArrayView1<'_, f64>, ArrayView2<'_, f64>, usize) -> Vec<T> + Sync,
+) -> PyResult<Vec<T>> {
+    let _ = pending::take();
+    if m < DETACH_ROWS || python_law()? {
+        return pending::check(f(tv, xv, m));
+    }
+    let mut out = Vec::with_capacity(m);
+    let mut start = 0;
+    while start < m {
+        let end = (start + CHUNK_ROWS).min(m);
+        let tc = if tv.len() == 1 {
+            tv
+        } else {
+            tv.slice(s![start..end])
+        };
+        let xc = if xv.nrows() == 1 {
+            xv
+        } else {
+            xv.slice(s![start..end, ..])
+        };
+        out.extend(py.detach(|| f(tc, xc, end - start)));
+        py.check_signals()?;
+        start = end;
+    }
+    Ok(out)
+}
+
+/// `control(t, x)` for any [`DynController`]; `python_law()` tells whether a
+/// law is a Python callable (asked for large batches only).
 pub fn control<'py>(
     c: &dyn DynController,
     t: &Bound<'py, PyAny>,
     x: &Bound<'py, PyAny>,
+    python_law: impl FnOnce() -> PyResult<bool>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let py = x.py();
     let times = Times::parse(t, "t")?;
@@ -92,17 +142,19 @@ pub fn control<'py>(
     let tv = times.view();
     let xv = states.view()?;
     let m = broadcast(tv.len(), xv.nrows())?;
-    let _ = pending::take();
-    let u = pending::check(c.control_batch(tv, xv, m))?;
+    let u = batched(py, tv, xv, m, python_law, |t, x, k| {
+        c.control_batch(t, x, k)
+    })?;
     Ok(floats_out(py, u, times.is_scalar() && states.single))
 }
 
 /// `diagnostics(t, x)` for any [`DynController`]: a dict of floats (one
-/// state, one time) or of arrays.
+/// state, one time) or of arrays (large batches as in [`control`]).
 pub fn diagnostics<'py>(
     c: &dyn DynController,
     t: &Bound<'py, PyAny>,
     x: &Bound<'py, PyAny>,
+    python_law: impl FnOnce() -> PyResult<bool>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let py = x.py();
     let times = Times::parse(t, "t")?;
@@ -110,8 +162,9 @@ pub fn diagnostics<'py>(
     let tv = times.view();
     let xv = states.view()?;
     let m = broadcast(tv.len(), xv.nrows())?;
-    let _ = pending::take();
-    let d: Vec<Diagnostics<f64>> = pending::check(c.diagnostics_batch(tv, xv, m))?;
+    let d: Vec<Diagnostics<f64>> = batched(py, tv, xv, m, python_law, |t, x, k| {
+        c.diagnostics_batch(t, x, k)
+    })?;
     let out = PyDict::new(py);
     let scalar = times.is_scalar() && states.single;
     let floats = |f: fn(&Diagnostics<f64>) -> f64| -> Bound<'py, PyAny> {
@@ -229,7 +282,7 @@ impl PyPredefinedTimeController {
         t: &Bound<'py, PyAny>,
         x: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        control(self.inner.as_ref(), t, x)
+        control(self.inner.as_ref(), t, x, || self.has_python_law(t.py()))
     }
 
     /// `u(t, x)` with what led to it.
@@ -238,7 +291,7 @@ impl PyPredefinedTimeController {
         t: &Bound<'py, PyAny>,
         x: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyDict>> {
-        diagnostics(self.inner.as_ref(), t, x)
+        diagnostics(self.inner.as_ref(), t, x, || self.has_python_law(t.py()))
     }
 
     fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
@@ -339,7 +392,7 @@ impl PyAutonomousController {
         t: &Bound<'py, PyAny>,
         x: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        control(self.inner.as_ref(), t, x)
+        control(self.inner.as_ref(), t, x, || self.has_python_law(t.py()))
     }
 
     /// `u(t, x)` with what led to it.
@@ -348,7 +401,7 @@ impl PyAutonomousController {
         t: &Bound<'py, PyAny>,
         x: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyDict>> {
-        diagnostics(self.inner.as_ref(), t, x)
+        diagnostics(self.inner.as_ref(), t, x, || self.has_python_law(t.py()))
     }
 
     fn __repr__(&self, py: Python<'_>) -> PyResult<String> {

@@ -130,6 +130,26 @@ pub struct SweepOut {
     pub rhs_evals: usize,
 }
 
+impl SweepOut {
+    /// Appends the result of the next chunk of initial states (a sweep run
+    /// in chunks): the first state attaining the largest settling time keeps
+    /// it, and at most 10 failure messages are kept. `slack` is left to the
+    /// caller.
+    pub fn absorb(&mut self, chunk: SweepOut) {
+        self.settle.extend(chunk.settle);
+        if let Some(m) = chunk.max_settle {
+            if self.max_settle.is_none_or(|s| m > s) {
+                self.max_settle = Some(m);
+                self.argmax = chunk.argmax;
+            }
+        }
+        self.unsettled += chunk.unsettled;
+        let room = 10usize.saturating_sub(self.failures.len());
+        self.failures.extend(chunk.failures.into_iter().take(room));
+        self.rhs_evals += chunk.rhs_evals;
+    }
+}
+
 /// A controller of some order `n`, its type erased.
 pub trait DynController: Send + Sync {
     /// The plant order `n`.

@@ -3,9 +3,13 @@
 //! `ptc.simulate` and `ptc.sweep`, which build the result objects).
 //!
 //! GIL: a run whose law and disturbance are all native releases the GIL
-//! (`Python::detach`); a run involving a Python callable holds it (each call
-//! needs it anyway), and an exception raised by the callable ends the run and
-//! propagates as itself.
+//! (`Python::detach`), so other Python threads run meanwhile; a run
+//! involving a Python callable holds it (each call needs it anyway), and an
+//! exception raised by the callable (`KeyboardInterrupt` included) ends the
+//! run and propagates as itself. A native sweep goes in chunks with a check
+//! for signals between them, so Ctrl-C stops it; one native run cannot be
+//! interrupted (ptc-sim's integrator has no cancellation hook), but it takes
+//! milliseconds, or as long as its `t_end / h` samples in sampled mode.
 
 use crate::arrays::{array_out, States};
 use crate::controller::{PyAutonomousController, PyPredefinedTimeController};
@@ -18,6 +22,7 @@ use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList, PyType};
 use std::sync::Arc;
+use std::time::Instant;
 
 /// The disturbance of a run: a built-in, or a Python callable `f(t)`.
 pub enum SimDisturbance {
@@ -416,8 +421,7 @@ fn _sweep<'py>(
     let out: SweepOut = if python {
         serial_sweep(ctrl.as_ref(), &dist, &flat, &opts, eps, ubst)?
     } else {
-        py.detach(|| ctrl.sweep(&dist, &flat, &opts, eps, ubst, threads))
-            .map_err(PyValueError::new_err)?
+        chunked_sweep(py, ctrl.as_ref(), &dist, &flat, &opts, eps, ubst, threads)?
     };
     let d = PyDict::new(py);
     d.set_item("x0", array_out(py, flat, &[m, n])?)?;
@@ -435,6 +439,64 @@ fn _sweep<'py>(
     d.set_item("eps", eps)?;
     d.set_item("ubst", ubst)?;
     Ok(d)
+}
+
+/// The wall time each chunk of a native sweep aims at. Between chunks the
+/// GIL is taken back to check for signals, so Ctrl-C stops a long sweep
+/// (with `KeyboardInterrupt`) about this long after it is pressed, once the
+/// runs in flight have finished.
+const SWEEP_CHUNK_SECS: f64 = 0.1;
+
+/// A native sweep with the GIL released, in chunks of initial states sized
+/// (from the previous chunk's wall time) to take about [`SWEEP_CHUNK_SECS`]
+/// each, with `py.check_signals()` between chunks. The chunks' results are
+/// merged as one sweep's ([`SweepOut::absorb`]).
+#[allow(clippy::too_many_arguments)]
+fn chunked_sweep(
+    py: Python<'_>,
+    ctrl: &dyn DynController,
+    dist: &SimDisturbance,
+    flat: &[f64],
+    opts: &SimOptions,
+    eps: f64,
+    ubst: Option<f64>,
+    threads: Option<usize>,
+) -> PyResult<SweepOut> {
+    let n = ctrl.n().max(1);
+    let workers = threads
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |p| p.get()))
+        .max(1);
+    let mut rows = 2 * workers;
+    let mut out = SweepOut::default();
+    let mut rest = flat;
+    loop {
+        // At least one chunk, so that an empty sweep still validates `opts`.
+        let (chunk, tail) = rest.split_at((rows * n).min(rest.len()));
+        let start = Instant::now();
+        let part = py
+            .detach(|| ctrl.sweep(dist, chunk, opts, eps, None, threads))
+            .map_err(PyValueError::new_err)?;
+        let per_row = start.elapsed().as_secs_f64() / (chunk.len() / n).max(1) as f64;
+        out.absorb(part);
+        rest = tail;
+        if rest.is_empty() {
+            break;
+        }
+        py.check_signals()?;
+        let fit = if per_row > 0.0 {
+            (SWEEP_CHUNK_SECS / per_row) as usize
+        } else {
+            usize::MAX
+        };
+        rows = fit.clamp(workers, rows.saturating_mul(4).max(workers));
+    }
+    out.slack = slack(ubst, out.max_settle);
+    Ok(out)
+}
+
+/// `ubst - max_settle`, when both are known.
+fn slack(ubst: Option<f64>, max_settle: Option<f64>) -> Option<f64> {
+    Some(ubst? - max_settle?)
 }
 
 /// The sweep of a run involving a Python callable: one run after the other
@@ -484,10 +546,7 @@ fn serial_sweep(
             }
         }
     }
-    out.slack = match (ubst, out.max_settle) {
-        (Some(b), Some(m)) => Some(b - m),
-        _ => None,
-    };
+    out.slack = slack(ubst, out.max_settle);
     Ok(out)
 }
 

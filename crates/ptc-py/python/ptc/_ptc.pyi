@@ -331,7 +331,9 @@ class PredefinedTimeController:
     @overload
     def control(self, t: float, x: list[float] | tuple[float, ...]) -> float:
         """``u(t, x)``: ``x`` of shape ``(n,)`` and scalar ``t`` give a float; ``x`` of shape
-        ``(m, n)`` and/or ``t`` of shape ``(m,)`` give shape ``(m,)`` (a length-1 side broadcasts)."""
+        ``(m, n)`` and/or ``t`` of shape ``(m,)`` give shape ``(m,)`` (a length-1 side broadcasts).
+        A batch of 4096 or more with native laws releases the GIL (other Python threads run
+        meanwhile) and is computed in chunks of 65536, checking for Ctrl-C between them."""
     @overload
     def control(self, t: _ArrayLike, x: _ArrayLike) -> float | _Array: ...
     def diagnostics(self, t: _ArrayLike, x: _ArrayLike) -> dict[str, Any]:

@@ -228,8 +228,9 @@ def simulate(
 
     ``disturbance``: ``None`` (zero), a :mod:`ptc.disturbance` built-in, or a
     Python callable ``f(t) -> float`` (slower: the run then holds the GIL, and
-    an exception raised by ``f`` propagates as itself). ``grid_dt`` also
-    records on a uniform grid (``result.grid``). ``settle_eps``: the
+    an exception raised by ``f`` propagates as itself; otherwise the run
+    releases the GIL, but one run cannot be interrupted by Ctrl-C before it
+    ends). ``grid_dt`` also records on a uniform grid (``result.grid``). ``settle_eps``: the
     thresholds of the settling times the simulator locates.
 
     Raises ``ValueError`` for a bad ``x0`` (shape, NaN or inf, naming
@@ -317,7 +318,9 @@ def sweep(
     parallel on ``threads`` threads (all cores if ``None``). With a Python
     callable law or disturbance the runs go one after the other on the
     calling thread, holding the GIL (``threads`` is then ignored), and an
-    exception of the callable propagates. ``ubst``: the bound to report the
+    exception of the callable propagates. A native sweep goes in chunks of
+    about 0.1 s of runs with a check for signals between them: Ctrl-C stops
+    it with ``KeyboardInterrupt``. ``ubst``: the bound to report the
     slack against (e.g. ``Tc``).
     """
     data = _ptc._sweep(

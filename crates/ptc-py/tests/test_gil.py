@@ -1,0 +1,133 @@
+"""The long native calls release the GIL (another Python thread makes
+progress while they run), and a long sweep stops on Ctrl-C.
+
+Without the GIL released, the second thread cannot run at all while the
+native call runs (it needs the GIL for every tick), so no tick lands in the
+middle half of the call; with it released, it ticks about every millisecond.
+"""
+
+from __future__ import annotations
+
+import _thread
+import threading
+import time
+from collections.abc import Callable
+
+import numpy as np
+import pytest
+
+import ptc
+from ptc import examples
+
+BASIN_X0 = np.array([np.pi / 2, 5.0, 0.0])
+
+
+def ticks_during(call: Callable[[], object]) -> tuple[int, float]:
+    """Runs ``call()`` while a second thread records a time stamp about every
+    millisecond; returns the number of stamps in the middle half of the call
+    and the call's duration (s)."""
+    stamps: list[float] = []
+    stop = threading.Event()
+
+    def ticker() -> None:
+        while not stop.is_set():
+            stamps.append(time.perf_counter())
+            time.sleep(1e-3)
+
+    th = threading.Thread(target=ticker)
+    th.start()
+    try:
+        while not stamps:
+            time.sleep(1e-3)
+        t0 = time.perf_counter()
+        call()
+        t1 = time.perf_counter()
+    finally:
+        stop.set()
+        th.join()
+    q = (t1 - t0) / 4
+    return sum(1 for s in stamps if t0 + q < s < t1 - q), t1 - t0
+
+
+def assert_releases_gil(call: Callable[[], object], min_seconds: float = 0.04) -> None:
+    ticks, secs = ticks_during(call)
+    assert secs >= min_seconds, f"the call took {secs:.3f} s: too short to tell"
+    assert ticks >= 3, f"the other thread ticked {ticks} times during {secs:.3f} s"
+
+
+def test_batched_control_releases_the_gil() -> None:
+    ctrl = examples.basin()
+    x = np.random.default_rng(1).uniform(-10, 10, (400_000, 3))
+    assert_releases_gil(lambda: ctrl.control(1.0, x))
+
+
+def test_batched_diagnostics_release_the_gil() -> None:
+    ctrl = examples.basin()
+    x = np.random.default_rng(2).uniform(-10, 10, (200_000, 3))
+    assert_releases_gil(lambda: ctrl.diagnostics(1.0, x))
+
+
+def test_chunked_batch_equals_row_by_row() -> None:
+    # more rows than one chunk (65536), broadcast both ways
+    ctrl = examples.basin()
+    x = np.random.default_rng(3).uniform(-10, 10, (70_000, 3))
+    t = np.linspace(0.0, 70.0, x.shape[0])
+    u = ctrl.control(t, x)
+    idx = [0, 1, 65_535, 65_536, 65_537, 69_999]
+    np.testing.assert_array_equal(u[idx], [ctrl.control(t[i], x[i]) for i in idx])
+    ut = ctrl.control(t, x[7])
+    assert ut[65_536] == ctrl.control(t[65_536], x[7])
+    ux = ctrl.control(3.0, x)
+    assert ux[69_999] == ctrl.control(3.0, x[69_999])
+
+
+def test_simulate_releases_the_gil() -> None:
+    # a long forced run (about 1.6e5 steps)
+    ctrl, dist = examples.linear(), ptc.disturbance.sine(1.0, 5.0)
+    assert_releases_gil(lambda: ptc.simulate(ctrl, np.ones(3), 2000.0, disturbance=dist))
+
+
+def test_sampled_simulate_releases_the_gil() -> None:
+    ctrl = examples.basin()
+    assert_releases_gil(lambda: ptc.simulate(ctrl, BASIN_X0, 70.0, mode="sampled", h=2e-4))
+
+
+def test_sweep_releases_the_gil() -> None:
+    ctrl = examples.basin()
+    x0s = np.random.default_rng(4).uniform(-10, 10, (64, 3))
+    assert_releases_gil(lambda: ptc.sweep(ctrl, x0s, 70.0, threads=1))
+
+
+def test_chunked_sweep_equals_one_sweep_per_state() -> None:
+    # enough states for several chunks; the merged result is the sweep's
+    ctrl = examples.basin()
+    x0s = np.random.default_rng(5).uniform(-10, 10, (40, 3))
+    s = ptc.sweep(ctrl, x0s, 70.0, eps=1e-3, ubst=65.0, threads=1)
+    one = [ptc.sweep(ctrl, x0[None, :], 70.0, eps=1e-3, threads=1) for x0 in x0s]
+    np.testing.assert_array_equal(s.settle, [o.settle[0] for o in one])
+    assert s.max_settle == max(o.max_settle for o in one if o.max_settle is not None)
+    assert s.argmax is not None
+    np.testing.assert_array_equal(s.argmax, x0s[int(np.nanargmax(s.settle))])
+    assert s.slack == pytest.approx(65.0 - s.max_settle)
+    assert s.rhs_evals == sum(o.rhs_evals for o in one)
+
+
+def test_ctrl_c_stops_a_long_sweep() -> None:
+    # Uninterrupted, this sweep takes many seconds (thousands of Basin runs on
+    # one thread); Ctrl-C (simulated by _thread.interrupt_main) must stop it
+    # within about one chunk (0.1 s) of runs.
+    ctrl = examples.basin()
+    x0s = np.random.default_rng(6).uniform(-10, 10, (5_000, 3))
+    timer = threading.Timer(0.3, _thread.interrupt_main)
+    t0 = time.perf_counter()
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            ptc.sweep(ctrl, x0s, 70.0, threads=1)
+        elapsed = time.perf_counter() - t0
+    finally:
+        timer.cancel()
+        timer.join()
+    assert elapsed < 2.5, f"the sweep stopped {elapsed:.2f} s after it started"
+    # the module is usable afterwards
+    assert ptc.sweep(ctrl, x0s[:2], 70.0, threads=1).settle.shape == (2,)
