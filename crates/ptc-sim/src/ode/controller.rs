@@ -1,5 +1,6 @@
-//! Error norm, PI step-size controller and initial step selection, as in
-//! Hairer's `DOPRI5` / `HINIT`.
+//! Error norm, step-size controller and initial step selection, as in
+//! Hairer's `DOPRI5` / `HINIT` (the controller optionally with the
+//! predictive bound of Hairer's `RADAU5`, after Gustafsson).
 
 use nalgebra::SVector;
 
@@ -41,7 +42,12 @@ pub(crate) fn error_norm<const N: usize>(
     (sum / N as f64).sqrt()
 }
 
-/// PI step-size controller of Hairer's `DOPRI5`.
+/// `(1e-2)^(1/5)`: the floor of the previous accepted error (1e-2, as in
+/// Hairer's `RADAU5`) in the predictive controller, as a fifth root.
+const ERR_ACC_FLOOR_ROOT: f64 = 0.398_107_170_553_497_3;
+
+/// PI step-size controller of Hairer's `DOPRI5`, optionally with the
+/// predictive (Gustafsson) bound of Hairer's `RADAU5`.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Controller {
     safety: f64,
@@ -53,10 +59,19 @@ pub(crate) struct Controller {
     expo1: f64,
     fac_old: f64,
     last_rejected: bool,
+    predictive: bool,
+    /// Previous accepted step: `(h_acc, max(err_acc, 1e-2)^(1/5))`.
+    accepted: Option<(f64, f64)>,
 }
 
 impl Controller {
-    pub(crate) fn new(safety: f64, fac_min: f64, fac_max: f64, beta: f64) -> Self {
+    pub(crate) fn new(
+        safety: f64,
+        fac_min: f64,
+        fac_max: f64,
+        beta: f64,
+        predictive: bool,
+    ) -> Self {
         Self {
             safety,
             facc1: 1.0 / fac_min,
@@ -65,6 +80,8 @@ impl Controller {
             expo1: 0.2 - beta * 0.75,
             fac_old: 1e-4,
             last_rejected: false,
+            predictive,
+            accepted: None,
         }
     }
 
@@ -72,6 +89,7 @@ impl Controller {
     pub(crate) fn reset(&mut self) {
         self.fac_old = 1e-4;
         self.last_rejected = false;
+        self.accepted = None;
     }
 
     /// Decides on a step of size `h` with error norm `err` (NaN/∞ reject).
@@ -80,8 +98,27 @@ impl Controller {
         let fac11 = err.powf(self.expo1);
         if err <= 1.0 {
             // fac = err^expo1 / facold^beta, clamped to [1/fac_max, 1/fac_min] after safety.
-            let fac = fac11 / self.fac_old.powf(self.beta);
-            let fac = (fac / self.safety).min(self.facc1).max(self.facc2);
+            let fac = if self.beta == 0.0 {
+                fac11
+            } else {
+                fac11 / self.fac_old.powf(self.beta)
+            };
+            let mut fac = (fac / self.safety).min(self.facc1).max(self.facc2);
+            if self.predictive {
+                // err^(1/5): the predictive bound extrapolates the error's
+                // trend, h_new = safety·h·(h/h_acc)·(err_acc/err²)^(1/5), and
+                // the smaller of the two steps is taken.
+                let root = if self.expo1 == 0.2 {
+                    fac11
+                } else {
+                    err.powf(0.2)
+                };
+                if let Some((h_acc, root_acc)) = self.accepted {
+                    let gus = (h_acc / h) * (root * root / root_acc) / self.safety;
+                    fac = fac.max(gus.min(self.facc1).max(self.facc2));
+                }
+                self.accepted = Some((h, root.max(ERR_ACC_FLOOR_ROOT)));
+            }
             let mut h_new = h / fac;
             self.fac_old = err.max(1e-4);
             if h_new > h_max {
@@ -186,7 +223,7 @@ mod tests {
 
     #[test]
     fn pi_controller_limits_and_no_growth_after_rejection() {
-        let mut c = Controller::new(0.9, 0.2, 10.0, 0.04);
+        let mut c = Controller::new(0.9, 0.2, 10.0, 0.04, false);
         // err = 0: maximal growth 10x.
         assert_eq!(c.decide(1.0, 0.0, f64::INFINITY), (true, 10.0));
         // h_max caps.
@@ -206,5 +243,26 @@ mod tests {
         // I-part: err slightly above 1 rejects with h·0.9·err^(-0.17).
         let (acc, h) = c.decide(1.0, 2.0, f64::INFINITY);
         assert!(!acc && (h - 0.9 * 2.0_f64.powf(-0.17)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn predictive_bound_shrinks_before_a_rising_error() {
+        let mut c = Controller::new(0.92, 0.2, 10.0, 0.0, true);
+        // First accepted step: the I controller alone.
+        let (acc, h) = c.decide(1.0, 0.1, f64::INFINITY);
+        assert!(acc && (h - 0.92 * 0.1_f64.powf(-0.2)).abs() < 1e-12);
+        // The error rose 0.1 -> 0.5 at the same h: the predictive step
+        // 0.92 (0.1/0.5²)^(1/5) = 0.766 is below the I step 0.92·0.5^(-1/5).
+        let (acc, h) = c.decide(1.0, 0.5, f64::INFINITY);
+        let want = 0.92 * (0.1_f64 / 0.25).powf(0.2);
+        assert!(acc && (h - want).abs() < 1e-12, "{h} vs {want}");
+        assert!(h < 0.92 * 0.5_f64.powf(-0.2));
+        // A falling error: the I step is the smaller one and is taken.
+        let (acc, h) = c.decide(1.0, 0.05, f64::INFINITY);
+        assert!(acc && (h - 0.92 * 0.05_f64.powf(-0.2)).abs() < 1e-12);
+        // After a reset the history is gone.
+        c.reset();
+        let (_, h) = c.decide(1.0, 0.5, f64::INFINITY);
+        assert!((h - 0.92 * 0.5_f64.powf(-0.2)).abs() < 1e-12);
     }
 }

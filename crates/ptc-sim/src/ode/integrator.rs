@@ -67,6 +67,7 @@ impl<const N: usize> Dopri5<N> {
             options.fac_min,
             options.fac_max,
             options.beta,
+            options.predictive,
         );
         Ok(Self {
             atol: options.atol.to_vector(),

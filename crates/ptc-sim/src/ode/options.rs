@@ -46,13 +46,31 @@ impl<const N: usize> From<SVector<f64, N>> for Tolerance<N> {
 ///
 /// `err = sqrt( (1/N) · Σᵢ ( eᵢ / (atolᵢ + rtolᵢ·max(|yᵢ|, |y_newᵢ|)) )² ) ≤ 1`.
 ///
-/// Step-size controller (PI, as in Hairer's `DOPRI5`), with
-/// `expo = 0.2 − 0.75·beta` and `facold` the error of the previous accepted
-/// step (initially 1e-4):
+/// Step-size controller (Hairer's `DOPRI5`: PI if `beta > 0`, the classical
+/// I controller with the default `beta = 0`), with `expo = 0.2 − 0.75·beta`
+/// and `facold` the error of the previous accepted step (initially 1e-4):
 ///
 /// `fac = clamp( err^expo / facold^beta / safety, 1/fac_max, 1/fac_min )`,
 /// `h_new = h / fac`; after a rejection `h_new = h / min(1/fac_min, err^expo / safety)`,
-/// and the step following a rejection may not grow.
+/// and the step following a rejection may not grow. With `predictive`
+/// (the default) an accepted step also bounds `h_new` by Gustafsson's
+/// predictive formula (as in Hairer's `RADAU5`), from the previous accepted
+/// step `(h_acc, err_acc)` since the last restart:
+///
+/// `fac_pred = clamp( (h_acc/h) · (err² / max(err_acc, 1e-2))^(1/5) / safety, 1/fac_max, 1/fac_min )`,
+/// `h_new = h / max(fac, fac_pred)`:
+///
+/// a growing error (the approach to a point where the right-hand side is not
+/// smooth, e.g. `|s|^p` with `p < 1` at `s = 0`) shrinks the step before it
+/// is rejected instead of after.
+///
+/// Defaults, chosen by measurement on the paper's closed loops at rtol 1e-10,
+/// atol 1e-12 (`benches/sim.rs`): against Hairer's PI (`beta = 0.04`,
+/// `safety = 0.9`, not predictive) the defaults need 6–10 % fewer
+/// right-hand-side evaluations and reject 3–6 times fewer steps; the global
+/// error at equal tolerances grows accordingly (about as `evals^-5`, e.g.
+/// 3.3e-11 → 4.6e-11 relative on Ex:Linear), i.e. the trade lies on the same
+/// work–precision line, except for the rejections saved.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Options<const N: usize> {
     /// Relative tolerance `rtol` (≥ 0). Default 1e-6.
@@ -71,15 +89,21 @@ pub struct Options<const N: usize> {
     /// Maximum number of step attempts (accepted + rejected) over the life
     /// of the integrator. Default 100 000.
     pub max_steps: usize,
-    /// Safety factor of the controller, in (0, 1]. Default 0.9.
+    /// Safety factor of the controller, in (0, 1]. Default 0.92 (0.9 in
+    /// Hairer's codes: with the predictive bound fewer steps are rejected,
+    /// so less margin is needed).
     pub safety: f64,
     /// Smallest step-size ratio `h_new/h`, in (0, 1]. Default 0.2.
     pub fac_min: f64,
     /// Largest step-size ratio `h_new/h`, ≥ 1. Default 10.
     pub fac_max: f64,
-    /// PI-controller exponent `beta`, in [0, 0.2]. Default 0.04
-    /// (`beta = 0` gives the classical I controller).
+    /// PI-controller exponent `beta`, in [0, 0.2]. Default 0: the classical
+    /// I controller (Hairer's `DOPRI5` uses 0.04, which cost 2–5 % more
+    /// evaluations on the paper's examples).
     pub beta: f64,
+    /// Bound accepted steps also by Gustafsson's predictive formula (see
+    /// above). Default `true`.
+    pub predictive: bool,
     /// Fixed-step mode: every step has this size (except the last before a
     /// stop or the end, which is shortened to hit it), no error control.
     /// Meant for convergence studies and sampled-data emulation.
@@ -109,10 +133,11 @@ impl<const N: usize> Default for Options<N> {
             h_max: f64::INFINITY,
             h_min: 0.0,
             max_steps: 100_000,
-            safety: 0.9,
+            safety: 0.92,
             fac_min: 0.2,
             fac_max: 10.0,
-            beta: 0.04,
+            beta: 0.0,
+            predictive: true,
             fixed_step: None,
             stops: Vec::new(),
             underflow_ok_after: None,
@@ -166,6 +191,17 @@ impl<const N: usize> Options<N> {
     #[must_use]
     pub fn with_max_steps(mut self, max_steps: usize) -> Self {
         self.max_steps = max_steps;
+        self
+    }
+
+    /// Sets the step-size controller: `safety`, the PI exponent `beta` and
+    /// whether the predictive bound applies (Hairer's `DOPRI5`:
+    /// `(0.9, 0.04, false)`).
+    #[must_use]
+    pub fn with_controller(mut self, safety: f64, beta: f64, predictive: bool) -> Self {
+        self.safety = safety;
+        self.beta = beta;
+        self.predictive = predictive;
         self
     }
 
