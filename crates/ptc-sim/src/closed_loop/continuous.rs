@@ -89,21 +89,26 @@ impl<C: Controller<f64, N> + ?Sized, D: Disturbance + ?Sized, const N: usize> Ru
         self.ctrl.switching(t, x)
     }
 
-    fn control(&self, t: f64, x: &SVector<f64, N>, side: f64) -> f64 {
-        if let Some(last) = self.last_u.get() {
-            if last.t == t && last.side == side && last.x == *x {
-                return last.u;
-            }
-        }
+    /// The law at `(t, x)` on `side`, evaluated (and remembered).
+    fn eval_control(&self, t: f64, x: &SVector<f64, N>, side: f64) -> f64 {
         self.control_evals.set(self.control_evals.get() + 1);
         let u = self.ctrl.control_on_side(t, x, side);
         self.last_u.set(Some(LastControl { t, x: *x, side, u }));
         u
     }
 
+    /// The law at `(t, x)` on `side`: the remembered value if the last
+    /// evaluation was at this point (the law is a function of `(t, x, side)`).
+    fn control(&self, t: f64, x: &SVector<f64, N>, side: f64) -> f64 {
+        match self.last_u.get() {
+            Some(last) if last.t == t && last.side == side && last.x == *x => last.u,
+            _ => self.eval_control(t, x, side),
+        }
+    }
+
     /// `x' = f(t, x)` with the law held on `side`.
     fn free_rhs(&self, t: f64, x: &SVector<f64, N>, side: f64) -> SVector<f64, N> {
-        chain(x, self.control(t, x, side) + self.dist.eval(t))
+        chain(x, self.eval_control(t, x, side) + self.dist.eval(t))
     }
 
     /// The next switch time strictly after `t`.

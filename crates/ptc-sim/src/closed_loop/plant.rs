@@ -5,14 +5,9 @@ use nalgebra::SVector;
 /// `x' = (x_2, …, x_n, v)` with `v = u + δ` the input of the last integrator.
 #[inline]
 pub fn chain<const N: usize>(x: &SVector<f64, N>, v: f64) -> SVector<f64, N> {
-    let mut dx = SVector::<f64, N>::zeros();
-    for (d, s) in dx.iter_mut().zip(x.iter().skip(1)) {
-        *d = *s;
-    }
-    if let Some(last) = dx.iter_mut().last() {
-        *last = v;
-    }
-    dx
+    // Written so that it unrolls to N moves (the iterator version with
+    // `skip` and `last` cost ~100 instructions for N = 3).
+    SVector::from_fn(|i, _| x.get(i + 1).copied().unwrap_or(v))
 }
 
 /// The exact zero-order-hold step of the chain over `h` with constant input
