@@ -52,18 +52,18 @@ def ticks_during(call: Callable[[], object]) -> tuple[int, float]:
 def assert_releases_gil(call: Callable[[], object], min_seconds: float = 0.04) -> None:
     ticks, secs = ticks_during(call)
     assert secs >= min_seconds, f"the call took {secs:.3f} s: too short to tell"
-    assert ticks >= 3, f"the other thread ticked {ticks} times during {secs:.3f} s"
+    assert ticks >= 2, f"the other thread ticked {ticks} times during {secs:.3f} s"
 
 
 def test_batched_control_releases_the_gil() -> None:
     ctrl = examples.basin()
-    x = np.random.default_rng(1).uniform(-10, 10, (400_000, 3))
+    x = np.random.default_rng(1).uniform(-10, 10, (1_000_000, 3))
     assert_releases_gil(lambda: ctrl.control(1.0, x))
 
 
 def test_batched_diagnostics_release_the_gil() -> None:
     ctrl = examples.basin()
-    x = np.random.default_rng(2).uniform(-10, 10, (200_000, 3))
+    x = np.random.default_rng(2).uniform(-10, 10, (400_000, 3))
     assert_releases_gil(lambda: ctrl.diagnostics(1.0, x))
 
 

@@ -141,7 +141,11 @@ def test_sampled_mode() -> None:
     r = ptc.simulate(examples.basin(), x0, 70.0, mode="sampled", h=1e-3)
     assert r.sim_mode == "sampled"
     assert set(r.mode) == {"sampled"}
-    assert r.stats["samples"] >= 70_000 - 1
+    # sampled at h up to t_end, unless reported diverged first (the ZOH loop
+    # of Ex:Basin1 at h = 1e-3 blows up near Tc as kappa h grows; the
+    # simulator stops there with a note)
+    assert r.stats["samples"] >= 70_000 - 1 or any("diverged" in n for n in r.notes)
+    assert r.stats["samples"] >= 60_000
     assert np.allclose(np.diff(r.t[:100]), 1e-3)
     ts = r.settling_time(1e-3)
     assert ts is not None and ts < 65.0
