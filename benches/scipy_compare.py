@@ -8,7 +8,13 @@ Usage: scipy_compare.py [SIM_BENCH_OUTPUT]  -- if given the output of
 wall-time and RHS-evaluation ratios against ptc-sim.
 
 The integration is split at Tc (the user knows the controller switches
-there), as ptc-sim's hard stop does.
+there), as ptc-sim's hard stop does. "nfev" is the number of RHS calls,
+counted as ptc-sim counts its RHS evaluations (every call, including each
+piece's initial derivative and initial-step selection). Ex:Linear's RK45 run
+does not finish the window (it fails at t = Tc - 2.7e-14, where kappa -> inf;
+the second piece starts from where it failed), so its nfev covers less than
+ptc's; the Ex:Linear_window rows compare both on [0, Tc - 1e-3], which both
+finish.
 
 Ex:Polyakov (the discontinuous Aldana-Lopez law sign(sigma), sliding mode,
 delta = sin(2 pi t/5); redesigned with Tc = 10, and autonomous) is compared
@@ -92,15 +98,36 @@ def w_basin(z):
 EXAMPLES = [
     ("Ex:Linear", make_rhs(10.0, 1.0, 1.0, w_linear, w_post), 10.0, 15.0,
      [[50.0] * 3, [500.0] * 3, [50000.0] * 3]),
+    # [0, Tc - 1e-3]: the part of Ex:Linear's window that RK45 finishes (it
+    # fails at t = Tc - 2.7e-14, kappa -> inf): the like-for-like nfev row.
+    ("Ex:Linear_window", make_rhs(10.0, 1.0, 1.0, w_linear, w_post), 10.0, 9.999,
+     [[50.0] * 3, [500.0] * 3, [50000.0] * 3]),
     ("Ex:Basin1", make_rhs(65.0, 1.0, -math.expm1(-15.0), w_basin, w_post), 65.0, 80.0,
      [[math.pi / 2, 5.0, 0.0], [math.pi, 10.0, 0.0], [3 * math.pi / 2, 500.0, -144e3]]),
 ]
 
 
-def run(rhs, tc, t_end, x0):
-    s1 = solve_ivp(rhs, (0.0, tc), x0, method="RK45", rtol=1e-10, atol=1e-12)
-    s2 = solve_ivp(rhs, (tc, t_end), s1.y[:, -1], method="RK45", rtol=1e-10, atol=1e-12)
-    return s1.nfev + s2.nfev, s1.status == 0 and s2.status == 0, s2.y[:, -1]
+def run(rhs, tc, t_end, x0, count=False):
+    """Integrates in pieces split at tc (one piece if t_end <= tc). Returns
+    (nfev, all pieces finished, final state). With `count` the RHS calls are
+    also counted by a wrapper, as ptc-sim counts its `rhs_evals` (every call
+    the integrator makes, including each piece's f(t0, y0) and the extra one
+    of its initial-step selection), and must equal the summed nfev; the timed
+    runs go without the wrapper."""
+    calls = [0]
+
+    def counted(t, x):
+        calls[0] += 1
+        return rhs(t, x)
+
+    pieces = [(0.0, min(tc, t_end))] + ([(tc, t_end)] if t_end > tc else [])
+    y, ok, nfev = np.asarray(x0, float), True, 0
+    for a, b in pieces:
+        s = solve_ivp(counted if count else rhs, (a, b), y, method="RK45", rtol=1e-10,
+                      atol=1e-12)
+        y, ok, nfev = s.y[:, -1], ok and s.status == 0, nfev + s.nfev
+    assert not count or calls[0] == nfev, (calls[0], nfev)
+    return nfev, ok, y
 
 
 def parse_ptc(path):
@@ -410,9 +437,10 @@ def main():
     for name, rhs, tc, t_end, x0s in EXAMPLES:
         for j, x0 in enumerate(x0s):
             best = math.inf
+            nfev, ok, _ = run(rhs, tc, t_end, np.array(x0), count=True)
             for _ in range(3):
                 t = time.perf_counter()
-                nfev, ok, _ = run(rhs, tc, t_end, np.array(x0))
+                run(rhs, tc, t_end, np.array(x0))
                 best = min(best, (time.perf_counter() - t) * 1e3)
             p = ptc.get((name, j))
             if p:
