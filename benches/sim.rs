@@ -1,6 +1,8 @@
-//! Wall time and RHS evaluations of each paper example in continuous mode
-//! (rtol 1e-10, atol 1e-12), and sweep throughput (initial states per second)
-//! for Ex:Basin1 on one thread and on all threads.
+//! Wall time and RHS evaluations (and rejected steps) of each paper example
+//! in continuous mode (rtol 1e-10, atol 1e-12), Ex:Linear also on
+//! `[0, Tc - 1e-3]` (where scipy's RK45 finishes too), and sweep throughput
+//! (initial states per second) for Ex:Basin1 on one thread and on all
+//! threads.
 //!
 //! `cargo bench -p ptc-benches --bench sim`
 #![allow(
@@ -17,6 +19,15 @@ use ptc_sim::disturbance::BuiltinDisturbance;
 use ptc_sim::sweep::{random_box, sweep};
 use std::time::Instant;
 
+/// One timed configuration: best-of-`reps` wall ms and the run's counts.
+struct Timing {
+    ms: f64,
+    rhs_evals: usize,
+    steps: usize,
+    rejected: usize,
+    settle: Option<f64>,
+}
+
 /// Best-of-`reps` wall time (ms) and RHS evaluations of one run.
 fn time_sim<C, const N: usize>(
     ctrl: &C,
@@ -24,7 +35,7 @@ fn time_sim<C, const N: usize>(
     x0: [f64; N],
     t_end: f64,
     reps: usize,
-) -> (f64, usize, usize, Option<f64>)
+) -> Timing
 where
     C: ptc_core::Controller<f64, N>,
 {
@@ -32,27 +43,44 @@ where
     opts.rtol = 1e-10;
     opts.atol = 1e-12;
     opts.record_steps = false;
-    let mut best = f64::INFINITY;
-    let mut out = (0, 0, None);
+    let mut out = Timing {
+        ms: f64::INFINITY,
+        rhs_evals: 0,
+        steps: 0,
+        rejected: 0,
+        settle: None,
+    };
     for _ in 0..reps {
         let start = Instant::now();
         let r = simulate(ctrl, dist, SVector::from(x0), &opts).expect("simulate");
-        best = best.min(start.elapsed().as_secs_f64() * 1e3);
-        out = (
-            r.stats.ode.rhs_evals,
-            r.stats.ode.steps(),
-            r.settling_time(1e-6),
-        );
+        out = Timing {
+            ms: out.ms.min(start.elapsed().as_secs_f64() * 1e3),
+            rhs_evals: r.stats.ode.rhs_evals,
+            steps: r.stats.ode.steps(),
+            rejected: r.stats.ode.rejected,
+            settle: r.settling_time(1e-6),
+        };
         std::hint::black_box(&r);
     }
-    (best, out.0, out.1, out.2)
+    out
 }
+
+/// One Markdown row of the continuous-mode table.
+fn row<const N: usize>(name: &str, x0: [f64; N], t_end: f64, t: &Timing) {
+    println!(
+        "| {name} | {x0:?} | {t_end} | {:.3} | {} | {} | {:?} | {} |",
+        t.ms, t.rhs_evals, t.steps, t.settle, t.rejected
+    );
+}
+
+/// End of the Ex:Linear rows on `[0, Tc - 1e-3]` (`Tc = 10`).
+const LINEAR_WINDOW_END: f64 = 9.999;
 
 fn main() {
     let reps = 5;
     println!("## Continuous mode, rtol 1e-10, atol 1e-12 (best of {reps})\n");
-    println!("| example | x0 | t_end | wall ms | RHS evals | steps | settle(1e-6) |");
-    println!("|---|---|---:|---:|---:|---:|---:|");
+    println!("| example | x0 | t_end | wall ms | RHS evals | steps | settle(1e-6) | rejected |");
+    println!("|---|---|---:|---:|---:|---:|---:|---:|");
     let zero = BuiltinDisturbance::Zero;
     let sine = BuiltinDisturbance::Sine {
         amplitude: examples::POLYAKOV_L,
@@ -61,18 +89,41 @@ fn main() {
     };
     let lin = examples::linear::<f64>().unwrap();
     for x0 in examples::LINEAR_X0 {
-        let (ms, ev, st, s) = time_sim(&lin, &zero, x0, 15.0, reps);
-        println!("| Ex:Linear | {x0:?} | 15 | {ms:.3} | {ev} | {st} | {s:?} |");
+        row(
+            "Ex:Linear",
+            x0,
+            15.0,
+            &time_sim(&lin, &zero, x0, 15.0, reps),
+        );
+    }
+    // The part of the window that scipy's RK45 also finishes (it fails at
+    // t = Tc - 2.7e-14, where kappa -> inf for eta = 1): a like-for-like
+    // RHS-evaluation comparison for Ex:Linear.
+    for x0 in examples::LINEAR_X0 {
+        row(
+            "Ex:Linear_window",
+            x0,
+            LINEAR_WINDOW_END,
+            &time_sim(&lin, &zero, x0, LINEAR_WINDOW_END, reps),
+        );
     }
     let bas = examples::basin::<f64>().unwrap();
     for x0 in examples::BASIN_X0 {
-        let (ms, ev, st, s) = time_sim(&bas, &zero, x0, 80.0, reps);
-        println!("| Ex:Basin1 | {x0:?} | 80 | {ms:.3} | {ev} | {st} | {s:?} |");
+        row(
+            "Ex:Basin1",
+            x0,
+            80.0,
+            &time_sim(&bas, &zero, x0, 80.0, reps),
+        );
     }
     let pol = examples::polyakov::<f64>().unwrap();
     for x0 in examples::POLYAKOV_X0 {
-        let (ms, ev, st, s) = time_sim(&pol, &sine, x0, 15.0, reps);
-        println!("| Ex:Polyakov | {x0:?} | 15 | {ms:.3} | {ev} | {st} | {s:?} |");
+        row(
+            "Ex:Polyakov",
+            x0,
+            15.0,
+            &time_sim(&pol, &sine, x0, 15.0, reps),
+        );
     }
 
     let count = 256;

@@ -5,9 +5,11 @@
 //! (propagated, "local extrapolation") and 4 (embedded error estimate),
 //! 7 stages with FSAL (the last stage is `f(t+h, y_new)`, reused as the
 //! first stage of the next step), so that each step attempt costs 6
-//! evaluations of `f`. Error norm, PI step-size controller and initial step
+//! evaluations of `f`. Error norm, step-size controller and initial step
 //! selection follow Hairer's `DOPRI5` (Hairer, Nørsett, Wanner, *Solving
-//! Ordinary Differential Equations I*, §II.4–II.6); the dense output is the
+//! Ordinary Differential Equations I*, §II.4–II.6), the controller by default
+//! as the I controller with Gustafsson's predictive bound of Hairer's `RADAU5`
+//! (fewer rejected steps; see [`Options`]); the dense output is the
 //! 4th-order continuous extension (`CONTD5`).
 //!
 //! Typical use (closed-loop phases with a law switch at a hard stop):
