@@ -166,7 +166,7 @@ macro_rules! hand {
                     let law = c.w_l0();
                     let k = law.gains();
                     let rho = law.rho();
-                    let rho_n = rho.powi(3);
+                    let rho_n = rho * rho * rho; // as ptc (not powi)
                     let rho_inv = 1.0 / rho;
                     let (pl, ph) = law.exponents();
                     let qi = aux.q_inv();

@@ -107,7 +107,14 @@ impl<T: Real, const N: usize> BasinLaw<T, N> {
 
     fn derive(&mut self) -> Result<(), Error> {
         let n = T::of_f64(N as f64);
-        let rho_n = self.rho.powi(N as i32);
+        // ρⁿ by repeated multiplication, not `powi`: `powi`'s result is
+        // unspecified to the ulp (constant folding and the run-time routine
+        // may differ), and the constructor must give the same law in every
+        // build (host, firmware, inlined or not).
+        let mut rho_n = T::one();
+        for _ in 0..N {
+            rho_n *= self.rho;
+        }
         let rho_inv = T::one() / self.rho;
         if !(rho_n.finite() && rho_inv.finite() && rho_n > T::zero() && rho_inv > T::zero()) {
             return Err(Error::OutOfRange {
@@ -146,17 +153,15 @@ impl<T: Real, const N: usize> BasinLaw<T, N> {
 impl<T: Real, const N: usize> Law<T, N> for BasinLaw<T, N> {
     #[inline]
     fn eval(&self, z: &SVector<T, N>, _kappa: T) -> T {
+        // Zipped iterators, not `get(i)` per vector: the per-index Option
+        // checks did not fold away (~25 instructions per term).
+        let terms = z
+            .iter()
+            .zip(self.scale.iter())
+            .zip(self.coef.iter())
+            .zip(self.p_low.iter().zip(self.p_high.iter()));
         let mut w = T::zero();
-        for i in 0..N {
-            let (Some(&zi), Some(&si), Some(&ci), Some(&pl), Some(&ph)) = (
-                z.get(i),
-                self.scale.get(i),
-                self.coef.get(i),
-                self.p_low.get(i),
-                self.p_high.get(i),
-            ) else {
-                continue;
-            };
+        for (((&zi, &si), &ci), (&pl, &ph)) in terms {
             // `sig(s, pl) + sig(s, ph)` sharing `ln|s|` (3 ln + 6 exp per
             // call for n = 3 instead of 6 powf; accuracy in `sig_pair`).
             w += ci * sig_pair(zi * si, pl, ph);
