@@ -63,6 +63,8 @@ fn side_of(v: f64) -> f64 {
 struct Run<'a, C: ?Sized, D: ?Sized, const N: usize> {
     ctrl: &'a C,
     dist: &'a D,
+    /// `dist.is_zero()`, asked once (`δ` is then not evaluated per RHS call).
+    dist_zero: bool,
     switches: Vec<f64>,
     control_evals: Cell<usize>,
     sigma_evals: Cell<usize>,
@@ -108,7 +110,12 @@ impl<C: Controller<f64, N> + ?Sized, D: Disturbance + ?Sized, const N: usize> Ru
 
     /// `x' = f(t, x)` with the law held on `side`.
     fn free_rhs(&self, t: f64, x: &SVector<f64, N>, side: f64) -> SVector<f64, N> {
-        chain(x, self.eval_control(t, x, side) + self.dist.eval(t))
+        let delta = if self.dist_zero {
+            0.0
+        } else {
+            self.dist.eval(t)
+        };
+        chain(x, self.eval_control(t, x, side) + delta)
     }
 
     /// The next switch time strictly after `t`.
@@ -381,6 +388,7 @@ where
     let run = Run {
         ctrl,
         dist,
+        dist_zero: dist.is_zero(),
         switches: switches.clone(),
         control_evals: Cell::new(0),
         sigma_evals: Cell::new(0),
