@@ -23,7 +23,10 @@ try on the discontinuous RHS (RK45 at 1e-10/1e-12, looser RK45 tolerances,
 LSODA, Radau, BDF), each given up after POL_CAP RHS evaluations: none finishes,
 they all stall on the sliding surface sigma = 0 (step size collapse as the
 sign chatters; Radau/BDF stop with "required step size is less than spacing
-between numbers"). "Best" is then the fastest setting that finishes with the
+between numbers"). A bigger budget does not help: after 1e6 nfev (x0 = (1, 1),
+redesigned) RK45 at 1e-10/1e-12 is still at t = 1.052 (where sliding starts),
+at 1e-3/1e-6 at t = 9.68, at 1e-2/1e-4 at Tc = 10, never with |x| <= 1e-6.
+"Best" is then the fastest setting that finishes with the
 right settling time (|x| <= 1e-6 first reached, compared to ptc's to ~1e-9):
 the Filippov solution written by hand (pol_filippov): RK45 at the same
 1e-10/1e-12 with the sign held per segment, a terminal event on sigma, a
