@@ -131,3 +131,36 @@ def test_ctrl_c_stops_a_long_sweep() -> None:
     assert elapsed < 2.5, f"the sweep stopped {elapsed:.2f} s after it started"
     # the module is usable afterwards
     assert ptc.sweep(ctrl, x0s[:2], 70.0, threads=1).settle.shape == (2,)
+
+
+def test_ctrl_c_stops_a_run_with_a_python_disturbance() -> None:
+    # A run with a Python callable holds the GIL; Ctrl-C is raised inside
+    # the callable, ends the run and propagates as itself.
+    calls = 0
+
+    def dist(t: float) -> float:
+        nonlocal calls
+        calls += 1
+        if calls == 100:
+            _thread.interrupt_main()
+        return 0.0
+
+    with pytest.raises(KeyboardInterrupt):
+        ptc.simulate(examples.linear(), np.ones(3), 1e4, disturbance=dist)
+    assert calls < 10_000
+
+
+def test_ctrl_c_stops_a_batch_with_a_python_law() -> None:
+    calls = 0
+
+    def law(z: np.ndarray, kappa: float) -> float:
+        nonlocal calls
+        calls += 1
+        if calls == 100:
+            _thread.interrupt_main()
+        return float(-z[0] - z[1])
+
+    ctrl = ptc.AutonomousController(ptc.PythonLaw(law, n=2))
+    with pytest.raises(KeyboardInterrupt):
+        ctrl.control(0.0, np.ones((100_000, 2)))
+    assert calls < 10_000
