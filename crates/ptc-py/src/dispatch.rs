@@ -13,7 +13,8 @@ use numpy::ndarray::{ArrayView1, ArrayView2};
 use ptc_core::nalgebra::SVector;
 use ptc_core::{Controller, Diagnostics};
 use ptc_sim::closed_loop::{
-    simulate, simulate_sampled, SampledOptions, SimError, SimOptions, SimStats, Trajectory,
+    simulate, simulate_sampled, Divergence, SampledOptions, SimError, SimOptions, SimStats,
+    Trajectory,
 };
 
 /// The largest plant order the bindings monomorphise (ptc-sim's dispatch).
@@ -103,12 +104,14 @@ pub struct SimOut {
     pub max_abs_u: f64,
     /// `max kappa`.
     pub max_kappa: f64,
-    /// The state at `t_end`.
+    /// The state at `t_end` (at the last sample before a divergence).
     pub x_end: Vec<f64>,
     /// Work counts.
     pub stats: SimStats,
     /// The simulator's notes.
     pub notes: Vec<String>,
+    /// Where, when and why a sampled run was stopped as diverged.
+    pub divergence: Option<Divergence>,
 }
 
 /// A sweep result of some order `n`, its type erased.
@@ -268,6 +271,7 @@ where
             x_end: r.x_end.iter().copied().collect(),
             stats: r.stats,
             notes: r.notes,
+            divergence: r.divergence,
         })
     }
 

@@ -16,7 +16,7 @@ use crate::controller::{PyAutonomousController, PyPredefinedTimeController};
 use crate::dispatch::{DynController, SimOut, SweepOut, TrajOut};
 use crate::errors::{type_err, value_err};
 use crate::laws::{fmt_f, pending};
-use ptc_sim::closed_loop::{SampledOptions, SimError, SimOptions};
+use ptc_sim::closed_loop::{Divergence, DivergenceReason, SampledOptions, SimError, SimOptions};
 use ptc_sim::disturbance::{BuiltinDisturbance, Disturbance};
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
@@ -286,7 +286,7 @@ fn state_arg(obj: &Bound<'_, PyAny>, name: &str, n: usize) -> PyResult<Vec<f64>>
 #[pyfunction]
 #[pyo3(signature = (controller, x0, t_end, disturbance = None, mode = "continuous", h = None,
     rtol = 1e-10, atol = 1e-12, t_start = 0.0, origin_cutoff = None, grid_dt = None,
-    noise = None, u_sat = None, settle_eps = vec![1e-3, 1e-6]))]
+    noise = None, u_sat = None, settle_eps = vec![1e-3, 1e-6], divergence_bound = None))]
 #[allow(clippy::too_many_arguments)]
 fn _simulate<'py>(
     py: Python<'py>,
@@ -304,6 +304,7 @@ fn _simulate<'py>(
     noise: Option<(f64, u64)>,
     u_sat: Option<f64>,
     settle_eps: Vec<f64>,
+    divergence_bound: Option<f64>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let (ctrl, py_law) = controller_of(controller)?;
     let x0 = state_arg(x0, "x0", ctrl.n())?;
@@ -316,13 +317,14 @@ fn _simulate<'py>(
         origin_cutoff,
         grid_dt,
         settle_eps,
+        divergence_bound,
         ..SimOptions::default()
     };
     let sampling = match mode {
         "continuous" => {
-            if h.is_some() || noise.is_some() || u_sat.is_some() {
+            if h.is_some() || noise.is_some() || u_sat.is_some() || divergence_bound.is_some() {
                 return Err(PyValueError::new_err(
-                    "h, noise and u_sat apply to mode=\"sampled\" only",
+                    "h, noise, u_sat and divergence_bound apply to mode=\"sampled\" only",
                 ));
             }
             None
@@ -377,7 +379,37 @@ fn _simulate<'py>(
     s.set_item("samples", r.stats.samples)?;
     d.set_item("stats", s)?;
     d.set_item("notes", PyList::new(py, r.notes)?)?;
+    match r.divergence {
+        Some(dv) => d.set_item("divergence", divergence_dict(py, dv)?)?,
+        None => d.set_item("divergence", py.None())?,
+    }
     d.set_item("mode", mode)?;
+    Ok(d)
+}
+
+/// A divergence as a dict (made a `ptc.Divergence` by `ptc.simulate`): the
+/// reason's name as in the `ptc` command's JSON, but `component` 0-based
+/// (`None` for a control overflow).
+fn divergence_dict<'py>(py: Python<'py>, dv: Divergence) -> PyResult<Bound<'py, PyDict>> {
+    let reason = match dv.reason {
+        DivergenceReason::NonFiniteState(_) => "non_finite_state",
+        DivergenceReason::BeyondBound(_) => "beyond_bound",
+        DivergenceReason::ControlOverflow => "control_overflow",
+    };
+    let d = PyDict::new(py);
+    d.set_item("message", dv.to_string())?;
+    d.set_item("t", dv.t)?;
+    d.set_item("reason", reason)?;
+    d.set_item("component", dv.component())?;
+    let n = dv.x.len();
+    d.set_item("x", array_out(py, dv.x, &[n])?)?;
+    d.set_item("u", dv.u)?;
+    d.set_item("bound", dv.bound)?;
+    d.set_item("kappa", dv.kappa)?;
+    d.set_item("max_kappa", dv.max_kappa)?;
+    d.set_item("h", dv.h)?;
+    d.set_item("min_norm", dv.min_norm)?;
+    d.set_item("t_min", dv.t_min)?;
     Ok(d)
 }
 

@@ -143,8 +143,8 @@ def test_sampled_mode() -> None:
     assert set(r.mode) == {"sampled"}
     # sampled at h up to t_end, unless reported diverged first (the ZOH loop
     # of Ex:Basin1 at h = 1e-3 blows up near Tc as kappa h grows; the
-    # simulator stops there with a note)
-    assert r.stats["samples"] >= 70_000 - 1 or any("diverged" in n for n in r.notes)
+    # simulator stops there: test_divergence.py)
+    assert r.stats["samples"] >= 70_000 - 1 or r.diverged
     assert r.stats["samples"] >= 60_000
     assert np.allclose(np.diff(r.t[:100]), 1e-3)
     ts = r.settling_time(1e-3)

@@ -20,7 +20,8 @@ Contents:
 * :mod:`ptc.examples`: the paper's configurations; :mod:`ptc.design`: the
   design helpers (``eta``, the gain bound, the slack, choosing ``alpha``);
 * :func:`simulate` (one closed-loop run, continuous or sampled, giving a
-  :class:`SimulationResult` with ``.plot()`` and ``.to_pandas()``) and
+  :class:`SimulationResult` with ``.plot()`` and ``.to_pandas()``, and
+  for a sampled run stopped as diverged its :class:`Divergence`) and
   :func:`sweep` (many initial states in parallel, giving a
   :class:`SweepResult`); :mod:`ptc.disturbance`: the built-in disturbances.
 
@@ -46,7 +47,7 @@ from ._ptc import (
     q_inverse,
     q_matrix,
 )
-from .simulation import SimulationResult, SweepResult, Trajectory, simulate, sweep
+from .simulation import Divergence, SimulationResult, SweepResult, Trajectory, simulate, sweep
 
 __all__ = [
     "N_MAX",
@@ -54,6 +55,7 @@ __all__ = [
     "AutonomousController",
     "BasinLaw",
     "Disturbance",
+    "Divergence",
     "LinearLaw",
     "PredefinedTimeController",
     "PythonLaw",

@@ -425,8 +425,19 @@ def _simulate(
     noise: tuple[float, int] | None = None,
     u_sat: float | None = None,
     settle_eps: Sequence[float] = ...,
+    divergence_bound: float | None = None,
 ) -> dict[str, Any]:
-    """One closed-loop run as a dict (use :func:`ptc.simulate`)."""
+    """One closed-loop run as a dict (use :func:`ptc.simulate`).
+
+    ``divergence_bound`` (sampled mode only; ``ValueError`` with
+    ``mode="continuous"``, or when not ``> 0``): a sampled run stops as
+    diverged at the first sample with a state component beyond it or not
+    finite, or with the law's value overflowed (``None``: ``1e12 * max(1,
+    max_i |x0_i|)``). The dict's ``"divergence"`` is then a dict of the
+    fields of :class:`ptc.Divergence` (``reason`` one of ``"beyond_bound"``,
+    ``"non_finite_state"``, ``"control_overflow"``; ``component`` 0-based or
+    ``None``; ``x`` an array; ``message``), and ``None`` otherwise.
+    """
 
 def _sweep(
     controller: PredefinedTimeController | AutonomousController,

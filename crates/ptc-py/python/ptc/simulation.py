@@ -8,7 +8,8 @@ The plant is the chain of integrators ``x_i' = x_{i+1}``,
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from typing import Any, SupportsFloat
+from dataclasses import dataclass, fields
+from typing import Any, Literal, SupportsFloat
 
 import numpy as np
 import numpy.typing as npt
@@ -16,7 +17,7 @@ import numpy.typing as npt
 from . import _ptc
 from ._ptc import AutonomousController, Disturbance, PredefinedTimeController
 
-__all__ = ["SimulationResult", "SweepResult", "Trajectory", "simulate", "sweep"]
+__all__ = ["Divergence", "SimulationResult", "SweepResult", "Trajectory", "simulate", "sweep"]
 
 _Array = npt.NDArray[np.float64]
 _Controller = PredefinedTimeController | AutonomousController
@@ -129,19 +130,100 @@ class Trajectory:
         return f"{type(self).__name__}(n={self.n}, samples={len(self)})"
 
 
+def _same(a: Any, b: Any) -> bool:
+    """``a == b`` for a field of :class:`Divergence` (arrays elementwise; NaN
+    equals NaN: a diverged state can hold one)."""
+    if isinstance(a, np.ndarray) or isinstance(b, np.ndarray):
+        return bool(np.array_equal(a, b, equal_nan=True))
+    if isinstance(a, float) and isinstance(b, float) and a != a and b != b:
+        return True
+    return bool(a == b)
+
+
+@dataclass(frozen=True, eq=False)
+class Divergence:
+    """Where, when and why a sampled-data run was stopped as diverged
+    (:attr:`SimulationResult.divergence`).
+
+    A sampled loop diverges when it is sampled too slowly: a predefined-time
+    law near ``Tc``, where ``kappa`` grows without bound at a fixed ``h``, or
+    a law whose gain grows with ``|x|`` sampled at a large state. The simulator stops at the first
+    sample where a state component is not finite or exceeds ``bound``, or
+    where the law's value overflowed; the result keeps the samples up to the
+    last one within the bound. ``str()`` is :attr:`message`. Equal when every
+    field is (``x`` elementwise, NaN equal to NaN); picklable; not hashable.
+    """
+
+    #: The sample time at which the criterion held.
+    t: float
+    #: Which criterion: ``"beyond_bound"`` (``|x[component]| > bound``),
+    #: ``"non_finite_state"`` (``x[component]`` is inf or NaN) or
+    #: ``"control_overflow"`` (the law's value reached the float limit).
+    reason: Literal["beyond_bound", "non_finite_state", "control_overflow"]
+    #: The offending state component, 0-based (``x[component]`` is the paper's
+    #: ``x_(component+1)``; the ``ptc`` command's JSON counts from 1); ``None``
+    #: for ``"control_overflow"``.
+    component: int | None
+    #: The state at ``t`` (beyond the bound or non-finite; for
+    #: ``"control_overflow"``, the last recorded state), shape ``(n,)``, read-only.
+    x: _Array
+    #: The control held over the last period (for ``"control_overflow"``, the
+    #: overflowed value at ``t``).
+    u: float
+    #: The bound ``|x_i|`` was checked against (``divergence_bound``, or the
+    #: default ``1e12 * max(1, max_i |x0_i|)``).
+    bound: float
+    #: The gain ``kappa`` at the last recorded sample.
+    kappa: float
+    #: The largest ``kappa`` over the recorded samples (``max_kappa * h``: the
+    #: largest gain-per-sample the loop ran at).
+    max_kappa: float
+    #: The sampling period ``h``.
+    h: float
+    #: The smallest ``||x||_2`` over the recorded samples: where the state
+    #: stopped converging and began to grow.
+    min_norm: float
+    #: The time of ``min_norm``.
+    t_min: float
+    #: The simulator's one-line account (also in :attr:`SimulationResult.notes`).
+    message: str
+
+    def __post_init__(self) -> None:
+        x = np.array(self.x, dtype=np.float64)
+        x.setflags(write=False)
+        object.__setattr__(self, "x", x)
+
+    def __eq__(self, other: object) -> bool:
+        if not isinstance(other, Divergence):
+            return NotImplemented
+        return all(_same(getattr(self, f.name), getattr(other, f.name)) for f in fields(self))
+
+    def __reduce__(self) -> tuple[type[Divergence], tuple[Any, ...]]:
+        # Through __init__, so that an unpickled ``x`` is read-only too.
+        return (type(self), tuple(getattr(self, f.name) for f in fields(self)))
+
+    def __str__(self) -> str:
+        return self.message
+
+
 class SimulationResult(Trajectory):
     """The result of :func:`simulate`: the recorded steps (the
     :class:`Trajectory` attributes), and
 
     * ``settling``: ``{eps: first time with ||x||_2 <= eps, or None}`` for
       each requested ``settle_eps`` (located by the simulator);
-    * ``max_abs_u``, ``max_kappa``; ``x_end`` (the state at ``t_end``);
+    * ``max_abs_u``, ``max_kappa``; ``x_end`` (the state at ``t_end``, or at
+      the last sample before a divergence);
     * ``stats``: ``rhs_evals``, ``accepted``, ``rejected``, ``starts``,
       ``control_evals``, ``sigma_evals``, ``mode_changes``, ``samples``;
     * ``notes``: what the simulator noted (collapse before a switch time, the
       cut-off firing, sliding), in order;
     * ``grid``: the uniform-grid :class:`Trajectory` (``grid_dt``) or ``None``;
-    * ``sim_mode``: ``"continuous"`` or ``"sampled"``.
+    * ``sim_mode``: ``"continuous"`` or ``"sampled"``;
+    * ``divergence``: a sampled run stopped as diverged, the
+      :class:`Divergence` (``None`` otherwise, and always in continuous
+      mode); ``diverged``: whether it is set. The recorded samples then end at
+      or before ``divergence.t``, and the repr shows the message.
     """
 
     settling: dict[float, float | None]
@@ -152,6 +234,7 @@ class SimulationResult(Trajectory):
     notes: list[str]
     grid: Trajectory | None
     sim_mode: str
+    divergence: Divergence | None
 
     def __init__(self, data: dict[str, Any], tc: float | None = None) -> None:
         super().__init__(data["steps"], tc)
@@ -163,6 +246,13 @@ class SimulationResult(Trajectory):
         self.notes = list(data["notes"])
         self.grid = None if data["grid"] is None else Trajectory(data["grid"], tc)
         self.sim_mode = str(data["mode"])
+        div = data["divergence"]
+        self.divergence = None if div is None else Divergence(**div)
+
+    @property
+    def diverged(self) -> bool:
+        """Whether the (sampled) run was stopped as diverged (:attr:`divergence`)."""
+        return self.divergence is not None
 
     def settling_time(self, eps: float) -> float | None:
         """The first time with ``||x(t)||_2 <= eps`` (``None``: not within the run).
@@ -187,7 +277,9 @@ class SimulationResult(Trajectory):
         return (
             f"SimulationResult(n={self.n}, mode={self.sim_mode!r}, samples={len(self)}, "
             f"t_end={float(self.t[-1]) if len(self.t) else None}, settling={{{st}}}, "
-            f"max_abs_u={self.max_abs_u:g})"
+            f"max_abs_u={self.max_abs_u:g}"
+            + ("" if self.divergence is None else f", divergence={self.divergence.message!r}")
+            + ")"
         )
 
 
@@ -213,6 +305,7 @@ def simulate(
     noise: tuple[float, int] | None = None,
     u_sat: float | None = None,
     settle_eps: float | Sequence[float] = (1e-3, 1e-6),
+    divergence_bound: float | None = None,
 ) -> SimulationResult:
     """Simulates the closed loop from ``x0`` (shape ``(n,)``, finite) over
     ``[t_start, t_end]``.
@@ -224,7 +317,25 @@ def simulate(
       hold the origin) the state is set to 0 and held there.
     * ``mode="sampled"``: what firmware does; requires ``h`` (the control
       period); ``noise=(amplitude, seed)`` adds uniform measurement noise,
-      ``u_sat`` saturates the actuator.
+      ``u_sat`` saturates the actuator. A loop sampled too slowly diverges
+      (a predefined-time law near ``Tc``, where ``kappa`` grows at a fixed
+      ``h``; a law whose gain grows with ``|x|``, at a large state). The run
+      then stops at the first sample where a state component is not finite
+      or has ``|x_i| > divergence_bound``, or where the law's value
+      overflowed, and returns normally: the samples up to the last one within the bound,
+      ``result.divergence`` (a :class:`Divergence`: when, which component,
+      why) set, its message in ``result.notes``. It does not raise, nor
+      record overflowed (``+-1.8e308``) or non-finite states.
+      ``divergence_bound``: ``None`` (the default) is
+      ``1e12 * max(1, max_i |x0_i|)``, far above any transient of a
+      converging loop; ``math.inf`` keeps only the non-finite state and
+      control overflow checks. It must be ``> 0`` (not NaN), and ``x0`` within
+      it.
+
+    ``h``, ``noise``, ``u_sat`` and ``divergence_bound`` apply to sampled mode
+    only: given with ``mode="continuous"`` they raise ``ValueError`` (the
+    continuous simulator has no divergence stop; ``result.divergence`` is
+    then ``None``).
 
     ``disturbance``: ``None`` (zero), a :mod:`ptc.disturbance` built-in, or a
     Python callable ``f(t) -> float`` (slower: the run then holds the GIL, and
@@ -234,8 +345,9 @@ def simulate(
     thresholds of the settling times the simulator locates.
 
     Raises ``ValueError`` for a bad ``x0`` (shape, NaN or inf, naming
-    ``x0``) or invalid options (the simulator's message), ``RuntimeError``
-    when the integration fails.
+    ``x0``) or invalid options (the simulator's message, naming the option,
+    e.g. ``divergence_bound``), ``RuntimeError`` when the integration fails
+    (a diverged sampled run is a result, not an error).
     """
     eps = [float(settle_eps)] if isinstance(settle_eps, (int, float)) else [float(e) for e in settle_eps]
     data = _ptc._simulate(
@@ -253,6 +365,7 @@ def simulate(
         noise,
         u_sat,
         eps,
+        divergence_bound,
     )
     return SimulationResult(data, _tc_of(controller))
 
