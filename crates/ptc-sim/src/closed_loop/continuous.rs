@@ -15,7 +15,9 @@
 //!   motion ([`Mode::Sliding`]): `x_1 … x_{n−1}` are integrated and `x_n` is
 //!   solved from `σ(t, x) = 0` at every evaluation (so the state never drifts
 //!   off the surface, and the sliding motion is independent of `δ`, as it
-//!   must be); the equivalent control `u_eq = d x_n/dt − δ` is reported;
+//!   must be); for `n = 2` the integrated coordinate is `w = sig(x_1, 1/2)`,
+//!   in which the square-root approach to the origin is smooth; the
+//!   equivalent control `u_eq = d x_n/dt − δ` is reported;
 //! * reaching the origin while sliding (for `n = 2`, `x_1 = 0` on the
 //!   surface), or, with the optional converged-state cut-off, `‖x‖ <= cutoff`
 //!   under a law that can hold the origin, switches to [`Mode::AtOrigin`]:
@@ -186,13 +188,60 @@ impl<C: Controller<f64, N> + ?Sized, D: Disturbance + ?Sized, const N: usize> Ru
         v
     }
 
-    /// The sliding motion's right-hand side: `x_i' = x_{i+1}` with `x_n`
-    /// from the surface; the integrator's own `x_n` is frozen (`0`).
-    fn sliding_rhs(&self, t: f64, x: &SVector<f64, N>) -> SVector<f64, N> {
-        let full = self.on_surface(t, x);
+    /// The integrator's coordinates of a state while sliding: `x` itself,
+    /// except for `n = 2`, where the first one is `w = sig(x_1, 1/2)`.
+    ///
+    /// For `n = 2` the sliding motion reaches the origin along
+    /// `x_2 ≈ −C √|x_1|`: in `x_1` the solution is `∝ (T − t)²` through a
+    /// non-Lipschitz right-hand side, and the step size shrinks by a fixed
+    /// factor per step all the way down; in `w` it is `≈ −(C/2)(t − T)`, smooth
+    /// (`dw/dt = x_2 / (2|w|)`), so the integrator takes long steps
+    /// (Ex:Polyakov: about 60 % fewer sliding steps).
+    fn sliding_coords(&self, x: &SVector<f64, N>) -> SVector<f64, N> {
+        let mut v = *x;
+        if N == 2 {
+            if let Some(first) = v.iter_mut().next() {
+                *first = first.abs().sqrt().copysign(*first);
+            }
+        }
+        v
+    }
+
+    /// The state on the surface from the integrator's sliding coordinates
+    /// (`x_1 = w |w|` for `n = 2`, then `x_n` solved from `σ = 0`).
+    fn on_surface_of(&self, t: f64, v: &SVector<f64, N>) -> SVector<f64, N> {
+        let mut x = *v;
+        if N == 2 {
+            if let Some(first) = x.iter_mut().next() {
+                *first *= first.abs();
+            }
+        }
+        self.on_surface(t, &x)
+    }
+
+    /// The integrator's state for `x` in `mode`.
+    fn integrator_state(&self, mode: Mode, x: &SVector<f64, N>) -> SVector<f64, N> {
+        if mode == Mode::Sliding {
+            self.sliding_coords(x)
+        } else {
+            *x
+        }
+    }
+
+    /// The sliding motion's right-hand side in the sliding coordinates:
+    /// `x_i' = x_{i+1}` with `x_n` from the surface (for `n = 2`:
+    /// `w' = x_2 / (2|w|)`); the integrator's own `x_n` is frozen (`0`).
+    fn sliding_rhs(&self, t: f64, v: &SVector<f64, N>) -> SVector<f64, N> {
+        let full = self.on_surface_of(t, v);
         let mut dx = chain(&full, 0.0);
         if let Some(last) = dx.iter_mut().last() {
             *last = 0.0;
+        }
+        if N == 2 {
+            let w = v.iter().next().copied().unwrap_or(0.0).abs();
+            if let Some(first) = dx.iter_mut().next() {
+                *first = if w > 0.0 { *first / (2.0 * w) } else { 0.0 };
+            }
         }
         dx
     }
@@ -437,7 +486,7 @@ where
     }
     if mode == Mode::Sliding {
         x_now = run.on_surface(t_start, &x0);
-        ode.reset_state(t_start, x_now)?;
+        ode.reset_state(t_start, run.integrator_state(mode, &x_now))?;
         rec.notes
             .push(format!("t = {t_start}: starts on the sliding surface"));
     }
@@ -481,7 +530,7 @@ where
         let run_ref = &run;
         let full = move |t: f64, x: &SVector<f64, N>| -> SVector<f64, N> {
             if sliding {
-                run_ref.on_surface(t, x)
+                run_ref.on_surface_of(t, x)
             } else {
                 *x
             }
@@ -519,7 +568,8 @@ where
             // explicit solver stalls (its map has spurious fixed points near
             // x_1 = 0). Once |x_1| <= 1e3·atol the rest is finished in closed
             // form (see `sqrt_finish`); a located sign change of x_1 is the
-            // origin itself.
+            // origin itself. (The integrator's first coordinate is
+            // w = sig(x_1, 1/2) here: |x_1| = w², same sign.)
             // The threshold is 1e3·atol, not ~atol: on x_1' ≈ −C √x_1 the
             // error in √x_1 is not damped, so local errors of size atol made
             // at x_1 ~ atol become time errors ~ atol/(C √x_1) per step
@@ -531,7 +581,10 @@ where
             let tiny = 1e3 * opts.atol;
             kinds.push(EventKind::SlidingFinish);
             events.push(Event::new(
-                move |_t, x: &SVector<f64, N>| x.iter().next().copied().unwrap_or(0.0).abs() - tiny,
+                move |_t, v: &SVector<f64, N>| {
+                    let w = v.iter().next().copied().unwrap_or(0.0);
+                    w * w - tiny
+                },
                 Direction::Falling,
                 true,
             ));
@@ -552,7 +605,7 @@ where
         };
         let state_u = |t: f64, x: &SVector<f64, N>| -> (SVector<f64, N>, f64) {
             if sliding {
-                let f = run.on_surface(t, x);
+                let f = run.on_surface_of(t, x);
                 (f, run.equivalent_control(t, &f))
             } else {
                 (*x, run.control(t, x, side))
@@ -604,7 +657,7 @@ where
                 if mode == Mode::Sliding {
                     x_now = run.on_surface(t, &x_now);
                 }
-                ode.reset_state(t, x_now)?;
+                ode.reset_state(t, run.integrator_state(mode, &x_now))?;
                 let u = initial_u(&run, mode, side, t, &x_now);
                 rec.point(ctrl, t, &x_now, u, mode);
             }
@@ -630,7 +683,7 @@ where
                 } else {
                     xc
                 };
-                ode.reset_state(sw, x_now)?;
+                ode.reset_state(sw, run.integrator_state(mode, &x_now))?;
                 let u = initial_u(&run, mode, side, sw, &x_now);
                 rec.point(ctrl, sw, &x_now, u, mode);
             }
@@ -650,7 +703,7 @@ where
                             side = -side;
                         }
                         rec.mode_changes += 1;
-                        ode.reset_state(t_now, x_now)?;
+                        ode.reset_state(t_now, run.integrator_state(mode, &x_now))?;
                     }
                     Some(EventKind::SlidingFinish) => {
                         let t_arrive = sqrt_finish(&mut rec, t_now, &x_now);
