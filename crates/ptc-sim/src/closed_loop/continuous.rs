@@ -72,6 +72,9 @@ struct Run<'a, C: ?Sized, D: ?Sized, const N: usize> {
     sigma_evals: Cell<usize>,
     /// Last solution of the sliding surface for `x_n` (initial guess).
     guess: Cell<f64>,
+    /// `∂σ/∂x_n` there, from the first difference of the last solve (the
+    /// first trial step of the next one: `|σ| / slope`, a secant step).
+    slope: Cell<f64>,
     /// The last law evaluation `(t, x, side, u)`: the integrator's last
     /// stage is `f(t_new, x_new)` (FSAL), so the recorder's `u` at the end
     /// of a step is this value, not a second evaluation of the law.
@@ -126,7 +129,9 @@ impl<C: Controller<f64, N> + ?Sized, D: Disturbance + ?Sized, const N: usize> Ru
     }
 
     /// `x` with `x_n` solved from `σ(t, x) = 0` (σ increasing in `x_n`):
-    /// bracket from the last solution by doubling steps, then Illinois.
+    /// bracket from the last solution by doubling steps (the first one a
+    /// secant step with the last solve's slope, slightly long so that it
+    /// brackets), then Illinois.
     fn on_surface(&self, t: f64, x: &SVector<f64, N>) -> SVector<f64, N> {
         let mut v = *x;
         let f = |val: f64, v: &mut SVector<f64, N>| -> f64 {
@@ -144,9 +149,18 @@ impl<C: Controller<f64, N> + ?Sized, D: Disturbance + ?Sized, const N: usize> Ru
             return v;
         }
         let scale = x.amax().max(a.abs()).max(1e-300);
-        let mut step = 1e-3 * scale;
+        let slope = self.slope.get();
+        let mut step = if slope.is_finite() && slope > 0.0 {
+            (1.05 * fa.abs() / slope).max(4.0 * f64::EPSILON * scale)
+        } else {
+            1e-3 * scale
+        };
         let mut b = a - side_of(fa) * step;
         let mut fb = f(b, &mut v);
+        let first = (fb - fa) / (b - a);
+        if first.is_finite() && first > 0.0 {
+            self.slope.set(first);
+        }
         let mut grow = 0;
         while side_of(fb) == side_of(fa) && fb != 0.0 && grow < 2000 {
             a = b;
@@ -184,7 +198,9 @@ impl<C: Controller<f64, N> + ?Sized, D: Disturbance + ?Sized, const N: usize> Ru
         }
         let root = if fb.abs() <= fa.abs() { b } else { a };
         self.guess.set(root);
-        f(root, &mut v);
+        if let Some(last) = v.iter_mut().last() {
+            *last = root;
+        }
         v
     }
 
@@ -442,6 +458,7 @@ where
         control_evals: Cell::new(0),
         sigma_evals: Cell::new(0),
         guess: Cell::new(f64::NAN),
+        slope: Cell::new(f64::NAN),
         last_u: Cell::new(None),
     };
     let mut rec = Recorder {
