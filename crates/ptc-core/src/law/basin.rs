@@ -153,18 +153,18 @@ impl<T: Real, const N: usize> BasinLaw<T, N> {
 impl<T: Real, const N: usize> Law<T, N> for BasinLaw<T, N> {
     #[inline]
     fn eval(&self, z: &SVector<T, N>, _kappa: T) -> T {
-        // Zipped iterators, not `get(i)` per vector: the per-index Option
-        // checks did not fold away (~25 instructions per term).
-        let terms = z
-            .iter()
-            .zip(self.scale.iter())
-            .zip(self.coef.iter())
-            .zip(self.p_low.iter().zip(self.p_high.iter()));
+        // `get(i)` with a zero default (not `let … else continue` on five
+        // Options, whose checks did not fold away on x86-64, nor zipped
+        // iterators, which spilled on the Cortex-M4F): measured Ex:Basin1
+        // simulation 18.4M -> 16.6M instructions (x86-64), M4F f32 792 -> 681
+        // instructions per control call.
         let mut w = T::zero();
-        for (((&zi, &si), &ci), (&pl, &ph)) in terms {
+        for i in 0..N {
+            let at = |v: &SVector<T, N>| v.get(i).copied().unwrap_or_else(T::zero);
             // `sig(s, pl) + sig(s, ph)` sharing `ln|s|` (3 ln + 6 exp per
             // call for n = 3 instead of 6 powf; accuracy in `sig_pair`).
-            w += ci * sig_pair(zi * si, pl, ph);
+            w += at(&self.coef)
+                * sig_pair(at(z) * at(&self.scale), at(&self.p_low), at(&self.p_high));
         }
         w
     }
