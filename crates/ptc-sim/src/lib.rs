@@ -8,8 +8,10 @@
 //! `N` (`nalgebra::SVector<f64, N>`), built for closed-loop simulation of
 //! predefined-time controllers:
 //!
-//! * adaptive steps with a PI step-size controller (Hairer's `DOPRI5`),
-//!   FSAL, automatic initial step (Hairer's `HINIT`), or fixed steps;
+//! * adaptive steps (Hairer's `DOPRI5` step-size controller: by default the
+//!   I controller with Gustafsson's predictive bound as in `RADAU5`, PI on
+//!   request), FSAL, automatic initial step (Hairer's `HINIT`), or fixed
+//!   steps;
 //! * 4th-order dense output (Dormand–Prince continuous extension);
 //! * hard stop times that are hit exactly (bitwise) and never stepped across,
 //!   with a fresh derivative evaluation after each stop, so the caller can
