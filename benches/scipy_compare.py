@@ -350,31 +350,13 @@ POL_PLAIN = [  # (label, method, rtol, atol)
 POL_CAP = 50_000
 
 
-def ptc_polyakov_autonomous():
-    """ptc's autonomous Ex:Polyakov settle(1e-6) and wall ms from Python
-    (`ptc.simulate`, best of 3), if the ptc package is importable; the sim
-    bench has the redesigned rows only."""
-    try:
-        import ptc
-    except ImportError:
-        return {}
-    ctrl, dist, out = ptc.examples.polyakov_autonomous(), ptc.disturbance.sine(1.0, 5.0), {}
-    for j, x0 in enumerate(POL_X0):
-        best = math.inf
-        for _ in range(3):
-            t = time.perf_counter()
-            r = ptc.simulate(ctrl, np.array(x0), POL_T_END, disturbance=dist)
-            best = min(best, (time.perf_counter() - t) * 1e3)
-        out[j] = (best, r.stats["rhs_evals"], r.settling_time(SETTLE_EPS))
-    return out
-
-
-def parse_ptc_polyakov(path):
-    """The Ex:Polyakov rows of the sim bench output: (ms, RHS evals, settle)."""
+def parse_ptc_polyakov(path, name):
+    """The rows `name` (Ex:Polyakov or Ex:Polyakov_autonomous) of the sim
+    bench output: (ms, RHS evals, settle)."""
     rows = {}
     if not path:
         return rows
-    pat = re.compile(r"^\| Ex:Polyakov \| \[.*?\] \| [\d.]+ \| ([\d.]+) \| (\d+) \| \d+ \| "
+    pat = re.compile(r"^\| " + name + r" \| \[.*?\] \| [\d.]+ \| ([\d.]+) \| (\d+) \| \d+ \| "
                      r"(?:Some\(([\d.e+-]+)\)|None) \|")
     with open(path) as fh:
         for line in fh:
@@ -405,8 +387,8 @@ def polyakov(path):
                     nfev, ok, ts, note = pol_plain(sys_, x0, method, rtol, atol, POL_CAP)
                 s = time.perf_counter() - t
                 print(f"| {label} | {x0} | {name} | {s:.2f} | {nfev} | {ok} | {fmt_settle(ts)} | {note} |")
-    auto_rows = ptc_polyakov_autonomous()
-    ptc_rows = parse_ptc_polyakov(path)
+    auto_rows = parse_ptc_polyakov(path, "Ex:Polyakov_autonomous")
+    ptc_rows = parse_ptc_polyakov(path, "Ex:Polyakov")
     print("\n### Best scipy: the Filippov solution by hand (RK45 1e-10/1e-12, events on sigma, "
           "reduced sliding motion), best of 3\n")
     print("| controller | x0 | scipy ms | scipy nfev | finished | scipy settle(1e-6) | ptc settle(1e-6) "
@@ -428,8 +410,7 @@ def polyakov(path):
             else:
                 extra = "- | - | - | - | -"
             print(f"| {label} | {x0} | {best:.1f} | {nfev} | {ok} | {fmt_settle(ts)} | {extra} |")
-    print("\nptc rows: redesigned from the sim bench (Rust, same run); autonomous from "
-          "`ptc.simulate` called from Python (the sim bench has no autonomous row).")
+    print("\nptc rows: the sim bench's Ex:Polyakov and Ex:Polyakov_autonomous rows (Rust, same run).")
 
 
 def main():

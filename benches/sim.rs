@@ -125,6 +125,15 @@ fn main() {
             &time_sim(&pol, &sine, x0, 15.0, reps),
         );
     }
+    let pol_auto = examples::polyakov_autonomous::<f64>().unwrap();
+    for x0 in examples::POLYAKOV_X0 {
+        row(
+            "Ex:Polyakov_autonomous",
+            x0,
+            15.0,
+            &time_sim(&pol_auto, &sine, x0, 15.0, reps),
+        );
+    }
 
     let count = 256;
     let x0s = random_box([-10.0, -10.0, -10.0], [10.0, 10.0, 10.0], count, 1);

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Regenerates every table of BENCHMARKS.md: the criterion control-call bench
 # (with the ptc / hand-specialised ratio table), the simulator and sweep
-# bench, then (if the project venv at .venv, or $PTC_VENV, exists) ptc from
-# Python against numpy (the wheel is rebuilt and installed first) and (if it
-# has scipy) the scipy comparison, all in one run. Output: out/bench/*.txt
+# bench, ptc from Python against numpy (the wheel is rebuilt and installed
+# first into the venv, created if missing) and the scipy comparison, all in
+# one run. Output: out/bench/*.txt
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mkdir -p out/bench
@@ -11,22 +11,18 @@ echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -
 cargo bench -p ptc-benches --bench control | tee out/bench/control.txt
 cargo bench -p ptc-benches --bench sim | tee out/bench/sim.txt
 # The Python parts use the venv of ./scripts/test-python.sh (PTC_VENV, as
-# there; default .venv).
+# there; default .venv), created here if missing, with what they need.
 venv=${PTC_VENV:-.venv}
+[ -x "$venv/bin/python" ] || python3 -m venv "$venv"
+"$venv/bin/python" -m pip install --quiet --disable-pip-version-check \
+    "maturin>=1.9,<2" "numpy>=1.24" "scipy>=1.10"
 # Python users: the ptc wheel is built from this tree and installed into the
 # venv (as scripts/test-python.sh does), then timed against numpy.
-if [ -x "$venv/bin/python" ] && [ -x "$venv/bin/maturin" ]; then
-  wheels=$(mktemp -d)
-  trap 'rm -rf "$wheels"' EXIT
-  "$venv/bin/maturin" build --release --locked --quiet -m crates/ptc-py/Cargo.toml -o "$wheels"
-  rm -f crates/ptc-py/python/ptc/_ptc*.so
-  "$venv/bin/python" -m pip install --quiet --disable-pip-version-check --force-reinstall --no-deps "$wheels"/ptc-*.whl
-  "$venv/bin/python" benches/python_compare.py out/bench/sim.txt | tee out/bench/python.txt
-else
-  echo "skipping the Python comparison: no $venv with maturin (./scripts/test-python.sh creates it)"
-fi
-if [ -x "$venv/bin/python" ] && "$venv/bin/python" -c "import scipy" 2>/dev/null; then
-  "$venv/bin/python" benches/scipy_compare.py out/bench/sim.txt | tee out/bench/scipy.txt
-else
-  echo "skipping scipy comparison: no $venv with scipy (./scripts/test-python.sh, then $venv/bin/pip install scipy)"
-fi
+wheels=$(mktemp -d)
+trap 'rm -rf "$wheels"' EXIT
+"$venv/bin/maturin" build --release --locked --quiet -m crates/ptc-py/Cargo.toml -o "$wheels"
+rm -f crates/ptc-py/python/ptc/_ptc*.so
+"$venv/bin/python" -m pip install --quiet --disable-pip-version-check --force-reinstall --no-deps "$wheels"/ptc-*.whl
+"$venv/bin/python" benches/python_compare.py out/bench/sim.txt | tee out/bench/python.txt
+# The simulator against scipy's solve_ivp (RK45) with a numpy RHS.
+"$venv/bin/python" benches/scipy_compare.py out/bench/sim.txt | tee out/bench/scipy.txt
