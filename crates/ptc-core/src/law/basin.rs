@@ -176,6 +176,9 @@ impl<T: Real, const N: usize> Law<T, N> for BasinLaw<T, N> {
 #[cfg(test)]
 #[allow(clippy::unwrap_used, clippy::indexing_slicing)]
 mod tests {
+    // The crate is no_std unless its `std` feature is on (as it is when the
+    // whole workspace is built: feature unification).
+    #[cfg(not(feature = "std"))]
     extern crate std;
     use crate::real::{sig, sig_pair};
     use crate::Real;
