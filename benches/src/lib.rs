@@ -224,15 +224,19 @@ macro_rules! hand {
                 }
             }
 
-            /// `(|s|^a + |s|^b) sign(s)` sharing `L = ln|s|`: `e^(aL) + e^(bL)`
-            /// (as `ptc_core::real::sig_pair`), `0` at `0`; `powf` if that
-            /// overflows.
+            /// `(|s|^a + |s|^b) sign(s)` as ptc's Basin law computes it: in
+            /// f64 sharing `L = ln|s|`, `e^(aL) + e^(bL)` (as
+            /// `ptc_core::real::sig_pair`), `powf` if that overflows; in f32
+            /// by two `powf` (the same accuracy choice as ptc); `0` at `0`.
             #[inline(always)]
             fn sig_pair(s: $t, a: $t, b: $t) -> $t {
                 if s == 0.0 {
                     return 0.0;
                 }
                 let m = s.abs();
+                if <$t>::EPSILON > 1e-10 {
+                    return (m.powf(a) + m.powf(b)).copysign(s);
+                }
                 let l = m.ln();
                 let r = (a * l).exp() + (b * l).exp();
                 let r = if r.is_finite() || s.is_nan() {

@@ -3,7 +3,7 @@
 use super::Law;
 use crate::error::{check_positive, Error};
 use crate::hurwitz::check_hurwitz_gains;
-use crate::real::sig_pair;
+use crate::real::{sig, sig_pair};
 use crate::Real;
 use nalgebra::SVector;
 
@@ -150,6 +150,25 @@ impl<T: Real, const N: usize> BasinLaw<T, N> {
     }
 }
 
+/// `g(s) = sig(s, a) + sig(s, b)`, one term of the law.
+///
+/// In `f64` by [`sig_pair`] (one shared logarithm: 3 `ln` + 6 `exp` per
+/// call for `n = 3` instead of 6 `powf`; relative error at most
+/// `(2 max(a, b) |ln|s|| + 2) ε`, about 1e-13 at worst). In lower precision
+/// by two `powf`: there the shared logarithm's error, up to about 2.5e-5 in
+/// `f32` (`|ln|s|| ≤ 88`), is visible where the law's terms cancel: the
+/// firmware's f32-against-f64 law check (relative 1e-3 at every sample)
+/// measured 1.5e-3 with it for Ex:Basin1 from its second initial state, and
+/// 5.6e-4 with `powf`.
+#[inline]
+fn g_term<T: Real>(s: T, a: T, b: T) -> T {
+    if T::EPSILON.as_f64() < 1e-10 {
+        sig_pair(s, a, b)
+    } else {
+        sig(s, a) + sig(s, b)
+    }
+}
+
 impl<T: Real, const N: usize> Law<T, N> for BasinLaw<T, N> {
     #[inline]
     fn eval(&self, z: &SVector<T, N>, _kappa: T) -> T {
@@ -161,10 +180,8 @@ impl<T: Real, const N: usize> Law<T, N> for BasinLaw<T, N> {
         let mut w = T::zero();
         for i in 0..N {
             let at = |v: &SVector<T, N>| v.get(i).copied().unwrap_or_else(T::zero);
-            // `sig(s, pl) + sig(s, ph)` sharing `ln|s|` (3 ln + 6 exp per
-            // call for n = 3 instead of 6 powf; accuracy in `sig_pair`).
-            w += at(&self.coef)
-                * sig_pair(at(z) * at(&self.scale), at(&self.p_low), at(&self.p_high));
+            w +=
+                at(&self.coef) * g_term(at(z) * at(&self.scale), at(&self.p_low), at(&self.p_high));
         }
         w
     }
