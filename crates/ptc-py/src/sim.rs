@@ -18,7 +18,7 @@ use crate::errors::{type_err, value_err};
 use crate::laws::{fmt_f, pending};
 use ptc_sim::closed_loop::{Divergence, DivergenceReason, SampledOptions, SimError, SimOptions};
 use ptc_sim::disturbance::{BuiltinDisturbance, Disturbance};
-use pyo3::exceptions::{PyRuntimeError, PyValueError};
+use pyo3::exceptions::{PyKeyboardInterrupt, PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList, PyType};
 use std::sync::Arc;
@@ -248,6 +248,8 @@ fn sim_err(e: SimError) -> PyErr {
     match e {
         SimError::InvalidInput(m) => PyValueError::new_err(m),
         e @ SimError::Integrator { .. } => PyRuntimeError::new_err(e.to_string()),
+        // Only `_simulate` cancels a run, on a pending signal.
+        e @ SimError::Cancelled { .. } => PyKeyboardInterrupt::new_err(e.to_string()),
     }
 }
 

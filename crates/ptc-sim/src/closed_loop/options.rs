@@ -1,5 +1,7 @@
 //! What a closed-loop simulation is asked to do.
 
+use crate::ode::CancelToken;
+
 /// Options of the continuous (ideal) and sampled-data simulators.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SimOptions {
@@ -37,6 +39,14 @@ pub struct SimOptions {
     /// `1e12 · max(1, ‖x0‖∞)`. `Some(f64::INFINITY)`: only a non-finite
     /// state or control counts.
     pub divergence_bound: Option<f64>,
+    /// Cancellation (e.g. Ctrl-C seen by another thread): once the token is
+    /// cancelled the run ends with [`SimError::Cancelled`](super::SimError::Cancelled)
+    /// and its last good time. Looked at before the run's first step and
+    /// every [`CANCEL_CHECK_INTERVAL`](crate::ode::CANCEL_CHECK_INTERVAL)
+    /// integrator steps (continuous mode, and sampled mode with `δ ≢ 0`) or
+    /// samples (sampled mode); see [`CancelToken`] for the design. `None`
+    /// (the default): never. A sweep gives every run the same token.
+    pub cancel: Option<CancelToken>,
 }
 
 impl Default for SimOptions {
@@ -54,6 +64,7 @@ impl Default for SimOptions {
             grid_dt: None,
             record_steps: true,
             divergence_bound: None,
+            cancel: None,
         }
     }
 }

@@ -153,6 +153,14 @@ pub enum SimError {
         /// The integrator's message.
         message: String,
     },
+    /// The run was cancelled through [`SimOptions::cancel`](super::SimOptions::cancel)
+    /// (looked at every [`CANCEL_CHECK_INTERVAL`](crate::ode::CANCEL_CHECK_INTERVAL)
+    /// integrator steps or samples).
+    Cancelled {
+        /// The last good time: the last accepted integrator time, or the
+        /// sample time (sampled-data mode) at which the run stopped.
+        t: f64,
+    },
 }
 
 impl fmt::Display for SimError {
@@ -162,6 +170,7 @@ impl fmt::Display for SimError {
             SimError::Integrator { t, message } => {
                 write!(f, "integration failed at t = {t}: {message}")
             }
+            SimError::Cancelled { t } => write!(f, "cancelled at t = {t}"),
         }
     }
 }
@@ -170,9 +179,12 @@ impl std::error::Error for SimError {}
 
 impl<const N: usize> From<crate::ode::OdeError<N>> for SimError {
     fn from(e: crate::ode::OdeError<N>) -> Self {
-        SimError::Integrator {
-            t: e.time().unwrap_or(f64::NAN),
-            message: e.to_string(),
+        match e {
+            crate::ode::OdeError::Cancelled { t, .. } => SimError::Cancelled { t },
+            e => SimError::Integrator {
+                t: e.time().unwrap_or(f64::NAN),
+                message: e.to_string(),
+            },
         }
     }
 }

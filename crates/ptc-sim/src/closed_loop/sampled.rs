@@ -14,7 +14,7 @@ use super::options::SimOptions;
 use super::plant::{chain, chain_zoh_step};
 use super::result::{Mode, Settling, SimError, SimResult, SimStats, Trajectory};
 use crate::disturbance::{uniform_pm1, Disturbance};
-use crate::ode::{Control, Dopri5, Options, Outcome, Stats};
+use crate::ode::{cancelled, Control, Dopri5, Options, Outcome, Stats, CANCEL_CHECK_INTERVAL};
 use nalgebra::SVector;
 use ptc_core::Controller;
 use std::fmt;
@@ -223,8 +223,10 @@ impl Watch {
 /// finite or exceeds [`SimOptions::divergence_bound`] (default
 /// `1e12 · max(1, ‖x0‖∞)`), or where the controller's output overflowed,
 /// and returns `Ok` with [`SimResult::divergence`] set (and a note): the
-/// samples up to there are kept. `Err` is for invalid input and integrator
-/// failures only.
+/// samples up to there are kept. `Err` is for invalid input, integrator
+/// failures and a cancellation ([`SimOptions::cancel`], looked at every
+/// [`CANCEL_CHECK_INTERVAL`] samples from the first: [`SimError::Cancelled`]
+/// with the sample time reached).
 pub fn simulate_sampled<C, D, const N: usize>(
     ctrl: &C,
     dist: &D,
@@ -262,7 +264,8 @@ where
             Options::<N>::new()
                 .with_rtol(opts.rtol)
                 .with_atol(opts.atol)
-                .with_max_steps(opts.max_steps),
+                .with_max_steps(opts.max_steps)
+                .with_cancel(opts.cancel.clone()),
         )?)
     };
     let mut steps = Trajectory::default();
@@ -298,6 +301,9 @@ where
         }
         if past_end {
             break;
+        }
+        if k % CANCEL_CHECK_INTERVAL as u64 == 0 && cancelled(opts.cancel.as_ref()) {
+            return Err(SimError::Cancelled { t });
         }
         let norm = x.norm();
         for s in settling.iter_mut() {

@@ -67,6 +67,17 @@ pub enum OdeError<const N: usize> {
         /// What was non-finite.
         kind: NonFiniteKind,
     },
+    /// The run's [`CancelToken`](super::CancelToken) was cancelled
+    /// ([`Options::cancel`](super::Options::cancel)). An error, not an
+    /// [`Outcome`](super::Outcome): the integration did not get where it
+    /// was asked to (unlike [`Outcome::Interrupted`](super::Outcome::Interrupted),
+    /// which the caller's own observer asked for).
+    Cancelled {
+        /// Last accepted time.
+        t: f64,
+        /// Last accepted state.
+        y: SVector<f64, N>,
+    },
 }
 
 impl<const N: usize> OdeError<N> {
@@ -76,7 +87,8 @@ impl<const N: usize> OdeError<N> {
             Self::InvalidInput(_) => None,
             Self::StepSizeUnderflow { t, .. }
             | Self::TooManySteps { t, .. }
-            | Self::NonFinite { t, .. } => Some(*t),
+            | Self::NonFinite { t, .. }
+            | Self::Cancelled { t, .. } => Some(*t),
         }
     }
 
@@ -87,7 +99,8 @@ impl<const N: usize> OdeError<N> {
             Self::InvalidInput(_) => None,
             Self::StepSizeUnderflow { y, .. }
             | Self::TooManySteps { y, .. }
-            | Self::NonFinite { y, .. } => Some(y),
+            | Self::NonFinite { y, .. }
+            | Self::Cancelled { y, .. } => Some(y),
         }
     }
 }
@@ -103,6 +116,7 @@ impl<const N: usize> fmt::Display for OdeError<N> {
                 write!(f, "too many steps ({max_steps}) at t = {t:e}")
             }
             Self::NonFinite { t, kind, .. } => write!(f, "non-finite {kind} at t = {t:e}"),
+            Self::Cancelled { t, .. } => write!(f, "cancelled at t = {t:e}"),
         }
     }
 }

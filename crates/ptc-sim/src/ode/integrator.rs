@@ -8,7 +8,7 @@ use super::dense::DenseOutput;
 use super::dopri5::trial_step;
 use super::error::{NonFiniteKind, OdeError};
 use super::events::{detect, locate, Event, EventHit};
-use super::options::Options;
+use super::options::{cancelled, Options, CANCEL_CHECK_INTERVAL};
 use super::stats::Stats;
 use super::{Control, OdeSystem, Outcome, StepView};
 
@@ -262,8 +262,11 @@ impl<const N: usize> Dopri5<N> {
     ///
     /// Errors: [`OdeError::InvalidInput`] if `t_end` is not finite or is
     /// before the current time; [`OdeError::StepSizeUnderflow`],
-    /// [`OdeError::TooManySteps`], [`OdeError::NonFinite`], all carrying the
-    /// last good state, which is also the integrator's state after the error.
+    /// [`OdeError::TooManySteps`], [`OdeError::NonFinite`],
+    /// [`OdeError::Cancelled`] (the [`Options::cancel`] token, looked at
+    /// before the integrator's first step attempt and every
+    /// [`CANCEL_CHECK_INTERVAL`] attempts), all carrying the last good
+    /// state, which is also the integrator's state after the error.
     pub fn advance<S, O>(
         &mut self,
         sys: &mut S,
@@ -303,6 +306,14 @@ impl<const N: usize> Dopri5<N> {
                     t: self.t,
                     y: self.y,
                     max_steps: self.options.max_steps,
+                });
+            }
+            if self.stats.steps() % CANCEL_CHECK_INTERVAL == 0
+                && cancelled(self.options.cancel.as_ref())
+            {
+                return Err(OdeError::Cancelled {
+                    t: self.t,
+                    y: self.y,
                 });
             }
             let remaining = target - self.t;

@@ -53,7 +53,7 @@ pub use error::{NonFiniteKind, OdeError};
 pub use events::{Crossing, Direction, Event, EventHit};
 pub use grid::UniformGrid;
 pub use integrator::Dopri5;
-pub use options::{Options, Tolerance};
+pub use options::{cancelled, CancelToken, Options, Tolerance, CANCEL_CHECK_INTERVAL};
 pub use stats::Stats;
 
 /// A right-hand side `f(t, y)` of `y' = f(t, y)`.

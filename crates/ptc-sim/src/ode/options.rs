@@ -1,5 +1,9 @@
 //! Integration options (tolerances, step-size limits, controller constants,
-//! hard stop times).
+//! hard stop times, cancellation).
+
+use std::fmt;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
 
 use nalgebra::SVector;
 
@@ -34,6 +38,75 @@ impl<const N: usize> From<SVector<f64, N>> for Tolerance<N> {
     fn from(v: SVector<f64, N>) -> Self {
         Self::PerComponent(v)
     }
+}
+
+/// How often a [`CancelToken`] is looked at: by the integrator every this
+/// many step attempts (accepted + rejected, counted over its life as for
+/// [`Options::max_steps`], so also across short `advance` calls), by the
+/// sampled-data simulator every this many samples, and by both before the
+/// first one. A power of two: the test is a mask on a counter the loop keeps
+/// anyway. 1024 attempts of a native closed loop take well under 10 ms (a
+/// sliding-mode step with its surface solves, the slowest, about 5 µs), so
+/// a cancellation is seen within milliseconds, and the relaxed atomic load
+/// it costs once per 1024 steps is not measurable.
+pub const CANCEL_CHECK_INTERVAL: usize = 1024;
+
+/// A cancellation flag shared between a long run and whoever may want to
+/// stop it (another thread, a signal watcher): [`cancel`](Self::cancel)
+/// from anywhere, and the run it was given to ([`Options::cancel`],
+/// `SimOptions::cancel`) ends with a typed error
+/// ([`OdeError::Cancelled`], `SimError::Cancelled`) carrying the last good
+/// time, within [`CANCEL_CHECK_INTERVAL`] steps or samples.
+///
+/// Why an `Arc<AtomicBool>` in the options, not a borrowed `&AtomicBool`, a
+/// `&dyn Fn() -> bool` or a trait parameter: the options stay `'static`,
+/// `Clone`, `Debug`, `PartialEq`, `Send` and `Sync` (a borrowed hook would
+/// put a lifetime on [`Options`] and `SimOptions`, a trait a type parameter
+/// on every simulator), a clone of the options or of the token observes the
+/// same flag (a sweep's worker threads, the integrator inside a
+/// simulator), and the only allocation is the token's own, made once by the
+/// caller. Unused (`None`, the default) it costs one predictable branch per
+/// [`CANCEL_CHECK_INTERVAL`] steps. Two tokens compare equal when they
+/// share the flag.
+#[derive(Clone, Default)]
+pub struct CancelToken(Arc<AtomicBool>);
+
+impl CancelToken {
+    /// A token not (yet) cancelled.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Asks every run holding this token (or a clone) to stop.
+    pub fn cancel(&self) {
+        self.0.store(true, Ordering::Relaxed);
+    }
+
+    /// Whether [`cancel`](Self::cancel) was called.
+    pub fn is_cancelled(&self) -> bool {
+        self.0.load(Ordering::Relaxed)
+    }
+}
+
+impl fmt::Debug for CancelToken {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_tuple("CancelToken")
+            .field(&self.is_cancelled())
+            .finish()
+    }
+}
+
+impl PartialEq for CancelToken {
+    fn eq(&self, other: &Self) -> bool {
+        Arc::ptr_eq(&self.0, &other.0)
+    }
+}
+
+/// `true` if `cancel` is given and cancelled (the check of the integrator
+/// and the simulators).
+#[inline]
+pub fn cancelled(cancel: Option<&CancelToken>) -> bool {
+    cancel.is_some_and(CancelToken::is_cancelled)
 }
 
 /// Options of the [`Dopri5`](super::Dopri5) integrator.
@@ -122,6 +195,11 @@ pub struct Options<const N: usize> {
     /// shrunk until its width is ≤ `event_tol·max(|a|, |b|)` (or to adjacent
     /// floating-point numbers). Default 1e-14.
     pub event_tol: f64,
+    /// Cancellation: once the token is cancelled, `advance` returns
+    /// [`OdeError::Cancelled`] at the next check (before the first step
+    /// attempt and every [`CANCEL_CHECK_INTERVAL`] attempts after it), with
+    /// the integrator at the last accepted state. Default `None`.
+    pub cancel: Option<CancelToken>,
 }
 
 impl<const N: usize> Default for Options<N> {
@@ -142,6 +220,7 @@ impl<const N: usize> Default for Options<N> {
             stops: Vec::new(),
             underflow_ok_after: None,
             event_tol: 1e-14,
+            cancel: None,
         }
     }
 }
@@ -231,6 +310,13 @@ impl<const N: usize> Options<N> {
     #[must_use]
     pub fn with_event_tol(mut self, tol: f64) -> Self {
         self.event_tol = tol;
+        self
+    }
+
+    /// Sets (`Some`) or removes (`None`) the cancellation token.
+    #[must_use]
+    pub fn with_cancel(mut self, cancel: Option<CancelToken>) -> Self {
+        self.cancel = cancel;
         self
     }
 
