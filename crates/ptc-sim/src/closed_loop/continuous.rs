@@ -482,7 +482,8 @@ where
         .with_rtol(opts.rtol)
         .with_atol(opts.atol)
         .with_max_steps(opts.max_steps)
-        .with_stops(&switches);
+        .with_stops(&switches)
+        .with_cancel(opts.cancel.clone());
     if opts.h_max.is_finite() {
         ode_opts = ode_opts.with_h_max(opts.h_max);
     }
