@@ -2,14 +2,15 @@
 //! `ptc._ptc._simulate` and `ptc._ptc._sweep` (wrapped by the pure-Python
 //! `ptc.simulate` and `ptc.sweep`, which build the result objects).
 //!
-//! GIL: a run whose law and disturbance are all native releases the GIL
-//! (`Python::detach`), so other Python threads run meanwhile; a run
-//! involving a Python callable holds it (each call needs it anyway), and an
-//! exception raised by the callable (`KeyboardInterrupt` included) ends the
-//! run and propagates as itself. A native sweep goes in chunks with a check
-//! for signals between them, so Ctrl-C stops it; one native run cannot be
-//! interrupted (ptc-sim's integrator has no cancellation hook), but it takes
-//! milliseconds, or as long as its `t_end / h` samples in sampled mode.
+//! GIL: a run whose law and disturbance are all native releases the GIL, so
+//! other Python threads run meanwhile, and stops on Ctrl-C
+//! ([`interruptible`]: the run goes on a worker thread with a
+//! `ptc_sim::ode::CancelToken` while the calling thread checks for signals
+//! every [`SIGNAL_POLL`]); a run involving a Python callable holds it (each
+//! call needs it anyway), and an exception raised by the callable
+//! (`KeyboardInterrupt` included) ends the run and propagates as itself. A
+//! native sweep goes in chunks with a check for signals between them, so
+//! Ctrl-C stops it.
 
 use crate::arrays::{array_out, States};
 use crate::controller::{PyAutonomousController, PyPredefinedTimeController};
@@ -18,11 +19,13 @@ use crate::errors::{type_err, value_err};
 use crate::laws::{fmt_f, pending};
 use ptc_sim::closed_loop::{Divergence, DivergenceReason, SampledOptions, SimError, SimOptions};
 use ptc_sim::disturbance::{BuiltinDisturbance, Disturbance};
+use ptc_sim::ode::CancelToken;
 use pyo3::exceptions::{PyKeyboardInterrupt, PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList, PyType};
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 /// The disturbance of a run: a built-in, or a Python callable `f(t)`.
 pub enum SimDisturbance {
@@ -349,9 +352,14 @@ fn _simulate<'py>(
     };
     let python = py_law || matches!(dist, SimDisturbance::Python(_));
     let _ = pending::take();
-    let run = || ctrl.simulate(&dist, &x0, &opts, sampling.as_ref());
-    let r: Result<SimOut, SimError> = if python { run() } else { py.detach(run) };
-    let r = r.map_err(sim_err)?;
+    let r = if python {
+        ctrl.simulate(&dist, &x0, &opts, sampling.as_ref())
+            .map_err(sim_err)?
+    } else {
+        interruptible(py, opts, |opts| {
+            ctrl.simulate(&dist, &x0, opts, sampling.as_ref())
+        })?
+    };
     if let Some(e) = pending::take() {
         return Err(e);
     }
@@ -387,6 +395,61 @@ fn _simulate<'py>(
     }
     d.set_item("mode", mode)?;
     Ok(d)
+}
+
+/// How often the calling thread of a native run checks for signals
+/// ([`interruptible`]): Ctrl-C stops the run about this long after it is
+/// pressed, plus the run's own check interval (1024 integrator steps or
+/// samples, well under 10 ms).
+const SIGNAL_POLL: Duration = Duration::from_millis(50);
+
+/// Runs the native `run` (given `opts` with a fresh cancellation token) on a
+/// scoped worker thread while the calling thread, with the GIL released,
+/// waits for it in slices of [`SIGNAL_POLL`], taking the GIL back between
+/// them for `py.check_signals()`. Python runs signal handlers on the main
+/// thread only, inside `PyErr_CheckSignals` or the eval loop, and a thread
+/// that released the GIL runs neither: so the thread that called into
+/// Python (the main thread, for Ctrl-C) must be the one that polls. When a
+/// handler raises (`KeyboardInterrupt`), the token is cancelled, the worker
+/// joined (it returns `SimError::Cancelled` within its check interval), and
+/// the handler's exception is returned. A run finishing within a slice
+/// returns at once (the worker wakes the caller). Called from another
+/// Python thread, `check_signals` does nothing and the run goes to its end,
+/// as Python's own code would.
+fn interruptible<F>(py: Python<'_>, mut opts: SimOptions, run: F) -> PyResult<SimOut>
+where
+    F: FnOnce(&SimOptions) -> Result<SimOut, SimError> + Send,
+{
+    let cancel = CancelToken::new();
+    opts.cancel = Some(cancel.clone());
+    // Set by the worker before it wakes the caller (`is_finished` becomes
+    // true only later, once the thread has stored its result).
+    let done = AtomicBool::new(false);
+    let caller = std::thread::current();
+    let joined = std::thread::scope(|s| {
+        let (opts, done) = (&opts, &done);
+        let worker = s.spawn(move || {
+            let r = run(opts);
+            done.store(true, Ordering::Release);
+            caller.unpark();
+            r
+        });
+        // (`is_finished` too: a worker that panicked sets no `done`.)
+        while !done.load(Ordering::Acquire) && !worker.is_finished() {
+            py.detach(|| std::thread::park_timeout(SIGNAL_POLL));
+            if let Err(e) = py.check_signals() {
+                cancel.cancel();
+                // The run's result (`Cancelled`, or done meanwhile) is dropped.
+                let _ = py.detach(|| worker.join());
+                return Err(e);
+            }
+        }
+        Ok(py.detach(|| worker.join()))
+    })?;
+    match joined {
+        Ok(r) => r.map_err(sim_err),
+        Err(_) => Err(PyRuntimeError::new_err("the simulation thread panicked")),
+    }
 }
 
 /// A divergence as a dict (made a `ptc.Divergence` by `ptc.simulate`): the

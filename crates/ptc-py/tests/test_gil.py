@@ -1,5 +1,5 @@
 """The long native calls release the GIL (another Python thread makes
-progress while they run), and a long sweep stops on Ctrl-C.
+progress while they run), and a long sweep or native run stops on Ctrl-C.
 
 Without the GIL released, the second thread cannot run at all while the
 native call runs (it needs the GIL for every tick), so no tick lands in the
@@ -131,6 +131,72 @@ def test_ctrl_c_stops_a_long_sweep() -> None:
     assert elapsed < 2.5, f"the sweep stopped {elapsed:.2f} s after it started"
     # the module is usable afterwards
     assert ptc.sweep(ctrl, x0s[:2], 70.0, threads=1).settle.shape == (2,)
+
+
+def interrupted_after(call: Callable[[], object], delay: float = 0.3) -> float:
+    """Runs ``call()``, which must take much longer than ``delay``, with
+    Ctrl-C (simulated by ``_thread.interrupt_main``) after ``delay`` seconds;
+    asserts that it raises ``KeyboardInterrupt`` and returns how long after
+    the interrupt it did."""
+    timer = threading.Timer(delay, _thread.interrupt_main)
+    t0 = time.perf_counter()
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            call()
+        return time.perf_counter() - t0 - delay
+    finally:
+        timer.cancel()
+        timer.join()
+
+
+@pytest.mark.parametrize("dist", [None, ptc.disturbance.sine(0.5, 2.0)], ids=["exact", "dopri"])
+def test_ctrl_c_stops_a_long_sampled_run(dist: ptc.Disturbance | None) -> None:
+    # 1.2e7 samples (seconds of work, ~1 GB recorded): one native run on a
+    # worker thread, the calling thread checking for signals every 50 ms.
+    ctrl = examples.linear()
+    late = interrupted_after(
+        lambda: ptc.simulate(ctrl, np.ones(3), 12.0, mode="sampled", h=1e-6, disturbance=dist)
+    )
+    assert late < 0.5, f"the run stopped {late:.2f} s after Ctrl-C"
+    # the module is usable afterwards
+    r = ptc.simulate(ctrl, np.ones(3), 1.0, mode="sampled", h=1e-3, disturbance=dist)
+    assert r.stats["samples"] == 1001
+
+
+def test_ctrl_c_stops_a_long_continuous_run() -> None:
+    # about 1e7 forced steps uninterrupted
+    ctrl, dist = examples.linear(), ptc.disturbance.sine(1.0, 5.0)
+    late = interrupted_after(lambda: ptc.simulate(ctrl, np.ones(3), 1.2e5, disturbance=dist))
+    assert late < 0.5, f"the run stopped {late:.2f} s after Ctrl-C"
+
+
+def test_a_short_native_run_returns_at_once() -> None:
+    # The calling thread waits in 50 ms slices, but the worker wakes it when
+    # it is done: a run of a millisecond does not take a slice.
+    ctrl = examples.linear()
+    secs = []
+    for _ in range(5):
+        t0 = time.perf_counter()
+        ptc.simulate(ctrl, np.ones(3), 1.0, mode="sampled", h=1e-2)
+        secs.append(time.perf_counter() - t0)
+    assert min(secs) < 0.025, secs
+
+
+def test_a_native_run_off_the_main_thread_goes_to_its_end() -> None:
+    # Signals are checked (and handled) on the main thread only: elsewhere the
+    # run is the same run.
+    ctrl, dist = examples.polyakov(), ptc.disturbance.sine(0.5, 2.0)
+    x0 = np.array([1.0, 1.0])
+    main = ptc.simulate(ctrl, x0, 12.0, disturbance=dist)
+    out: list[ptc.SimulationResult] = []
+    th = threading.Thread(target=lambda: out.append(ptc.simulate(ctrl, x0, 12.0, disturbance=dist)))
+    th.start()
+    th.join()
+    (other,) = out
+    np.testing.assert_array_equal(other.t, main.t)
+    np.testing.assert_array_equal(other.x, main.x)
+    assert other.stats == main.stats
 
 
 def test_ctrl_c_stops_a_run_with_a_python_disturbance() -> None:

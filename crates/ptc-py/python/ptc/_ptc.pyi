@@ -429,6 +429,10 @@ def _simulate(
 ) -> dict[str, Any]:
     """One closed-loop run as a dict (use :func:`ptc.simulate`).
 
+    A run with native laws and disturbance releases the GIL and goes on a
+    worker thread while the calling thread checks for signals every 50 ms:
+    Ctrl-C cancels it (``KeyboardInterrupt``).
+
     ``divergence_bound`` (sampled mode only; ``ValueError`` with
     ``mode="continuous"``, or when not ``> 0``): a sampled run stops as
     diverged at the first sample with a state component beyond it or not
