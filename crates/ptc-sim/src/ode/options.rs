@@ -45,10 +45,12 @@ impl<const N: usize> From<SVector<f64, N>> for Tolerance<N> {
 /// [`Options::max_steps`], so also across short `advance` calls), by the
 /// sampled-data simulator every this many samples, and by both before the
 /// first one. A power of two: the test is a mask on a counter the loop keeps
-/// anyway. 1024 attempts of a native closed loop take well under 10 ms (a
-/// sliding-mode step with its surface solves, the slowest, about 5 µs), so
-/// a cancellation is seen within milliseconds, and the relaxed atomic load
-/// it costs once per 1024 steps is not measurable.
+/// anyway. 1024 attempts of a native closed loop take a few milliseconds at
+/// most (measured through `ptc.simulate`: a sliding-mode step of
+/// Ex:Polyakov with its surface solves, the slowest, about 2 µs; an
+/// Ex:Linear step 0.4 µs), so a cancellation is seen within milliseconds,
+/// and the relaxed atomic load it costs once per 1024 steps is not
+/// measurable.
 pub const CANCEL_CHECK_INTERVAL: usize = 1024;
 
 /// A cancellation flag shared between a long run and whoever may want to
