@@ -471,10 +471,12 @@ impl<T: Real, const N: usize, W0: Law<T, N>, WL: Law<T, N>> Controller<T, N>
         }
     }
 
+    /// One window test (`kappa_inv_in_window`, whose `Some` is exactly
+    /// [`Phase::Window`]) gives both the phase and `1/κ` for `z`.
     fn switching(&self, t: T, x: &SVector<T, N>) -> Option<T> {
-        match self.gain.phase(t) {
-            Phase::Window => self.w0.switching(&self.z_coordinates(t, x)),
-            _ => self.wl.switching(x),
+        match self.gain.kappa_inv_in_window(t) {
+            Some((kinv, _)) => self.w0.switching(&self.aux.to_z(&scale_by_powers(x, kinv))),
+            None => self.wl.switching(x),
         }
     }
 

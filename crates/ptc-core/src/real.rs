@@ -126,6 +126,86 @@ pub fn sig_pair<T: Real>(s: T, a: T, b: T) -> T {
     }
 }
 
+/// `m^e` (`m >= 0`) for an exponent `e` fixed at construction: by
+/// multiplications and at most one square root when `e` is a small integer
+/// (`1 ..= 4`) or half-integer (`1/2 ..= 7/2`), else by `powf`.
+///
+/// Accuracy: each multiplication rounds once and `sqrt` is correctly rounded,
+/// so `m^n` (`n − 1` products) has relative error at most `(n − 1) ε` and
+/// `m^n · √m` at most `(n + 1/2) ε` (first order, ε the machine epsilon;
+/// `≤ 3.5 ε` over the covered exponents), against about 1 ulp for `powf`;
+/// the tests check `(n + 2) ε` against `powf` (its own ulp included) for
+/// results in the normal range. A non-finite product of a finite `m` (at the
+/// overflow threshold, where a rounded intermediate may cross it) is
+/// recomputed with `powf`, so the result is never ∞ where `powf` is finite.
+/// `0^e = 0`; NaN gives NaN.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FixedPow<T> {
+    e: T,
+    kind: PowKind,
+}
+
+/// How [`FixedPow`] evaluates.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum PowKind {
+    /// `m^n`, `n` in `1 ..= 4`.
+    Int(u8),
+    /// `m^n · √m`, `n` in `0 ..= 3`.
+    HalfInt(u8),
+    /// `powf`.
+    General,
+}
+
+impl<T: Real> FixedPow<T> {
+    /// Classifies `e` once (exactly: `e` or `e − 1/2` must be an integer).
+    pub fn new(e: T) -> Self {
+        let ef = e.as_f64();
+        let kind = if (1.0..=4.0).contains(&ef) && libm::trunc(ef) == ef {
+            PowKind::Int(ef as u8)
+        } else if (0.5..=3.5).contains(&ef) && libm::trunc(ef - 0.5) == ef - 0.5 {
+            PowKind::HalfInt((ef - 0.5) as u8)
+        } else {
+            PowKind::General
+        };
+        Self { e, kind }
+    }
+
+    /// The exponent.
+    pub fn exponent(&self) -> T {
+        self.e
+    }
+
+    /// `m^e` for `m >= 0`.
+    #[inline]
+    pub fn of(&self, m: T) -> T {
+        let r = match self.kind {
+            PowKind::Int(n) => int_pow(m, n),
+            PowKind::HalfInt(n) => int_pow(m, n) * m.sqrt(),
+            PowKind::General => return m.powf(self.e),
+        };
+        if r.finite() || !m.finite() {
+            r
+        } else {
+            m.powf(self.e)
+        }
+    }
+}
+
+/// `m^n` by `n − 1` multiplications (`m^0 = 1`).
+#[inline]
+fn int_pow<T: Real>(m: T, n: u8) -> T {
+    match n {
+        0 => T::one(),
+        1 => m,
+        2 => m * m,
+        3 => m * m * m,
+        _ => {
+            let m2 = m * m;
+            m2 * m2
+        }
+    }
+}
+
 /// `sign(s)` with `sign(0) = 0` (and `sign(NaN) = 0`).
 #[inline]
 pub fn sign<T: Real>(s: T) -> T {

@@ -501,3 +501,108 @@ fn error_messages_name_the_parameter() {
     let m = msg(design::alpha_for_gain_budget(10.0, 10.0, 0.5).unwrap_err());
     assert!(m.contains("`budget`"), "{m}");
 }
+
+/// `FixedPow` against `powf` in f64 and f32: integer exponents 1..=4 and
+/// half-integers 1/2..=7/2 by products and one `sqrt` are within
+/// `(n + 1/2) ε` of the exact power (one rounding per product, `sqrt`
+/// correctly rounded), `powf` within about 1 ulp: we allow `(n + 2) ε`
+/// relative (n = the integer part), over `m` and `m^e` in the normal range
+/// (`[1e-290, 1e290]` in f64, `[1e-35, 1e35]` in f32). Other exponents go
+/// to `powf` itself (equal bit for bit). Never ∞ where `powf` is finite
+/// (the overflow threshold), `0^e = 0`, NaN gives NaN.
+#[test]
+fn fixed_pow_matches_powf() {
+    use ptc_core::real::FixedPow;
+    let exps = [0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0];
+    for e in exps {
+        let n = libm::trunc(e);
+        let p = FixedPow::<f64>::new(e);
+        let tol = (n + 2.0) * f64::EPSILON;
+        let (lo, hi) = ((-290.0 / e).max(-290.0), (290.0 / e).min(290.0));
+        let mut worst = 0.0f64;
+        for i in 0..=20_000 {
+            let m = 10f64.powf(lo + (hi - lo) * i as f64 / 20_000.0);
+            let (got, want) = (p.of(m), m.powf(e));
+            let rel = ((got - want) / want).abs();
+            worst = worst.max(rel / f64::EPSILON);
+            assert!(rel <= tol, "f64 e = {e}, m = {m:e}: {got:e} vs {want:e}");
+        }
+        assert!(worst <= n + 2.0, "f64 e = {e}: worst {worst} eps");
+        let pf = FixedPow::<f32>::new(e as f32);
+        let tolf = (n as f32 + 2.0) * f32::EPSILON;
+        let (lo, hi) = ((-35.0 / e).max(-35.0), (35.0 / e).min(35.0));
+        for i in 0..=20_000 {
+            let m = 10f64.powf(lo + (hi - lo) * i as f64 / 20_000.0) as f32;
+            let (got, want) = (pf.of(m), m.powf(e as f32));
+            let rel = ((got - want) / want).abs();
+            assert!(rel <= tolf, "f32 e = {e}, m = {m:e}: {got:e} vs {want:e}");
+        }
+        // Edges.
+        assert_eq!(p.of(0.0), 0.0);
+        assert!(p.of(f64::NAN).is_nan());
+        assert_eq!(p.of(f64::INFINITY), f64::INFINITY);
+        let edge = f64::MAX.powf(1.0 / e);
+        for m in [
+            edge,
+            edge * (1.0 - 4.0 * f64::EPSILON),
+            edge * (1.0 + 4.0 * f64::EPSILON),
+        ] {
+            let want = m.powf(e);
+            let got = p.of(m);
+            assert!(
+                !want.is_finite() || got.is_finite(),
+                "e = {e}, m = {m:e}: {got:e}"
+            );
+        }
+    }
+    for e in [0.3, 0.7, 1.25, 4.5, 5.0, 7.0 / 3.0] {
+        let p = FixedPow::<f64>::new(e);
+        for m in [1e-200, 0.3, 1.0, 7.5, 1e100] {
+            assert_eq!(p.of(m).to_bits(), m.powf(e).to_bits(), "general e = {e}");
+        }
+    }
+}
+
+/// The Aldana-López law with `FixedPow` powers and `sqrt` for `sig(·, 1/2)`
+/// against its `powf` transcription (SPEC §5, T4: `ζ = L κ⁻²`) at Ex:Polyakov's
+/// exponents (`p = 1/2, q = 3, k = 3/2`, all by products and `sqrt`) and at
+/// general ones (`powf`): within `1e-13` of the sum of the terms' magnitudes
+/// (the header's law tolerance).
+#[test]
+fn aldana_lopez_fixed_pow_matches_powf_transcription() {
+    for (p, q, k) in [(0.5, 3.0, 1.5), (0.3, 2.7, 1.2)] {
+        let pa = AldanaLopezParams {
+            alpha1: 4.0,
+            beta1: 0.25,
+            alpha2: 4.0,
+            beta2: 0.25,
+            p,
+            q,
+            k,
+            tc1: 5.0,
+            tc2: 5.0,
+            l: 1.0,
+        };
+        let w = AldanaLopezLaw::<f64>::new(pa).unwrap();
+        let (g1, g2) = (w.gamma1(), w.gamma2());
+        for &z1 in &[-30.0f64, -1.0, -1e-6, 0.0, 2e-9, 0.4, 12.0] {
+            for &z2 in &[-50.0f64, -0.3, 0.0, 1e-7, 0.9, 40.0] {
+                for &kappa in &[1.0, 0.37, 25.0] {
+                    let cs = 2.0 * g1 * g1 / 25.0;
+                    let s = z2 + sig_ref(z2 * z2.abs() + cs * (4.0 * z1 + 0.25 * z1.powi(3)), 0.5);
+                    let m = s.abs();
+                    let reach = g2 / 5.0 * (4.0 * m.powf(p) + 0.25 * m.powf(q)).powf(k);
+                    let rest = g1 * g1 / 50.0 * (4.0 + 0.75 * z1 * z1) + 1.0 / (kappa * kappa);
+                    let want = -(reach + rest) * sign(s);
+                    let z = SVector::from([z1, z2]);
+                    assert!((w.sigma(&z) - s).abs() <= 1e-13 * (z2.abs() + s.abs() + 1.0));
+                    let got = w.eval(&z, kappa);
+                    assert!(
+                        (got - want).abs() <= 1e-13 * (reach + rest),
+                        "p {p} z = ({z1}, {z2}), kappa {kappa}: {got} vs {want}"
+                    );
+                }
+            }
+        }
+    }
+}

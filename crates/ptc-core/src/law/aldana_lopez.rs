@@ -3,7 +3,7 @@
 
 use super::Law;
 use crate::error::{check_positive, Error};
-use crate::real::{sig, sign};
+use crate::real::{sign, FixedPow};
 use crate::Real;
 use nalgebra::SVector;
 
@@ -56,6 +56,13 @@ pub struct AldanaLopezLaw<T> {
     c_reach: T,
     /// `γ1² / (2 Tc1²)`.
     c_z1: T,
+    /// `3 β1`.
+    three_beta1: T,
+    /// `|σ|^p`, `|σ|^q` and `(·)^k`, each classified once (multiplications
+    /// and a square root for Ex:Polyakov's `p = 1/2, q = 3, k = 3/2`).
+    pow_p: FixedPow<T>,
+    pow_q: FixedPow<T>,
+    pow_k: FixedPow<T>,
 }
 
 impl<T: Real> AldanaLopezLaw<T> {
@@ -142,6 +149,10 @@ impl<T: Real> AldanaLopezLaw<T> {
             c_sigma,
             c_reach,
             c_z1,
+            three_beta1: T::of_f64(3.0) * beta1,
+            pow_p: FixedPow::new(p),
+            pow_q: FixedPow::new(q),
+            pow_k: FixedPow::new(k),
         })
     }
 
@@ -160,27 +171,34 @@ impl<T: Real> AldanaLopezLaw<T> {
         self.gamma2
     }
 
-    /// The sliding variable `σ(z)`.
+    /// The sliding variable
+    /// `σ(z) = z_2 + sig(sig(z_2, 2) + (2 γ1²/Tc1²)(α1 z_1 + β1 sig(z_1, 3)), 1/2)`
+    /// (`sig(s, 1/2) = √|s| sign(s)`, by `sqrt`).
     #[inline]
     pub fn sigma(&self, z: &SVector<T, 2>) -> T {
         let (z1, z2) = (z.x, z.y);
         let a = &self.params;
         let inner = z2 * z2.abs() + self.c_sigma * (a.alpha1 * z1 + a.beta1 * z1 * z1 * z1);
-        z2 + sig(inner, T::of_f64(0.5))
+        let root = inner.abs().sqrt();
+        z2 + if inner < T::zero() { -root } else { root }
     }
 }
 
 impl<T: Real> AldanaLopezLaw<T> {
     /// The bracket `M = (γ2/Tc2)(α2 |σ|^p + β2 |σ|^q)^k + (γ1²/(2 Tc1²))(α1 + 3 β1 z_1²) + ζ`,
-    /// so that `w = −M sign(σ)`.
+    /// so that `w = −M sign(σ)`. The powers are [`FixedPow`]s (within a few
+    /// ε of `powf`; exact-integer and half-integer exponents need no `powf`).
     #[inline]
     fn magnitude(&self, z: &SVector<T, 2>, s: T, kappa: T) -> T {
         let a = &self.params;
         let m = s.abs();
-        let reach = self.c_reach * (a.alpha2 * m.powf(a.p) + a.beta2 * m.powf(a.q)).powf(a.k);
+        let reach = self.c_reach
+            * self
+                .pow_k
+                .of(a.alpha2 * self.pow_p.of(m) + a.beta2 * self.pow_q.of(m));
         let z1 = z.x;
         let zeta = a.l / (kappa * kappa);
-        reach + self.c_z1 * (a.alpha1 + T::of_f64(3.0) * a.beta1 * z1 * z1) + zeta
+        reach + self.c_z1 * (a.alpha1 + self.three_beta1 * z1 * z1) + zeta
     }
 }
 
