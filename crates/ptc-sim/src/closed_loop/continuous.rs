@@ -52,6 +52,10 @@ enum EventKind {
     SlidingFinish,
 }
 
+/// Chord-Newton steps of the surface solve before it falls back to
+/// bracketing ([`Run::on_surface`]).
+const CHORD_ITERS: usize = 8;
+
 /// `sign(v)` as ±1 (0 maps to +1).
 fn side_of(v: f64) -> f64 {
     if v < 0.0 {
@@ -79,7 +83,15 @@ struct Run<'a, C: ?Sized, D: ?Sized, const N: usize> {
     /// stage is `f(t_new, x_new)` (FSAL), so the recorder's `u` at the end
     /// of a step is this value, not a second evaluation of the law.
     last_u: Cell<Option<LastControl<N>>>,
+    /// The last sliding-coordinates point put on the surface `(t, v, x)`:
+    /// the integrator's FSAL stage `f(t_new, v_new)` solves the surface at
+    /// the step's end, where the events and the recorder then ask again.
+    last_surface: Cell<Option<SurfacePoint<N>>>,
 }
+
+/// A point put on the sliding surface: `(t, v, x)` with `v` the sliding
+/// coordinates and `x` the full state.
+type SurfacePoint<const N: usize> = (f64, SVector<f64, N>, SVector<f64, N>);
 
 /// One evaluation of the law: `u` at `(t, x)` with the law held on `side`.
 #[derive(Debug, Clone, Copy)]
@@ -128,26 +140,95 @@ impl<C: Controller<f64, N> + ?Sized, D: Disturbance + ?Sized, const N: usize> Ru
         self.switches.iter().copied().find(|&s| s > t)
     }
 
-    /// `x` with `x_n` solved from `σ(t, x) = 0` (σ increasing in `x_n`):
-    /// bracket from the last solution by doubling steps (the first one a
-    /// secant step with the last solve's slope, slightly long so that it
-    /// brackets), then Illinois.
+    /// `x` with `x_n` solved from `σ(t, x) = 0` (σ increasing in `x_n`).
+    ///
+    /// First a chord-Newton iteration from the last solution with the last
+    /// solve's slope `∂σ/∂x_n` (each step `−σ/slope`, the slope updated by
+    /// the secant through the last two points while it stays finite and
+    /// positive): from the previous root, a few percent off, that converges
+    /// superlinearly, and it stops when the error left after the next step
+    /// (the step itself, or its geometric tail estimate) is at most
+    /// `4 ε max(|x_n|, |x_n'|)`, the bracketing's final bracket width, taking
+    /// that step without evaluating σ there. Ex:Polyakov: about 3.5 σ
+    /// evaluations per solve instead of ~9 for the bracketing below. If it does not converge in [`CHORD_ITERS`]
+    /// steps (or σ is not finite), [`Run::on_surface_bracketed`] solves
+    /// from where it got.
     fn on_surface(&self, t: f64, x: &SVector<f64, N>) -> SVector<f64, N> {
         let mut v = *x;
-        let f = |val: f64, v: &mut SVector<f64, N>| -> f64 {
-            if let Some(last) = v.iter_mut().last() {
-                *last = val;
-            }
-            self.sigma(t, v).unwrap_or(0.0)
-        };
         let mut a = self.guess.get();
         if !a.is_finite() {
             a = x.iter().next_back().copied().unwrap_or(0.0);
         }
-        let mut fa = f(a, &mut v);
+        let mut fa = self.sigma_at(t, a, &mut v);
         if fa == 0.0 || !fa.is_finite() {
             return v;
         }
+        let mut slope = self.slope.get();
+        if slope.is_finite() && slope > 0.0 {
+            for iter in 0..CHORD_ITERS {
+                let b = a - fa / slope;
+                let fb = self.sigma_at(t, b, &mut v);
+                if !(b.is_finite() && fb.is_finite()) {
+                    break;
+                }
+                if fb == 0.0 {
+                    return self.set_root(b, v);
+                }
+                let chord = (fb - fa) / (b - a);
+                if chord.is_finite() && chord > 0.0 {
+                    slope = chord;
+                    // Kept for the next solve unless the points are so close
+                    // that rounding dominates the difference.
+                    if iter == 0 || (b - a).abs() > 1e-8 * b.abs() {
+                        self.slope.set(chord);
+                    }
+                }
+                let c = b - fb / slope;
+                // The next step, and the error left after it estimated from
+                // the contraction `ρ = |c − b| / |b − a|` (geometric tail
+                // `ρ |c − b| / (1 − ρ)`, an overestimate once convergence is
+                // superlinear).
+                let (next, tol) = ((c - b).abs(), 4.0 * f64::EPSILON * b.abs().max(c.abs()));
+                let rho = next / (b - a).abs();
+                if next <= tol || (rho < 0.5 && next * rho / (1.0 - rho) <= tol) {
+                    return self.set_root(c, v);
+                }
+                a = b;
+                fa = fb;
+            }
+        }
+        self.on_surface_bracketed(t, a, fa, v)
+    }
+
+    /// `σ(t, x)` with `x_n = val` (written into `v`).
+    fn sigma_at(&self, t: f64, val: f64, v: &mut SVector<f64, N>) -> f64 {
+        if let Some(last) = v.iter_mut().last() {
+            *last = val;
+        }
+        self.sigma(t, v).unwrap_or(0.0)
+    }
+
+    /// `v` with `x_n = root`, remembered as the next solve's start.
+    fn set_root(&self, root: f64, mut v: SVector<f64, N>) -> SVector<f64, N> {
+        self.guess.set(root);
+        if let Some(last) = v.iter_mut().last() {
+            *last = root;
+        }
+        v
+    }
+
+    /// The surface solve from `x_n = a` (`σ = fa ≠ 0`, finite) by
+    /// bracketing with doubling steps (the first one a secant step with the
+    /// last solve's slope, slightly long so that it brackets), then Illinois.
+    fn on_surface_bracketed(
+        &self,
+        t: f64,
+        mut a: f64,
+        mut fa: f64,
+        mut v: SVector<f64, N>,
+    ) -> SVector<f64, N> {
+        let f = |val: f64, v: &mut SVector<f64, N>| self.sigma_at(t, val, v);
+        let x = v;
         let scale = x.amax().max(a.abs()).max(1e-300);
         let slope = self.slope.get();
         let mut step = if slope.is_finite() && slope > 0.0 {
@@ -197,11 +278,7 @@ impl<C: Controller<f64, N> + ?Sized, D: Disturbance + ?Sized, const N: usize> Ru
             }
         }
         let root = if fb.abs() <= fa.abs() { b } else { a };
-        self.guess.set(root);
-        if let Some(last) = v.iter_mut().last() {
-            *last = root;
-        }
-        v
+        self.set_root(root, v)
     }
 
     /// The integrator's coordinates of a state while sliding: `x` itself,
@@ -225,14 +302,23 @@ impl<C: Controller<f64, N> + ?Sized, D: Disturbance + ?Sized, const N: usize> Ru
 
     /// The state on the surface from the integrator's sliding coordinates
     /// (`x_1 = w |w|` for `n = 2`, then `x_n` solved from `σ = 0`).
+    /// The last such point is remembered (the surface is a function of
+    /// `(t, v)`).
     fn on_surface_of(&self, t: f64, v: &SVector<f64, N>) -> SVector<f64, N> {
+        if let Some((lt, lv, lx)) = self.last_surface.get() {
+            if lt == t && lv == *v {
+                return lx;
+            }
+        }
         let mut x = *v;
         if N == 2 {
             if let Some(first) = x.iter_mut().next() {
                 *first *= first.abs();
             }
         }
-        self.on_surface(t, &x)
+        let full = self.on_surface(t, &x);
+        self.last_surface.set(Some((t, *v, full)));
+        full
     }
 
     /// The integrator's state for `x` in `mode`.
@@ -460,6 +546,7 @@ where
         guess: Cell::new(f64::NAN),
         slope: Cell::new(f64::NAN),
         last_u: Cell::new(None),
+        last_surface: Cell::new(None),
     };
     let mut rec = Recorder {
         steps: Trajectory::default(),
