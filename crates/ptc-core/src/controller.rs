@@ -398,7 +398,21 @@ impl<T: Real, const N: usize, W0: Law<T, N>, WL: Law<T, N>> PredefinedTimeContro
         w0: impl Fn(&SVector<T, N>, T) -> T,
         wl: impl Fn(&SVector<T, N>) -> T,
     ) -> T {
-        match window_gain(&self.gain, t) {
+        self.evaluate_with(window_gain(&self.gain, t), x, sat, w0, wl)
+    }
+
+    /// [`Self::evaluate`] with the window gain `(κ, 1/κ, saturated)` (or
+    /// `None` outside the window) already computed.
+    #[inline]
+    fn evaluate_with(
+        &self,
+        gain: Option<(T, T, bool)>,
+        x: &SVector<T, N>,
+        sat: &mut Saturation,
+        w0: impl Fn(&SVector<T, N>, T) -> T,
+        wl: impl Fn(&SVector<T, N>) -> T,
+    ) -> T {
+        match gain {
             Some((kappa, kinv, ksat)) => {
                 sat.kappa = ksat;
                 if let Some(u) = self
@@ -444,14 +458,16 @@ impl<T: Real, const N: usize, W0: Law<T, N>, WL: Law<T, N>> Controller<T, N>
 
     fn diagnostics(&self, t: T, x: &SVector<T, N>) -> Diagnostics<T> {
         let mut saturation = Saturation::default();
-        let u = self.evaluate(
-            t,
+        // One window test for both `u` and `υ`.
+        let gain = window_gain(&self.gain, t);
+        let u = self.evaluate_with(
+            gain,
             x,
             &mut saturation,
             |z, kappa| self.w0.eval(z, kappa),
             |x| self.wl.eval(x, T::one()),
         );
-        let (kappa, upsilon) = match window_gain(&self.gain, t) {
+        let (kappa, upsilon) = match gain {
             Some((kappa, kinv, _)) => {
                 let mut ignore = Saturation::default();
                 let ups = sanitized(x, T::MAX, &mut ignore, |x| {
