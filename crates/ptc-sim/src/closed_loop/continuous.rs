@@ -76,6 +76,10 @@ struct Run<'a, C: ?Sized, D: ?Sized, const N: usize> {
     sigma_evals: Cell<usize>,
     /// Last solution of the sliding surface for `x_n` (initial guess).
     guess: Cell<f64>,
+    /// The time of `guess`, and the solve before it `(t, x_n)`: the next
+    /// solve starts from their linear extrapolation in `t`.
+    guess_t: Cell<f64>,
+    prev_root: Cell<(f64, f64)>,
     /// `∂σ/∂x_n` there, from the first difference of the last solve (the
     /// first trial step of the next one: `|σ| / slope`, a secant step).
     slope: Cell<f64>,
@@ -155,7 +159,7 @@ impl<C: Controller<f64, N> + ?Sized, D: Disturbance + ?Sized, const N: usize> Ru
     /// from where it got.
     fn on_surface(&self, t: f64, x: &SVector<f64, N>) -> SVector<f64, N> {
         let mut v = *x;
-        let mut a = self.guess.get();
+        let mut a = self.predicted_root(t);
         if !a.is_finite() {
             a = x.iter().next_back().copied().unwrap_or(0.0);
         }
@@ -172,7 +176,7 @@ impl<C: Controller<f64, N> + ?Sized, D: Disturbance + ?Sized, const N: usize> Ru
                     break;
                 }
                 if fb == 0.0 {
-                    return self.set_root(b, v);
+                    return self.set_root(t, b, v);
                 }
                 let chord = (fb - fa) / (b - a);
                 if chord.is_finite() && chord > 0.0 {
@@ -191,13 +195,30 @@ impl<C: Controller<f64, N> + ?Sized, D: Disturbance + ?Sized, const N: usize> Ru
                 let (next, tol) = ((c - b).abs(), 4.0 * f64::EPSILON * b.abs().max(c.abs()));
                 let rho = next / (b - a).abs();
                 if next <= tol || (rho < 0.5 && next * rho / (1.0 - rho) <= tol) {
-                    return self.set_root(c, v);
+                    return self.set_root(t, c, v);
                 }
                 a = b;
                 fa = fb;
             }
         }
         self.on_surface_bracketed(t, a, fa, v)
+    }
+
+    /// The start of a surface solve at `t`: the last root, extrapolated
+    /// linearly in `t` through the one before it when `t` is within four of
+    /// their spacings (the integrator's stages of a step; the root moves
+    /// smoothly along the sliding motion), else the last root itself.
+    fn predicted_root(&self, t: f64) -> f64 {
+        let (r1, t1) = (self.guess.get(), self.guess_t.get());
+        let (t0, r0) = self.prev_root.get();
+        let dt = t1 - t0;
+        if dt != 0.0 && (t - t1).abs() <= 4.0 * dt.abs() {
+            let pred = r1 + (r1 - r0) / dt * (t - t1);
+            if pred.is_finite() {
+                return pred;
+            }
+        }
+        r1
     }
 
     /// `σ(t, x)` with `x_n = val` (written into `v`).
@@ -209,8 +230,10 @@ impl<C: Controller<f64, N> + ?Sized, D: Disturbance + ?Sized, const N: usize> Ru
     }
 
     /// `v` with `x_n = root`, remembered as the next solve's start.
-    fn set_root(&self, root: f64, mut v: SVector<f64, N>) -> SVector<f64, N> {
+    fn set_root(&self, t: f64, root: f64, mut v: SVector<f64, N>) -> SVector<f64, N> {
+        self.prev_root.set((self.guess_t.get(), self.guess.get()));
         self.guess.set(root);
+        self.guess_t.set(t);
         if let Some(last) = v.iter_mut().last() {
             *last = root;
         }
@@ -278,7 +301,7 @@ impl<C: Controller<f64, N> + ?Sized, D: Disturbance + ?Sized, const N: usize> Ru
             }
         }
         let root = if fb.abs() <= fa.abs() { b } else { a };
-        self.set_root(root, v)
+        self.set_root(t, root, v)
     }
 
     /// The integrator's coordinates of a state while sliding: `x` itself,
@@ -355,10 +378,14 @@ impl<C: Controller<f64, N> + ?Sized, D: Disturbance + ?Sized, const N: usize> Ru
         let forward = self.next_switch(t).is_none_or(|s| t + h < s);
         let hs = if forward { h } else { -h };
         let dx = chain(full, 0.0);
+        let start = (self.guess.get(), self.guess_t.get(), self.prev_root.get());
         let moved = self.on_surface(t + hs, &(full + dx * hs));
         let xn1 = moved.iter().next_back().copied().unwrap_or(0.0);
         let xn0 = full.iter().next_back().copied().unwrap_or(0.0);
-        self.guess.set(xn0);
+        // The next solve starts from the trajectory's solves, not this probe.
+        self.guess.set(start.0);
+        self.guess_t.set(start.1);
+        self.prev_root.set(start.2);
         (xn1 - xn0) / hs - self.dist.eval(t)
     }
 
@@ -544,6 +571,8 @@ where
         control_evals: Cell::new(0),
         sigma_evals: Cell::new(0),
         guess: Cell::new(f64::NAN),
+        guess_t: Cell::new(f64::NAN),
+        prev_root: Cell::new((f64::NAN, f64::NAN)),
         slope: Cell::new(f64::NAN),
         last_u: Cell::new(None),
         last_surface: Cell::new(None),
