@@ -88,6 +88,16 @@ pub trait Controller<T: Real, const N: usize> {
     /// that law's coordinates, if the law is discontinuous.
     fn switching(&self, t: T, x: &SVector<T, N>) -> Option<T>;
 
+    /// The `x_n` on the switching surface of the law active at `t`
+    /// (`Controller::switching(t, x) = 0`) given `x_1 … x_{n−1}` (the `x_n`
+    /// passed in is ignored), if the law knows its surface in closed form
+    /// ([`Law::surface_last`]); `None` (the default) otherwise. May be
+    /// non-finite where the arithmetic overflows.
+    fn surface_last(&self, t: T, x: &SVector<T, N>) -> Option<T> {
+        let _ = (t, x);
+        None
+    }
+
     /// The control with a discontinuous law held on one side of its switching
     /// surface (`side = ±1`, see [`Law::eval_on_side`]); equal to
     /// [`Controller::control`] for continuous laws and for `side = sign(σ)`.
@@ -496,6 +506,30 @@ impl<T: Real, const N: usize, W0: Law<T, N>, WL: Law<T, N>> Controller<T, N>
         }
     }
 
+    /// Inside the window `z = Q⁻¹ y`, `y = Ω⁻¹ x` (`y_i = κ^−(i−1) x_i`), and
+    /// `Q⁻¹` is unit lower triangular, so `z_1 … z_{n−1}` do not depend on
+    /// `x_n` and `z_n = y_n + Σ_{j<n} (Q⁻¹)_{nj} y_j`: the law's surface
+    /// value `z_n*` gives `y_n = z_n* − Σ_{j<n} (Q⁻¹)_{nj} y_j` and
+    /// `x_n = y_n / κ^−(n−1)`. Outside it `z = x`.
+    fn surface_last(&self, t: T, x: &SVector<T, N>) -> Option<T> {
+        let Some((kinv, _)) = self.gain.kappa_inv_in_window(t) else {
+            return self.wl.surface_last(x);
+        };
+        let y = scale_by_powers(x, kinv);
+        let zn = self.w0.surface_last(&self.aux.to_z(&y))?;
+        // The sum as `to_z` forms it, so that σ at the result sees this `z_n`.
+        let last_row = self.aux.q_inv().row(N.saturating_sub(1));
+        let mut acc = T::zero();
+        for (qv, yv) in last_row.iter().zip(y.iter()).take(N.saturating_sub(1)) {
+            acc += *qv * *yv;
+        }
+        let mut p = T::one();
+        for _ in 1..N {
+            p *= kinv;
+        }
+        Some((zn - acc) / p)
+    }
+
     fn switch_times(&self) -> [Option<T>; 2] {
         [Some(self.gain.t0()), Some(self.gain.t0() + self.gain.tc())]
     }
@@ -576,7 +610,59 @@ impl<T: Real, const N: usize, W: Law<T, N>> Controller<T, N> for AutonomousContr
         self.law.switching(x)
     }
 
+    fn surface_last(&self, _t: T, x: &SVector<T, N>) -> Option<T> {
+        self.law.surface_last(x)
+    }
+
     fn switch_times(&self) -> [Option<T>; 2] {
         [None, None]
+    }
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+    use crate::examples;
+
+    /// `σ` at `x_2 = surface_last(t, x)` is ~0 relative to the scale of `z`
+    /// (the law's coordinates), and `σ` is below 0 just under it.
+    fn check_on_surface<C: Controller<f64, 2>>(
+        c: &C,
+        t: f64,
+        x1: f64,
+        z_of: impl Fn(&SVector<f64, 2>) -> SVector<f64, 2>,
+    ) {
+        let x2 = c.surface_last(t, &SVector::from([x1, 5.0])).unwrap();
+        let on = SVector::from([x1, x2]);
+        let s = c.switching(t, &on).unwrap();
+        let z = z_of(&on);
+        let scale = z.amax().max(f64::MIN_POSITIVE);
+        assert!(
+            s.abs() <= 8.0 * f64::EPSILON * scale,
+            "t = {t}, x1 = {x1:e}: sigma = {s:e}, z = {z:?}"
+        );
+        let below = SVector::from([x1, x2 - 1e-6 * x2.abs().max(1e-300)]);
+        assert!(
+            c.switching(t, &below).unwrap() < 0.0,
+            "t = {t}, x1 = {x1:e}"
+        );
+    }
+
+    /// Inside the window (`κ` from 1/10 to saturated), after it, and for
+    /// the autonomous controller; a linear law has no surface.
+    #[test]
+    fn surface_last_is_on_the_switching_surface() {
+        let ctrl = examples::polyakov::<f64>().unwrap();
+        let auto = examples::polyakov_autonomous::<f64>().unwrap();
+        let tc = ctrl.gain().t0() + ctrl.gain().tc();
+        for x1 in [0.0, 1e-200, -3e-9, 0.7, -12.0, 1e40, -1e60] {
+            for t in [0.0, 1.0, 5.0, 9.0, 9.999, tc - 1e-12, tc, tc + 3.0] {
+                check_on_surface(&ctrl, t, x1, |x| ctrl.z_coordinates(t, x));
+            }
+            check_on_surface(&auto, 0.0, x1, |x| *x);
+        }
+        let lin = examples::linear::<f64>().unwrap();
+        assert_eq!(lin.surface_last(1.0, &SVector::from([1.0, 2.0, 3.0])), None);
     }
 }

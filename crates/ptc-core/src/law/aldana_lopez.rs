@@ -182,6 +182,26 @@ impl<T: Real> AldanaLopezLaw<T> {
         let root = inner.abs().sqrt();
         z2 + if inner < T::zero() { -root } else { root }
     }
+
+    /// The switching surface `σ = 0` in closed form:
+    /// `z_2 = −sig((γ1²/Tc1²)(α1 z_1 + β1 z_1³), 1/2)`.
+    ///
+    /// With `g = (2 γ1²/Tc1²)(α1 z_1 + β1 z_1³)`, `σ = 0` says
+    /// `sig(sig(z_2, 2) + g, 1/2) = −z_2`, i.e. `sig(z_2, 2) + g = −sig(z_2, 2)`
+    /// (`sig(·, 1/2)` is invertible with inverse `sig(·, 2)`), so
+    /// `sig(z_2, 2) = −g/2`. `g` is formed as in [`Self::sigma`] and halved
+    /// (exactly), so `σ` there is a few ε of `|z_2|`.
+    #[inline]
+    pub fn surface_z2(&self, z1: T) -> T {
+        let a = &self.params;
+        let half = self.c_sigma * (a.alpha1 * z1 + a.beta1 * z1 * z1 * z1) * T::of_f64(0.5);
+        let root = half.abs().sqrt();
+        if half < T::zero() {
+            root
+        } else {
+            -root
+        }
+    }
 }
 
 impl<T: Real> AldanaLopezLaw<T> {
@@ -231,5 +251,70 @@ impl<T: Real> Law<T, 2> for AldanaLopezLaw<T> {
     }
     fn switching(&self, z: &SVector<T, 2>) -> Option<T> {
         Some(self.sigma(z))
+    }
+    fn surface_last(&self, z: &SVector<T, 2>) -> Option<T> {
+        Some(self.surface_z2(z.x))
+    }
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+
+    /// `z_1` over `±{0, subnormal, 1e-300 … 1e100}` (`z_1³` finite).
+    fn z1_range() -> impl Iterator<Item = f64> {
+        let special = [0.0, 5e-324, f64::MIN_POSITIVE];
+        let decades = (0..=800).flat_map(|i| {
+            let e = -300.0 + 0.5 * f64::from(i);
+            [1.0, 1.7, 3.3, 7.9].map(move |m| m * libm::pow(10.0, e))
+        });
+        special.into_iter().chain(decades).flat_map(|v| [v, -v])
+    }
+
+    #[test]
+    fn surface_is_the_root_of_sigma() {
+        let w = crate::examples::polyakov_law::<f64>().unwrap();
+        for z1 in z1_range() {
+            let z2 = w.surface_last(&SVector::from([z1, 123.0])).unwrap();
+            assert!(z2.is_finite(), "z1 = {z1:e}");
+            assert!(z2 == 0.0 || z2.signum() == -z1.signum(), "z1 = {z1:e}");
+            let s = w.switching(&SVector::from([z1, z2])).unwrap();
+            // σ is the difference of two terms of size |z_2|.
+            let scale = z2.abs().max(f64::MIN_POSITIVE);
+            assert!(
+                s.abs() <= 4.0 * f64::EPSILON * scale,
+                "z1 = {z1:e}: sigma = {s:e}, z2 = {z2:e}"
+            );
+            // σ increasing in z_2 across the root (as the simulator assumes).
+            let d = 1e-6 * scale;
+            let below = w.switching(&SVector::from([z1, z2 - d])).unwrap();
+            let above = w.switching(&SVector::from([z1, z2 + d])).unwrap();
+            assert!(
+                below < 0.0 && above > 0.0,
+                "z1 = {z1:e}: {below:e} {above:e}"
+            );
+            // and monotone over a wide range of z_2.
+            let mut prev = f64::NEG_INFINITY;
+            for k in -20..=20 {
+                let zk = z2 + f64::from(k) * (1.0 + z2.abs());
+                let sk = w.switching(&SVector::from([z1, zk])).unwrap();
+                assert!(sk >= prev, "z1 = {z1:e}, z2 = {zk:e}");
+                prev = sk;
+            }
+        }
+    }
+
+    #[test]
+    fn surface_in_f32() {
+        let w = crate::examples::polyakov_law::<f32>().unwrap();
+        for z1 in [0.0f32, 1e-30, -1e-10, 0.3, -2.0, 1e5, -1e10] {
+            let z2 = w.surface_last(&SVector::from([z1, 0.0])).unwrap();
+            let s = w.switching(&SVector::from([z1, z2])).unwrap();
+            assert!(
+                s.abs() <= 4.0 * f32::EPSILON * z2.abs(),
+                "z1 = {z1:e}: sigma = {s:e}"
+            );
+        }
     }
 }

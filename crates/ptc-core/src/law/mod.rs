@@ -53,6 +53,20 @@ pub trait Law<T: Real, const N: usize> {
         None
     }
 
+    /// The switching surface in closed form: the `z_n` at which
+    /// [`Law::switching`] vanishes given `z_1 … z_{n−1}` (the `z_n` passed
+    /// in is ignored), if the law knows it. `σ` must be increasing in `z_n`,
+    /// so the root is unique. `None` (the default) makes a simulator solve
+    /// `σ = 0` numerically; a law that returns `Some(r)` must have
+    /// `switching(z with z_n = r) ≈ 0` to a few ε of the scale of `z`
+    /// (a non-finite `r` means unknown here).
+    ///
+    /// Aldana-López (`n = 2`):
+    /// `σ = 0 ⇔ z_2 = −sig((γ1²/Tc1²)(α1 z_1 + β1 z_1³), 1/2)`.
+    fn surface_last(&self, _z: &SVector<T, N>) -> Option<T> {
+        None
+    }
+
     /// A discontinuous law's continuation from one side of its switching
     /// surface: `w` evaluated as if `sign(σ) = side` (`side = ±1`). An
     /// event-driven simulator keeps the side fixed over a step so that the
@@ -75,6 +89,9 @@ impl<T: Real, const N: usize, L: Law<T, N> + ?Sized> Law<T, N> for &L {
     }
     fn switching(&self, z: &SVector<T, N>) -> Option<T> {
         (**self).switching(z)
+    }
+    fn surface_last(&self, z: &SVector<T, N>) -> Option<T> {
+        (**self).surface_last(z)
     }
     fn eval_on_side(&self, z: &SVector<T, N>, kappa: T, side: T) -> T {
         (**self).eval_on_side(z, kappa, side)

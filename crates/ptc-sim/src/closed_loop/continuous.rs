@@ -146,18 +146,28 @@ impl<C: Controller<f64, N> + ?Sized, D: Disturbance + ?Sized, const N: usize> Ru
 
     /// `x` with `x_n` solved from `σ(t, x) = 0` (σ increasing in `x_n`).
     ///
-    /// First a chord-Newton iteration from the last solution with the last
+    /// If the controller knows the surface in closed form
+    /// ([`Controller::surface_last`], e.g. Aldana-López) and its value is
+    /// finite, that is the root (one evaluation, counted in `sigma_evals`).
+    /// Otherwise a chord-Newton iteration from the last solution with the last
     /// solve's slope `∂σ/∂x_n` (each step `−σ/slope`, the slope updated by
     /// the secant through the last two points while it stays finite and
     /// positive): from the previous root, a few percent off, that converges
     /// superlinearly, and it stops when the error left after the next step
     /// (the step itself, or its geometric tail estimate) is at most
     /// `4 ε max(|x_n|, |x_n'|)`, the bracketing's final bracket width, taking
-    /// that step without evaluating σ there. Ex:Polyakov: about 3.5 σ
-    /// evaluations per solve instead of ~9 for the bracketing below. If it does not converge in [`CHORD_ITERS`]
+    /// that step without evaluating σ there (Ex:Polyakov by this route:
+    /// about 3.5 σ evaluations per solve instead of ~9 for the bracketing
+    /// below, ~1.5x the wall time of the closed form). If it does not converge in [`CHORD_ITERS`]
     /// steps (or σ is not finite), [`Run::on_surface_bracketed`] solves
     /// from where it got.
     fn on_surface(&self, t: f64, x: &SVector<f64, N>) -> SVector<f64, N> {
+        if let Some(root) = self.ctrl.surface_last(t, x) {
+            self.sigma_evals.set(self.sigma_evals.get() + 1);
+            if root.is_finite() {
+                return self.set_root(t, root, *x);
+            }
+        }
         let mut v = *x;
         let mut a = self.predicted_root(t);
         if !a.is_finite() {
