@@ -143,6 +143,15 @@ impl<const N: usize> Law<f64, N> for AnyLaw<N> {
             _ => None,
         }
     }
+    /// Forwarded so that the simulator's sliding motion uses the closed-form
+    /// surface (without it, the numerical surface solve: same result, ~3x
+    /// the σ evaluations).
+    fn surface_last(&self, z: &SVector<f64, N>) -> Option<f64> {
+        match self {
+            AnyLaw::AldanaLopez(l) => as2(z).and_then(|z2| l.surface_last(&z2)),
+            _ => None,
+        }
+    }
     /// Forwarded so that the simulator can hold a discontinuous law on one
     /// side of its switching surface (without it the Filippov simulation
     /// stalls at `σ = 0`, SPEC §7).

@@ -343,6 +343,9 @@ impl<const N: usize> Law<f64, N> for DynLaw<N> {
     fn switching(&self, z: &SVector<f64, N>) -> Option<f64> {
         self.0.switching(z)
     }
+    fn surface_last(&self, z: &SVector<f64, N>) -> Option<f64> {
+        self.0.surface_last(z)
+    }
     fn eval_on_side(&self, z: &SVector<f64, N>, kappa: f64, side: f64) -> f64 {
         self.0.eval_on_side(z, kappa, side)
     }
@@ -370,6 +373,9 @@ impl<const N: usize> Law<f64, N> for AlN<N> {
     }
     fn switching(&self, z: &SVector<f64, N>) -> Option<f64> {
         self.0.switching(&Self::z2(z))
+    }
+    fn surface_last(&self, z: &SVector<f64, N>) -> Option<f64> {
+        self.0.surface_last(&Self::z2(z))
     }
     fn eval_on_side(&self, z: &SVector<f64, N>, kappa: f64, side: f64) -> f64 {
         self.0.eval_on_side(&Self::z2(z), kappa, side)
