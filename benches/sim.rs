@@ -73,6 +73,20 @@ fn row<const N: usize>(name: &str, x0: [f64; N], t_end: f64, t: &Timing) {
     );
 }
 
+/// One row per initial state: `time_sim` of `ctrl` from each of `x0s`.
+fn rows<C: ptc_core::Controller<f64, N>, const N: usize>(
+    name: &str,
+    ctrl: &C,
+    dist: &BuiltinDisturbance,
+    x0s: &[[f64; N]],
+    t_end: f64,
+    reps: usize,
+) {
+    for &x0 in x0s {
+        row(name, x0, t_end, &time_sim(ctrl, dist, x0, t_end, reps));
+    }
+}
+
 /// End of the Ex:Linear rows on `[0, Tc - 1e-3]` (`Tc = 10`).
 const LINEAR_WINDOW_END: f64 = 9.999;
 
@@ -88,52 +102,26 @@ fn main() {
         phase: 0.0,
     };
     let lin = examples::linear::<f64>().unwrap();
-    for x0 in examples::LINEAR_X0 {
-        row(
-            "Ex:Linear",
-            x0,
-            15.0,
-            &time_sim(&lin, &zero, x0, 15.0, reps),
-        );
-    }
+    rows("Ex:Linear", &lin, &zero, &examples::LINEAR_X0, 15.0, reps);
     // The part of the window that scipy's RK45 also finishes (it fails at
     // t = Tc - 2.7e-14, where kappa -> inf for eta = 1): a like-for-like
     // RHS-evaluation comparison for Ex:Linear.
-    for x0 in examples::LINEAR_X0 {
-        row(
-            "Ex:Linear_window",
-            x0,
-            LINEAR_WINDOW_END,
-            &time_sim(&lin, &zero, x0, LINEAR_WINDOW_END, reps),
-        );
-    }
+    let (x0s, end) = (&examples::LINEAR_X0, LINEAR_WINDOW_END);
+    rows("Ex:Linear_window", &lin, &zero, x0s, end, reps);
     let bas = examples::basin::<f64>().unwrap();
-    for x0 in examples::BASIN_X0 {
-        row(
-            "Ex:Basin1",
-            x0,
-            80.0,
-            &time_sim(&bas, &zero, x0, 80.0, reps),
-        );
-    }
+    rows("Ex:Basin1", &bas, &zero, &examples::BASIN_X0, 80.0, reps);
     let pol = examples::polyakov::<f64>().unwrap();
-    for x0 in examples::POLYAKOV_X0 {
-        row(
-            "Ex:Polyakov",
-            x0,
-            15.0,
-            &time_sim(&pol, &sine, x0, 15.0, reps),
-        );
-    }
+    rows(
+        "Ex:Polyakov",
+        &pol,
+        &sine,
+        &examples::POLYAKOV_X0,
+        15.0,
+        reps,
+    );
     let pol_auto = examples::polyakov_autonomous::<f64>().unwrap();
-    for x0 in examples::POLYAKOV_X0 {
-        row(
-            "Ex:Polyakov_autonomous",
-            x0,
-            15.0,
-            &time_sim(&pol_auto, &sine, x0, 15.0, reps),
-        );
-    }
+    let name = "Ex:Polyakov_autonomous";
+    rows(name, &pol_auto, &sine, &examples::POLYAKOV_X0, 15.0, reps);
 
     let count = 256;
     let x0s = random_box([-10.0, -10.0, -10.0], [10.0, 10.0, 10.0], count, 1);
