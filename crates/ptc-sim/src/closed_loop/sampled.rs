@@ -180,7 +180,8 @@ fn state_diverged<const N: usize>(x: &SVector<f64, N>, bound: f64) -> Option<Div
 struct Watch {
     bound: f64,
     h: f64,
-    /// The control and gain of the last recorded sample, the largest gain.
+    /// The control and gain of the last recorded sample, the largest gain
+    /// (the result's `max_kappa`).
     u: f64,
     kappa: f64,
     max_kappa: f64,
@@ -274,7 +275,7 @@ where
         .iter()
         .map(|&eps| Settling { eps, t: None })
         .collect();
-    let (mut max_abs_u, mut max_kappa) = (0.0f64, 0.0f64);
+    let mut max_abs_u = 0.0f64;
     let mut watch = Watch {
         bound,
         h,
@@ -331,9 +332,9 @@ where
         }
         samples += 1;
         max_abs_u = max_abs_u.max(u.abs());
-        max_kappa = max_kappa.max(d.kappa);
+        watch.max_kappa = watch.max_kappa.max(d.kappa);
         steps.push(t, x, u, d.kappa, d.tau, d.phase, Mode::Sampled);
-        (watch.u, watch.kappa, watch.max_kappa) = (u, d.kappa, max_kappa);
+        (watch.u, watch.kappa) = (u, d.kappa);
         if u.is_nan() || u.abs() >= f64::MAX || d.saturation.nan_fallback {
             let reason = DivergenceReason::ControlOverflow;
             divergence = Some(watch.report(t, reason, &x, u));
@@ -380,7 +381,7 @@ where
         grid: None,
         settling,
         max_abs_u,
-        max_kappa,
+        max_kappa: watch.max_kappa,
         x_end,
         stats: SimStats {
             ode: ode.as_ref().map(|o| o.stats()).unwrap_or(Stats::default()),
