@@ -177,10 +177,14 @@ impl<T: Real> AldanaLopezLaw<T> {
     #[inline]
     pub fn sigma(&self, z: &SVector<T, 2>) -> T {
         let (z1, z2) = (z.x, z.y);
+        z2 + signed_sqrt(z2 * z2.abs() + self.g(z1))
+    }
+
+    /// `g(z_1) = (2 γ1²/Tc1²)(α1 z_1 + β1 z_1³)`, the `z_1` part of `σ`.
+    #[inline]
+    fn g(&self, z1: T) -> T {
         let a = &self.params;
-        let inner = z2 * z2.abs() + self.c_sigma * (a.alpha1 * z1 + a.beta1 * z1 * z1 * z1);
-        let root = inner.abs().sqrt();
-        z2 + if inner < T::zero() { -root } else { root }
+        self.c_sigma * (a.alpha1 * z1 + a.beta1 * z1 * z1 * z1)
     }
 
     /// The switching surface `σ = 0` in closed form:
@@ -193,14 +197,18 @@ impl<T: Real> AldanaLopezLaw<T> {
     /// (exactly), so `σ` there is a few ε of `|z_2|`.
     #[inline]
     pub fn surface_z2(&self, z1: T) -> T {
-        let a = &self.params;
-        let half = self.c_sigma * (a.alpha1 * z1 + a.beta1 * z1 * z1 * z1) * T::of_f64(0.5);
-        let root = half.abs().sqrt();
-        if half < T::zero() {
-            root
-        } else {
-            -root
-        }
+        -signed_sqrt(self.g(z1) * T::of_f64(0.5))
+    }
+}
+
+/// `sig(s, 1/2) = √|s| sign(s)` by `sqrt` (correctly rounded, no `powf`).
+#[inline]
+fn signed_sqrt<T: Real>(s: T) -> T {
+    let root = s.abs().sqrt();
+    if s < T::zero() {
+        -root
+    } else {
+        root
     }
 }
 
