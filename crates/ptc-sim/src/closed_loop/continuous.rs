@@ -74,12 +74,9 @@ struct Run<'a, C: ?Sized, D: ?Sized, const N: usize> {
     switches: Vec<f64>,
     control_evals: Cell<usize>,
     sigma_evals: Cell<usize>,
-    /// Last solution of the sliding surface for `x_n` (initial guess).
-    guess: Cell<f64>,
-    /// The time of `guess`, and the solve before it `(t, x_n)`: the next
+    /// The last two solutions of the sliding surface `(t, x_n)`: the next
     /// solve starts from their linear extrapolation in `t`.
-    guess_t: Cell<f64>,
-    prev_root: Cell<(f64, f64)>,
+    roots: Cell<RootHistory>,
     /// `∂σ/∂x_n` there, from the first difference of the last solve (the
     /// first trial step of the next one: `|σ| / slope`, a secant step).
     slope: Cell<f64>,
@@ -91,6 +88,13 @@ struct Run<'a, C: ?Sized, D: ?Sized, const N: usize> {
     /// the integrator's FSAL stage `f(t_new, v_new)` solves the surface at
     /// the step's end, where the events and the recorder then ask again.
     last_surface: Cell<Option<SurfacePoint<N>>>,
+}
+
+/// The last two surface solves `(t, x_n)`, newest first (NaN before any).
+#[derive(Debug, Clone, Copy)]
+struct RootHistory {
+    last: (f64, f64),
+    prev: (f64, f64),
 }
 
 /// A point put on the sliding surface: `(t, v, x)` with `v` the sliding
@@ -219,8 +223,10 @@ impl<C: Controller<f64, N> + ?Sized, D: Disturbance + ?Sized, const N: usize> Ru
     /// their spacings (the integrator's stages of a step; the root moves
     /// smoothly along the sliding motion), else the last root itself.
     fn predicted_root(&self, t: f64) -> f64 {
-        let (r1, t1) = (self.guess.get(), self.guess_t.get());
-        let (t0, r0) = self.prev_root.get();
+        let RootHistory {
+            last: (t1, r1),
+            prev: (t0, r0),
+        } = self.roots.get();
         let dt = t1 - t0;
         if dt != 0.0 && (t - t1).abs() <= 4.0 * dt.abs() {
             let pred = r1 + (r1 - r0) / dt * (t - t1);
@@ -241,9 +247,11 @@ impl<C: Controller<f64, N> + ?Sized, D: Disturbance + ?Sized, const N: usize> Ru
 
     /// `v` with `x_n = root`, remembered as the next solve's start.
     fn set_root(&self, t: f64, root: f64, mut v: SVector<f64, N>) -> SVector<f64, N> {
-        self.prev_root.set((self.guess_t.get(), self.guess.get()));
-        self.guess.set(root);
-        self.guess_t.set(t);
+        let last = self.roots.get().last;
+        self.roots.set(RootHistory {
+            last: (t, root),
+            prev: last,
+        });
         if let Some(last) = v.iter_mut().last() {
             *last = root;
         }
@@ -388,14 +396,12 @@ impl<C: Controller<f64, N> + ?Sized, D: Disturbance + ?Sized, const N: usize> Ru
         let forward = self.next_switch(t).is_none_or(|s| t + h < s);
         let hs = if forward { h } else { -h };
         let dx = chain(full, 0.0);
-        let start = (self.guess.get(), self.guess_t.get(), self.prev_root.get());
+        let start = self.roots.get();
         let moved = self.on_surface(t + hs, &(full + dx * hs));
         let xn1 = moved.iter().next_back().copied().unwrap_or(0.0);
         let xn0 = full.iter().next_back().copied().unwrap_or(0.0);
         // The next solve starts from the trajectory's solves, not this probe.
-        self.guess.set(start.0);
-        self.guess_t.set(start.1);
-        self.prev_root.set(start.2);
+        self.roots.set(start);
         (xn1 - xn0) / hs - self.dist.eval(t)
     }
 
@@ -580,9 +586,10 @@ where
         switches: switches.clone(),
         control_evals: Cell::new(0),
         sigma_evals: Cell::new(0),
-        guess: Cell::new(f64::NAN),
-        guess_t: Cell::new(f64::NAN),
-        prev_root: Cell::new((f64::NAN, f64::NAN)),
+        roots: Cell::new(RootHistory {
+            last: (f64::NAN, f64::NAN),
+            prev: (f64::NAN, f64::NAN),
+        }),
         slope: Cell::new(f64::NAN),
         last_u: Cell::new(None),
         last_surface: Cell::new(None),
