@@ -17,7 +17,7 @@ use crate::controller::{PyAutonomousController, PyPredefinedTimeController};
 use crate::dispatch::{DynController, SimOut, SweepOut, TrajOut};
 use crate::errors::{type_err, value_err};
 use crate::laws::{fmt_f, pending};
-use ptc_sim::closed_loop::{Divergence, DivergenceReason, SampledOptions, SimError, SimOptions};
+use ptc_sim::closed_loop::{Divergence, SampledOptions, SimError, SimOptions};
 use ptc_sim::disturbance::{BuiltinDisturbance, Disturbance};
 use ptc_sim::ode::CancelToken;
 use pyo3::exceptions::{PyKeyboardInterrupt, PyRuntimeError, PyValueError};
@@ -456,15 +456,10 @@ where
 /// reason's name as in the `ptc` command's JSON, but `component` 0-based
 /// (`None` for a control overflow).
 fn divergence_dict<'py>(py: Python<'py>, dv: Divergence) -> PyResult<Bound<'py, PyDict>> {
-    let reason = match dv.reason {
-        DivergenceReason::NonFiniteState(_) => "non_finite_state",
-        DivergenceReason::BeyondBound(_) => "beyond_bound",
-        DivergenceReason::ControlOverflow => "control_overflow",
-    };
     let d = PyDict::new(py);
     d.set_item("message", dv.to_string())?;
     d.set_item("t", dv.t)?;
-    d.set_item("reason", reason)?;
+    d.set_item("reason", dv.reason.name())?;
     d.set_item("component", dv.component())?;
     let n = dv.x.len();
     d.set_item("x", array_out(py, dv.x, &[n])?)?;

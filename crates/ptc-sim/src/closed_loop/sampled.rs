@@ -125,6 +125,18 @@ impl SampledOptions {
     }
 }
 
+impl DivergenceReason {
+    /// The reason's name in the `ptc` command's JSON and in Python:
+    /// `"non_finite_state"`, `"beyond_bound"` or `"control_overflow"`.
+    pub fn name(&self) -> &'static str {
+        match self {
+            DivergenceReason::NonFiniteState(_) => "non_finite_state",
+            DivergenceReason::BeyondBound(_) => "beyond_bound",
+            DivergenceReason::ControlOverflow => "control_overflow",
+        }
+    }
+}
+
 impl Divergence {
     /// The index (0-based) of the offending state component, if a state
     /// criterion fired.

@@ -3,7 +3,7 @@
 
 use crate::common::{fmt_opt, make_dir, run_panels, write_file, Run};
 use crate::config::{self, Config};
-use ptc_sim::closed_loop::{simulate, simulate_sampled, Divergence, DivergenceReason};
+use ptc_sim::closed_loop::{simulate, simulate_sampled, Divergence};
 use ptc_sim::plot::Figure;
 use serde_json::json;
 use std::fmt::Write as _;
@@ -70,11 +70,6 @@ fn csv(run: &Run, grid: bool) -> String {
 
 /// The JSON record of a divergence (components 1-based, as in the CSV).
 fn divergence_json(d: &Divergence) -> serde_json::Value {
-    let reason = match d.reason {
-        DivergenceReason::NonFiniteState(_) => "non_finite_state",
-        DivergenceReason::BeyondBound(_) => "beyond_bound",
-        DivergenceReason::ControlOverflow => "control_overflow",
-    };
     // JSON has no inf/NaN: non-finite components are written as strings.
     let x: Vec<serde_json::Value> =
         d.x.iter()
@@ -85,7 +80,7 @@ fn divergence_json(d: &Divergence) -> serde_json::Value {
             .collect();
     json!({
         "t": d.t,
-        "reason": reason,
+        "reason": d.reason.name(),
         "component": d.component().map(|i| i + 1),
         "x": x,
         "u": d.u,
