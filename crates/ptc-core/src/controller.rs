@@ -355,10 +355,16 @@ impl<T: Real, const N: usize, W0: Law<T, N>, WL: Law<T, N>> PredefinedTimeContro
     /// `z = Q⁻¹ Ω(t)⁻¹ x` inside the window (`x` outside it): the coordinates
     /// in which the active law is evaluated.
     pub fn z_coordinates(&self, t: T, x: &SVector<T, N>) -> SVector<T, N> {
-        match self.gain.kappa_inv_in_window(t) {
-            Some((kinv, _)) => self.aux.to_z(&scale_by_powers(x, kinv)),
-            None => *x,
-        }
+        self.z_in_window(t, x).unwrap_or(*x)
+    }
+
+    /// `z = Q⁻¹ Ω(t)⁻¹ x` if `t` is inside the window, else `None` (one
+    /// window test gives both the phase and `1/κ`).
+    #[inline]
+    fn z_in_window(&self, t: T, x: &SVector<T, N>) -> Option<SVector<T, N>> {
+        self.gain
+            .kappa_inv_in_window(t)
+            .map(|(kinv, _)| self.aux.to_z(&scale_by_powers(x, kinv)))
     }
 
     /// `υ(y)` at `y = Ω⁻¹ x` for the given gain (Proposition 1), with `w`
@@ -497,11 +503,9 @@ impl<T: Real, const N: usize, W0: Law<T, N>, WL: Law<T, N>> Controller<T, N>
         }
     }
 
-    /// One window test (`kappa_inv_in_window`, whose `Some` is exactly
-    /// [`Phase::Window`]) gives both the phase and `1/κ` for `z`.
     fn switching(&self, t: T, x: &SVector<T, N>) -> Option<T> {
-        match self.gain.kappa_inv_in_window(t) {
-            Some((kinv, _)) => self.w0.switching(&self.aux.to_z(&scale_by_powers(x, kinv))),
+        match self.z_in_window(t, x) {
+            Some(z) => self.w0.switching(&z),
             None => self.wl.switching(x),
         }
     }
