@@ -23,6 +23,7 @@
 //! | [`design`] | Corollary 2, Remark 3 | §4.4 | `η`, the gain bound, the slack, choosing `α` |
 //! | [`examples`] | §4 examples | §6 | Ex:Linear, Ex:Basin1, Ex:Polyakov |
 //! | [`hurwitz`] | Lemma 2 | §5.1 | Routh–Hurwitz and the root condition |
+//! | [`plant`] | remarks after Theorem 1 | §9 | tracking, linear `(A, b)` plants, normal forms, several chains |
 //!
 //! ## Features
 //!
@@ -65,6 +66,7 @@ pub mod examples;
 pub mod gain;
 pub mod hurwitz;
 pub mod law;
+pub mod plant;
 pub mod real;
 
 /// The README's Rust code blocks run as doctests.
@@ -82,4 +84,5 @@ pub use error::Error;
 pub use gain::{Phase, TimeBaseGenerator};
 pub use law::*;
 pub use nalgebra;
+pub use plant::{LinearPlant, PlantError};
 pub use real::Real;

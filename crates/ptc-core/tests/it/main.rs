@@ -19,4 +19,5 @@ mod fallback;
 mod gain;
 mod gammas;
 mod laws;
+mod plant_linear;
 mod properties;
