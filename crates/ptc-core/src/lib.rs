@@ -84,5 +84,9 @@ pub use error::Error;
 pub use gain::{Phase, TimeBaseGenerator};
 pub use law::*;
 pub use nalgebra;
-pub use plant::{LinearPlant, PlantError};
+pub use plant::{
+    FeedbackLinearized, FnReference, LinearPlant, MultiChain, MultiLinearized, MultiNormalForm,
+    MultiNormalFormFeedback, NormalForm, NormalFormFeedback, PlantError, PolynomialReference,
+    Reference, ReferenceSample, SineReference, Tracking,
+};
 pub use real::Real;

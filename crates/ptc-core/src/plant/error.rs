@@ -88,3 +88,16 @@ pub(crate) fn check_all_finite<T: crate::real::Real>(
         Err(PlantError::NonFinite { name })
     }
 }
+/// Checks that `v` is finite and `> 0`.
+pub(crate) fn check_positive<T: crate::real::Real>(
+    name: &'static str,
+    v: T,
+) -> Result<T, PlantError> {
+    if !v.finite() {
+        Err(PlantError::NonFinite { name })
+    } else if v > T::zero() {
+        Ok(v)
+    } else {
+        Err(PlantError::NotPositive { name })
+    }
+}
