@@ -20,4 +20,7 @@ mod gain;
 mod gammas;
 mod laws;
 mod plant_linear;
+mod plant_reference;
+mod plant_rk4;
+mod plant_tracking;
 mod properties;
