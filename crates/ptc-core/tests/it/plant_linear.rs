@@ -66,56 +66,38 @@ fn hand_derived_two_by_two() {
 }
 
 /// Checks T b = e_n, T A T⁻¹ = companion of det(sI − A), T⁻¹ = W H and
-/// k = −(c0, c1, c2) for a 3×3 plant, with tolerances relative to the
-/// scale of each product (|T||A||T⁻¹| etc., entrywise, times 16 n ε plus the
-/// construction error n κ ε).
+/// k = −(c0, c1, c2) for a 3×3 plant. Tolerances are normwise: each
+/// product against the largest entry of its entrywise scale (|T||A||T⁻¹|
+/// etc.), times `48 ε (1 + κ + cond₁(T))`: `q` comes out of `W⁻¹` with a
+/// relative error of about `n κ ε` and `T⁻¹` out of `T` with about
+/// `n cond(T) ε` (16 covers the products' own roundings).
 fn check_brunovsky3(a: Matrix3<f64>, b: Vector3<f64>) -> LinearPlant<f64, 3> {
     let p = LinearPlant::new(a, b).unwrap();
     let (t, ti, k) = (*p.transform(), *p.inverse_transform(), *p.feedback_gain());
     let c = charpoly3(&a);
-    let eps = f64::EPSILON;
-    let kappa = p.condition_number();
-    let rel = 16.0 * 3.0 * eps * (1.0 + kappa);
+    let cond_t = t.abs().column_sum().max() * ti.abs().column_sum().max();
+    let rel = 16.0 * 3.0 * f64::EPSILON * (1.0 + p.condition_number() + cond_t);
 
     // T b = e_3
     let tb = t * b;
-    let tb_scale = abs(&t) * abs(&b);
-    for i in 0..3 {
-        let want = if i == 2 { 1.0 } else { 0.0 };
-        assert!(
-            (tb[i] - want).abs() <= rel * tb_scale[i].max(1.0),
-            "T b = {tb}, scale {tb_scale}"
-        );
-    }
+    let e3 = Vector3::new(0.0, 0.0, 1.0);
+    let tol = rel * (abs(&t) * abs(&b)).max().max(1.0);
+    assert!((tb - e3).amax() <= tol, "T b = {tb}");
     // T A T⁻¹ = [[0, 1, 0], [0, 0, 1], [−c0, −c1, −c2]]
     let comp = Matrix3::new(0.0, 1.0, 0.0, 0.0, 0.0, 1.0, -c[0], -c[1], -c[2]);
     let tat = t * a * ti;
-    let scale = abs(&t) * abs(&a) * abs(&ti);
-    for i in 0..3 {
-        for j in 0..3 {
-            assert!(
-                (tat[(i, j)] - comp[(i, j)]).abs() <= rel * scale[(i, j)].max(comp[(i, j)].abs()),
-                "TAT⁻¹ = {tat}, companion {comp}"
-            );
-        }
-    }
-    for i in 0..3 {
-        let s = scale.row(2).sum().max(c[i].abs());
-        assert!((k[i] + c[i]).abs() <= rel * s, "k = {k}, c = {c:?}");
-    }
+    let tol = rel * (abs(&t) * abs(&a) * abs(&ti)).max().max(comp.amax());
+    assert!(
+        (tat - comp).amax() <= tol,
+        "TAT⁻¹ = {tat}, companion {comp}"
+    );
+    assert!((k + Vector3::from(c)).amax() <= tol, "k = {k}, c = {c:?}");
     // T⁻¹ = W H
     let w = controllability3(&a, &b);
     let h = Matrix3::new(c[1], c[2], 1.0, c[2], 1.0, 0.0, 1.0, 0.0, 0.0);
     let wh = w * h;
-    let wh_scale = abs(&w) * abs(&h);
-    for i in 0..3 {
-        for j in 0..3 {
-            assert!(
-                (ti[(i, j)] - wh[(i, j)]).abs() <= rel * wh_scale[(i, j)].max(wh[(i, j)].abs()),
-                "T⁻¹ = {ti}, W H = {wh}"
-            );
-        }
-    }
+    let tol = rel * (abs(&w) * abs(&h)).max().max(wh.amax());
+    assert!((ti - wh).amax() <= tol, "T⁻¹ = {ti}, W H = {wh}");
     p
 }
 

@@ -7,11 +7,18 @@ use ptc_core::plant::{PlantError, PolynomialReference, Reference, SineReference}
 
 /// `d/dt` of a coefficient list.
 fn differentiate(c: &[f64]) -> Vec<f64> {
-    c.iter().enumerate().skip(1).map(|(j, cj)| j as f64 * cj).collect()
+    c.iter()
+        .enumerate()
+        .skip(1)
+        .map(|(j, cj)| j as f64 * cj)
+        .collect()
 }
 
 fn eval(c: &[f64], t: f64) -> f64 {
-    c.iter().enumerate().map(|(j, cj)| cj * t.powi(j as i32)).sum()
+    c.iter()
+        .enumerate()
+        .map(|(j, cj)| cj * t.powi(j as i32))
+        .sum()
 }
 
 #[test]

@@ -74,7 +74,10 @@ fn non_finite_reference_gives_zero() {
         top: f64::INFINITY,
     });
     let a = ptc_core::AutonomousController::new(ptc_core::LinearLaw::new([1.0]).unwrap());
-    assert_eq!(Tracking::new(a, inf_top).control(0.0, &Vector1::new(1.0)), 0.0);
+    assert_eq!(
+        Tracking::new(a, inf_top).control(0.0, &Vector1::new(1.0)),
+        0.0
+    );
     // an overflowing sum saturates
     let huge = FnReference::new(|_t: f64| ReferenceSample {
         lower: Vector1::new(0.0),
@@ -121,11 +124,9 @@ fn tracking_error_reaches_zero_before_tc() {
         });
         v
     };
-    let tracked = run(
-        &|t, x| chain(tr.control(t, x), x),
-        x0,
-        &|t, x| x - Reference::<f64, 3>::sample(&r, t).lower,
-    );
+    let tracked = run(&|t, x| chain(tr.control(t, x), x), x0, &|t, x| {
+        x - Reference::<f64, 3>::sample(&r, t).lower
+    });
     let regulated = run(&|t, z| chain(c.control(t, z), z), e0, &|_, z| *z);
     assert_eq!(tracked.len(), regulated.len());
     let n0 = e0.lp_norm(1);
