@@ -1,6 +1,7 @@
 //! Link-time proof that `Controller::control` of every paper controller,
 //! and `ImplicitController::control` and `step` of its implicit
-//! discretization, cannot panic, for `f32` and `f64`.
+//! discretization, cannot panic, for `f32` and `f64`; module [`plant`] does
+//! the same for the per-sample calls of `ptc_core::plant`.
 //!
 //! Each function below is `#[no_panic]`: the `no-panic` crate wraps its body
 //! in a guard whose destructor, reachable only if the body unwinds, calls an
@@ -13,6 +14,8 @@
 //! `panic = "abort"` and a panic handler that exits with failure, which its
 //! runs never reach.
 #![no_std]
+
+pub mod plant;
 
 use ptc_core::examples::{BasinExample, LinearExample, PolyakovExample};
 use ptc_core::nalgebra::SVector;

@@ -1,7 +1,7 @@
 //! The safe outputs of the plant module's per-sample calls: what a
 //! non-finite input or an overflowing result becomes.
 //!
-//! The rule is the core controller's (docs/method.md §9.7): a non-finite
+//! The rule is the core controller's (docs/method.md §9.5): a non-finite
 //! input gives `0` (a failed sensor must not drive the actuator), a
 //! result that overflowed to `±∞` from finite inputs gives `±MAX`, and a NaN
 //! produced by the arithmetic (`∞ − ∞`) gives `0`.
