@@ -85,8 +85,8 @@ pub use gain::{Phase, TimeBaseGenerator};
 pub use law::*;
 pub use nalgebra;
 pub use plant::{
-    FeedbackLinearized, FnReference, LinearPlant, MultiChain, MultiLinearized, MultiNormalForm,
-    MultiNormalFormFeedback, NormalForm, NormalFormFeedback, PlantError, PolynomialReference,
-    Reference, ReferenceSample, SineReference, Tracking,
+    FeedbackLinearized, FnReference, LinearFeedback, LinearPlant, MultiChain, MultiLinearized,
+    MultiNormalForm, MultiNormalFormFeedback, NormalForm, NormalFormFeedback, PlantError,
+    PolynomialReference, Reference, ReferenceSample, SineReference, Tracking,
 };
 pub use real::Real;

@@ -8,6 +8,7 @@
 //! | `reference` | [`Reference`]: `r, r', …, r⁽ⁿ⁾` at `t`; [`PolynomialReference`], [`SineReference`], [`FnReference`] | — |
 //! | `tracking` | [`Tracking`]: `e = x − r`, `u = r⁽ⁿ⁾ + C(t, e)` | `δ` |
 //! | `linear` | [`LinearPlant`]: `x' = A x + b (u + δ)`, `z = T x`, `u = v − k·z` | `δ` |
+//! | `linear_feedback` | [`LinearFeedback`]: a chain controller on the linear plant's state | `δ` |
 //! | `normal_form` | [`NormalForm`]: `x_n' = f + g (u + δ)`, `u = (v − f)/g`; [`NormalFormFeedback`], [`FeedbackLinearized`] | `g δ` |
 //! | `multi_chain` | [`MultiChain`]: `m` chains of order `N`; [`MultiNormalForm`]: `u = G⁻¹ (v − f)`; [`MultiNormalFormFeedback`], [`MultiLinearized`] | `G δ` |
 //! | `error` | [`PlantError`] | |
@@ -17,7 +18,7 @@
 //! return NaN (their safe outputs are documented on each call; the rule is
 //! `0` for a non-finite input or a singular model, `±MAX` for an overflow).
 //!
-//! A linear plant composes by hand, per sample:
+//! A linear plant composes by hand, per sample (or with [`LinearFeedback`]):
 //!
 //! ```
 //! use ptc_core::plant::LinearPlant;
@@ -37,6 +38,7 @@
 mod error;
 mod gauss_jordan;
 mod linear;
+mod linear_feedback;
 mod multi_chain;
 mod normal_form;
 mod reference;
@@ -45,6 +47,7 @@ mod tracking;
 
 pub use error::PlantError;
 pub use linear::LinearPlant;
+pub use linear_feedback::LinearFeedback;
 pub use multi_chain::{MultiChain, MultiLinearized, MultiNormalForm, MultiNormalFormFeedback};
 pub use normal_form::{FeedbackLinearized, NormalForm, NormalFormFeedback};
 pub use reference::{FnReference, PolynomialReference, Reference, ReferenceSample, SineReference};

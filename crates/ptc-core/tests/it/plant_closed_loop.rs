@@ -7,7 +7,7 @@
 use crate::plant_rk4::integrate;
 use nalgebra::{Matrix2, Matrix3, SMatrix, SVector, Vector2, Vector3};
 use ptc_core::plant::{
-    FeedbackLinearized, LinearPlant, MultiChain, MultiLinearized, MultiNormalForm,
+    FeedbackLinearized, LinearFeedback, LinearPlant, MultiChain, MultiLinearized, MultiNormalForm,
     MultiNormalFormFeedback, NormalForm, NormalFormFeedback, PolynomialReference, Tracking,
 };
 use ptc_core::{examples, Controller, LinearLaw, PredefinedTimeController, TimeBaseGenerator};
@@ -33,7 +33,7 @@ pub fn second_order(
 
 /// The classroom DC motor (J = 0.01 kg m², b = 0.1 N m s, K = 0.01 N m/A,
 /// R = 1 Ω, L = 0.5 H; states θ [rad], ω [rad/s], i [A]; input V [V]) from
-/// θ = 1 rad at rest, Ex:Linear on z = T x.
+/// θ = 1 rad at rest, Ex:Linear on z = T x through `LinearFeedback`.
 ///
 /// RK4 is invariant under the linear change of coordinates z = T x, so
 /// T x(t) equals the chain run z''' = C(t, z) from z0 = T x0 up to
@@ -46,14 +46,18 @@ fn dc_motor_settles_before_tc() {
     let b = Vector3::new(0.0, 0.0, 2.0);
     let plant = LinearPlant::new(a, b).unwrap();
     let c = examples::linear::<f64>().unwrap();
+    let ctrl = LinearFeedback::new(plant, c);
     let tc = 10.0;
     let x0 = Vector3::new(1.0, 0.0, 0.0);
+    // LinearFeedback is z = T x, u = C(t, z) − k·z
+    for t in [0.0, 5.0, 11.0] {
+        let z = plant.to_chain(&x0);
+        assert_eq!(ctrl.control(t, &x0), plant.input(&z, c.control(t, &z)));
+        assert_eq!(ctrl.diagnostics(t, &x0).u, ctrl.control(t, &x0));
+    }
     let mut xs = Vec::new();
     integrate(
-        |t, x| {
-            let z = plant.to_chain(x);
-            a * x + b * plant.input(&z, c.control(t, &z))
-        },
+        |t, x| a * x + b * ctrl.control(t, x),
         x0,
         0.0,
         12.0,

@@ -242,3 +242,32 @@ proptest! {
         }
     }
 }
+
+/// `LinearFeedback` with the sign law (Ex:Polyakov, n = 2) on the worked
+/// 2×2: σ and the one-sided limits are the controller's at z = T x, the
+/// switch times forwarded, no closed-form surface in x.
+#[test]
+fn linear_feedback_forwards_the_controller_in_z() {
+    use ptc_core::plant::LinearFeedback;
+    use ptc_core::{examples, Controller, SwitchingController};
+    let p = LinearPlant::new(Matrix2::new(1.0, 2.0, 3.0, 4.0), Vector2::new(1.0, 0.0)).unwrap();
+    let c = examples::polyakov::<f64>().unwrap();
+    let lf = LinearFeedback::new(p, c);
+    for t in [0.0, 0.5, 3.0] {
+        let x = Vector2::new(0.3, -0.8);
+        let z = p.to_chain(&x);
+        assert_eq!(lf.control(t, &x), p.input(&z, c.control(t, &z)));
+        assert_eq!(lf.switching(t, &x), c.switching(t, &z));
+        for side in [-1.0, 1.0] {
+            assert_eq!(
+                lf.control_on_side(t, &x, side),
+                p.input(&z, c.control_on_side(t, &z, side))
+            );
+        }
+        assert_eq!(lf.surface_last(t, &x), None);
+        assert_eq!(lf.kappa(t), c.kappa(t));
+    }
+    assert_eq!(lf.switch_times(), c.switch_times());
+    // a non-finite state: z = 0, where the controller outputs 0, and u = 0
+    assert_eq!(lf.control(0.5, &Vector2::new(f64::NAN, 0.0)), 0.0);
+}
