@@ -62,6 +62,7 @@ pub mod design;
 pub mod discrete;
 pub mod error;
 pub mod examples;
+pub mod fixed_log;
 pub mod gain;
 pub mod hurwitz;
 pub mod law;

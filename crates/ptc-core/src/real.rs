@@ -27,6 +27,11 @@ pub trait Real: RealField + Copy + Default + sealed::Sealed {
     fn finite(self) -> bool;
     /// `true` if the value is NaN.
     fn nan(self) -> bool;
+    /// `sig(s, a) + sig(s, b)` with one logarithm shared by both powers:
+    /// [`sig_pair`] in `f64` (natural logarithm and `exp` in `f64`),
+    /// [`sig_pair_f32`](crate::fixed_log::sig_pair_f32) in `f32` (the
+    /// logarithm and both powers in fixed point, rounded once).
+    fn sig_sum(s: Self, a: Self, b: Self) -> Self;
 }
 
 impl Real for f32 {
@@ -48,6 +53,10 @@ impl Real for f32 {
     fn nan(self) -> bool {
         self.is_nan()
     }
+    #[inline]
+    fn sig_sum(s: Self, a: Self, b: Self) -> Self {
+        crate::fixed_log::sig_pair_f32(s, a, b)
+    }
 }
 
 impl Real for f64 {
@@ -68,6 +77,10 @@ impl Real for f64 {
     #[inline]
     fn nan(self) -> bool {
         self.is_nan()
+    }
+    #[inline]
+    fn sig_sum(s: Self, a: Self, b: Self) -> Self {
+        sig_pair(s, a, b)
     }
 }
 

@@ -150,23 +150,19 @@ impl<T: Real, const N: usize> BasinLaw<T, N> {
     }
 }
 
-/// `g(s) = sig(s, a) + sig(s, b)`, one term of the law.
+/// `g(s) = sig(s, a) + sig(s, b)`, one term of the law, with one logarithm
+/// shared by both powers ([`Real::sig_sum`]).
 ///
-/// In `f64` by [`sig_pair`] (one shared logarithm: 3 `ln` + 6 `exp` per
+/// In `f64` by [`sig_pair`](crate::real::sig_pair) (3 `ln` + 6 `exp` per
 /// call for `n = 3` instead of 6 `powf`; relative error at most
-/// `(2 max(a, b) |ln|s|| + 2) ε`, about 1e-13 at worst). In lower precision
-/// by two `powf`: there the shared logarithm's error, up to about 2.5e-5 in
-/// `f32` (`|ln|s|| ≤ 88`), is visible where the law's terms cancel: the
-/// firmware's f32-against-f64 law check (relative 1e-3 at every sample)
-/// measured 1.5e-3 with it for Ex:Basin1 from its second initial state, and
-/// 5.6e-4 with `powf`.
+/// `(2 max(a, b) |ln|s|| + 2) ε`, about 1e-13 at worst). In `f32` by
+/// [`sig_pair_f32`](crate::fixed_log::sig_pair_f32): the logarithm carried in
+/// fixed point (Q48) rather than rounded to `f32`, whose error (up to about
+/// 2.5e-5, `|ln|s|| ≤ 88`) the law's cancelling terms would amplify past
+/// 1e-3; the sum is within `0.5 + 2^−5` ulp (docs/method.md §5.2.1).
 #[inline]
 fn g_term<T: Real>(s: T, a: T, b: T) -> T {
-    if T::EPSILON.as_f64() < 1e-10 {
-        sig_pair(s, a, b)
-    } else {
-        sig(s, a) + sig(s, b)
-    }
+    T::sig_sum(s, a, b)
 }
 
 impl<T: Real, const N: usize> Law<T, N> for BasinLaw<T, N> {
