@@ -21,10 +21,10 @@
 //!
 //! Error (docs/method.md §5.2.1 derives it): `L` is within `2^−34` of
 //! `log2|s|`, so each power is within relative `2^−30` of `|s|^a` for
-//! exponents below 8; the significands add exactly; the one rounding to
+//! exponents below 8; the significands add with one truncation; the one rounding to
 //! `f32` adds half an ulp. The result is within `0.5 + 2^−5` ulp of the
 //! exact `|s|^a + |s|^b` of the `f32` arguments, for `a`, `b` in
-//! `[2^−40, 8)`. Outside that range of exponents, or for a negative or
+//! `[2^−8, 8)`. Outside that range of exponents, or for a negative or
 //! non-finite exponent, it falls back to two `powf`.
 
 use crate::real::sig;
@@ -123,18 +123,30 @@ const EXP2_FRAC: [u32; 64] = [
 ];
 
 /// `round(2^30 / ln 2)`.
-const INV_LN2_Q30: i64 = 1_549_082_005;
+const INV_LN2_Q30: i32 = 1_549_082_005;
 /// `round(2^32 ln 2)`.
-const LN2_Q32: u64 = 2_977_044_472;
+const LN2_Q32: u32 = 2_977_044_472;
 /// `1/5, 1/4, 1/3, 1/2` in Q31 (`ln(1 + r)`'s coefficients).
-const LN_C5: i64 = 429_496_730;
-const LN_C4: i64 = 1 << 29;
-const LN_C3: i64 = 715_827_883;
-const LN_C2: i64 = 1 << 30;
+const LN_C5: i32 = 429_496_730;
+const LN_C4: i32 = 1 << 29;
+const LN_C3: i32 = 715_827_883;
+const LN_C2: i32 = 1 << 30;
 /// `1/24, 1/6, 1/2` in Q32 (`e^x`'s coefficients).
-const EXP_C4: u64 = 178_956_971;
-const EXP_C3: u64 = 715_827_883;
-const EXP_C2: u64 = 1 << 31;
+const EXP_C4: u32 = 178_956_971;
+const EXP_C3: u32 = 715_827_883;
+const EXP_C2: u32 = 1 << 31;
+
+/// `a b` as `i64` (one 32 × 32 → 64-bit multiply).
+#[inline(always)]
+fn smul(a: i32, b: i32) -> i64 {
+    i64::from(a) * i64::from(b)
+}
+
+/// `⌊a b / 2^32⌋` for unsigned Q32 operands (the high word of one multiply).
+#[inline(always)]
+fn umul_hi(a: u32, b: u32) -> u32 {
+    ((u64::from(a) * u64::from(b)) >> 32) as u32
+}
 
 /// `log2 m` in Q48 for the bits of a finite `m > 0` (sign bit clear).
 #[inline]
@@ -151,94 +163,81 @@ fn log2_q48(bits: u32) -> i64 {
     let j = (frac >> 17) as usize;
     let c = RECIP.get(j).copied().unwrap_or(1 << 31);
     let neg_log2_c = NEG_LOG2_RECIP.get(j).copied().unwrap_or(0);
-    // f c − 1 exactly in Q54 (f in Q23, c in Q31), then in Q37: |r| < 2^−7.
+    // r = f c − 1 exactly in Q54 (f in Q23, c in Q31), then in Q37:
+    // f c 2^37 = 2^37 + r with |r| < 2^30, so r is the low word, signed.
     let f = u64::from(frac | 0x0080_0000);
-    let r = (((f * u64::from(c)) as i64) - (1 << 54)) >> 17;
+    let r = ((f * u64::from(c)) >> 17) as u32 as i32;
     // ln(1 + r) = r − r (r (1/2 − r (1/3 − r (1/4 − r/5)))), Q31 inside, Q37 out.
-    let mut q = LN_C4 - ((r * LN_C5) >> 37);
-    q = LN_C3 - ((r * q) >> 37);
-    q = LN_C2 - ((r * q) >> 37);
-    let t = (r * q) >> 31;
-    let ln = r - ((r * t) >> 37);
-    (e << 48) + neg_log2_c + ((ln * INV_LN2_Q30) >> 19)
+    let mut q = LN_C4 - (smul(r, LN_C5) >> 37) as i32;
+    q = LN_C3 - (smul(r, q) >> 37) as i32;
+    q = LN_C2 - (smul(r, q) >> 37) as i32;
+    let t = (smul(r, q) >> 31) as i32;
+    let ln = r - (smul(r, t) >> 37) as i32;
+    (e << 48) + neg_log2_c + (smul(ln, INV_LN2_Q30) >> 19)
 }
 
 /// `a L` in Q32 for `L` in Q48 (`|L| < 2^8`) and the bits of the exponent
-/// `a`, if `a ∈ [2^−40, 8)`; `None` otherwise (negative, zero, tiny, large,
+/// `a`, if `a ∈ [2^−8, 8)`; `None` otherwise (negative, zero, small, large,
 /// subnormal or non-finite `a`).
 #[inline]
 fn times_exponent(l: i64, a_bits: u32) -> Option<i64> {
     let biased = a_bits >> 23; // sign bit included: a negative `a` is > 255
-    if !(127 - 40..127 + 3).contains(&biased) {
+    if !(127 - 8..127 + 3).contains(&biased) {
         return None;
     }
-    let ea = biased as i32 - 127;
-    let ma = i64::from((a_bits & 0x007F_FFFF) | 0x0080_0000);
-    // floor(L ma / 2^32) exactly from the two halves of L.
-    let p = (l >> 32) * ma + ((u64::from(l as u32) * ma as u64) >> 32) as i64;
-    // a L 2^32 = L ma 2^(ea − 39) = p 2^(ea − 7).
-    Some(p >> (7 - ea))
+    // 7 − ea for a = ma 2^(ea − 23): in 5 ..= 15.
+    let sh = (127 + 7 - biased) & 31;
+    let ma = (a_bits & 0x007F_FFFF) | 0x0080_0000;
+    // floor(L ma / 2^32) exactly from the two halves of L (|L| < 2^56).
+    let p = smul((l >> 32) as i32, ma as i32) + i64::from(umul_hi(l as u32, ma));
+    // a L 2^32 = L ma 2^(ea − 39) = p 2^(ea − 7) = p / 2^sh.
+    Some(p >> sh)
 }
 
-/// `2^y` for `y` in Q32: the binary exponent `n` and the significand in Q31
-/// (in `[2^31, 2^32]`), `2^y ≈ 2^n · m / 2^31`.
+/// `2^y` for `y` in Q32: the binary exponent `n` and the significand `m`
+/// in Q31 (in `[2^31, 2^32)`), `2^y ≈ 2^n · m / 2^31`.
 #[inline]
-fn exp2_q32(y: i64) -> (i32, u64) {
+fn exp2_q32(y: i64) -> (i32, u32) {
     let n = (y >> 32) as i32;
     let frac = y as u32;
     let j = (frac >> 26) as usize;
-    let d = u64::from(frac & 0x03FF_FFFF);
-    let t = u64::from(EXP2_FRAC.get(j).copied().unwrap_or(1 << 31));
+    let d = frac & 0x03FF_FFFF;
+    let t = EXP2_FRAC.get(j).copied().unwrap_or(1 << 31);
     // e^x − 1 = x (1 + x (1/2 + x (1/6 + x/24))), x = d ln 2 < 2^−6 · ln 2.
-    let x = (d * LN2_Q32) >> 32;
-    let a = EXP_C3 + ((x * EXP_C4) >> 32);
-    let b = EXP_C2 + ((x * a) >> 32);
-    let c = (x * b) >> 32;
-    let em1 = x + ((x * c) >> 32);
-    (n, t + ((t * em1) >> 32))
+    let x = umul_hi(d, LN2_Q32);
+    let a = EXP_C3 + umul_hi(x, EXP_C4);
+    let b = EXP_C2 + umul_hi(x, a);
+    let c = umul_hi(x, b);
+    let em1 = x + umul_hi(x, c);
+    // 2^(j/64 + d) < 2: an approximation above 2^32 − 1 is held there.
+    (n, t.saturating_add(umul_hi(t, em1)))
 }
 
-/// The `f32` nearest `2^n m / 2^31` (`m < 2^34`), rounding half up:
-/// `+∞` above the range, subnormal or 0 below it.
+/// The `f32` nearest `2^n m / 2^31` for `m` in `[2^31, 2^32)`, rounding
+/// half up: `+∞` above the range, subnormal or 0 below it.
 #[inline]
-fn to_f32(n: i32, m: u64) -> f32 {
-    if m == 0 {
-        return 0.0;
-    }
-    // Normalise m to [2^31, 2^32).
-    let top = 63 - m.leading_zeros() as i32; // bit index of the leading one
-    let n = n + (top - 31);
+fn to_f32(n: i32, m: u32) -> f32 {
     let biased = n + 127;
+    if (1..255).contains(&biased) {
+        // Keep 24 bits: kept in [2^23, 2^24] (2^24 after a carry, which the
+        // addition moves into the exponent field).
+        let kept = (m >> 8) + ((m >> 7) & 1);
+        return f32::from_bits(((biased as u32 - 1) << 23) + kept);
+    }
     if biased >= 255 {
         return f32::INFINITY;
     }
-    // Keep 24 bits (or fewer for a subnormal), round half up.
-    let drop = if biased >= 1 {
-        top - 23
-    } else {
-        top - 23 + (1 - biased)
-    };
-    if drop > top + 1 {
+    // Subnormal: k 2^−149 with k = m 2^(n + 118), rounded half up.
+    let drop = (-118 - n) as u32; // >= 9
+    if drop > 32 {
         return 0.0;
     }
-    let kept = if drop > 0 {
-        (m + (1u64 << (drop - 1))) >> drop
-    } else {
-        m << (-drop)
-    };
-    let kept = kept as u32;
-    // Normal: kept in [2^23, 2^24] (2^24 after a carry, which the addition
-    // moves into the exponent field). Subnormal: kept in [0, 2^23].
-    let bits = if biased >= 1 {
-        ((biased as u32 - 1) << 23) + kept
-    } else {
-        kept
-    };
-    f32::from_bits(bits)
+    let m = u64::from(m);
+    f32::from_bits(((m + (1u64 << (drop - 1))) >> drop) as u32)
 }
 
 /// `sig(s, a) + sig(s, b) = sign(s) (|s|^a + |s|^b)` (see the module docs),
-/// within `0.5 + 2^−5` ulp for `a`, `b` in `[2^−40, 8)`; by two `powf`
+/// within `0.5 + 2^−5` ulp for `a`, `b` in `[2^−8, 8)`; by two `powf`
 /// for other exponents. `sig(0) = 0`; NaN gives NaN, `±∞` gives `±∞`.
 ///
 /// ```
@@ -266,14 +265,20 @@ pub fn sig_pair_f32(s: f32, a: f32, b: f32) -> f32 {
     };
     let (na, ma) = exp2_q32(ya);
     let (nb, mb) = exp2_q32(yb);
-    // Align the smaller on the larger and add the significands.
+    // Align the smaller on the larger and add the significands (the sum is
+    // in [2^31, 2^33): renormalise to [2^31, 2^32), dropping one bit).
     let (n, hi, lo, gap) = if na >= nb {
         (na, ma, mb, na - nb)
     } else {
         (nb, mb, ma, nb - na)
     };
-    let sum = hi + if gap < 64 { lo >> gap } else { 0 };
-    let m = to_f32(n, sum);
+    let lo = if gap < 32 { lo >> gap } else { 0 };
+    let (sum, carry) = hi.overflowing_add(lo);
+    let m = if carry {
+        to_f32(n + 1, (sum >> 1) | (1 << 31))
+    } else {
+        to_f32(n, sum)
+    };
     if s < 0.0 {
         -m
     } else {
@@ -301,8 +306,8 @@ mod tests {
             let e = (j as f64 / 64.0).exp2() * 2f64.powi(31);
             assert!((f64::from(EXP2_FRAC[j]) - e).abs() <= 0.5 + 1e-6, "2^({j}/64)");
         }
-        assert_eq!(INV_LN2_Q30, (2f64.powi(30) / core::f64::consts::LN_2).round() as i64);
-        assert_eq!(LN2_Q32, (2f64.powi(32) * core::f64::consts::LN_2).round() as u64);
+        assert_eq!(INV_LN2_Q30, (2f64.powi(30) / core::f64::consts::LN_2).round() as i32);
+        assert_eq!(LN2_Q32, (2f64.powi(32) * core::f64::consts::LN_2).round() as u32);
     }
 
     /// `|got − want|` in ulps of `want` rounded to f32 (`want` exact in f64
@@ -322,7 +327,7 @@ mod tests {
     }
 
     /// Every binade of `s` (normal and subnormal, both signs, 64 significands
-    /// per binade), exponent pairs over `[2^−40, 8)` and Ex:Basin1's: within
+    /// per binade), exponent pairs over `[2^−8, 8)` and Ex:Basin1's: within
     /// `0.5 + 2^−5` ulp of the f64 value of `|s|^a + |s|^b`.
     #[test]
     fn sig_pair_f32_is_within_half_an_ulp_and_a_bit() {
@@ -333,7 +338,7 @@ mod tests {
             (0.05, 2.3),
             (0.5, 1.0),
             (1.0, 1.0),
-            (1e-12, 7.99),
+            (0.003_906_25, 7.99),
             (0.333_333_34, 3.0),
         ];
         let mut worst = 0.0f64;
@@ -371,7 +376,7 @@ mod tests {
         assert_eq!(sig_pair_f32(f32::MAX, 1.0, 1.0), f32::INFINITY);
         assert_eq!(sig_pair_f32(-f32::MAX, 1.5, 1.0), f32::NEG_INFINITY);
         assert!(sig_pair_f32(1e30, 1.0, 0.5).is_finite());
-        for (s, a, b) in [(3.0f32, 9.0f32, 0.5f32), (0.7, -1.0, 2.0), (2.0, 0.0, 1.0)] {
+        for (s, a, b) in [(3.0f32, 9.0f32, 0.5f32), (0.7, -1.0, 2.0), (2.0, 0.0, 1.0), (5.0, 1e-3, 1.0)] {
             assert_eq!(sig_pair_f32(s, a, b), sig(s, a) + sig(s, b), "({s}, {a}, {b})");
         }
         // The smallest subnormal and its powers near the bottom of the range.

@@ -4,7 +4,7 @@ use super::Law;
 use crate::error::{check_positive, Error};
 use crate::hurwitz::check_hurwitz_gains;
 use crate::real::Real;
-use crate::real::{sig, sig_pair};
+
 use nalgebra::SVector;
 
 /// ```text
