@@ -8,6 +8,7 @@ use core::fmt;
 
 /// A parameter that a constructor rejected.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[non_exhaustive]
 pub enum Error {
     /// A parameter is NaN or infinite.

@@ -22,6 +22,7 @@ use nalgebra::SVector;
 
 /// Where a time lies relative to the window `[t0, t0 + Tc)`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub enum Phase {
     /// `t < t0`: the controller is not armed yet; `κ = 1` and `u = w_L(x)`.
     Before,
@@ -203,14 +204,23 @@ impl<T: Real> TimeBaseGenerator<T> {
     pub fn kappa_inv_in_window(&self, t: T) -> Option<(T, bool)> {
         let dt = t - self.t0;
         if dt >= T::zero() && dt < self.tc {
-            let kinv = self.kinv0 - self.alpha * dt;
-            if kinv > self.kinv_min {
-                Some((kinv, false))
-            } else {
-                Some((self.kinv_min, true))
-            }
+            Some(self.kappa_inv_elapsed(dt))
         } else {
             None
+        }
+    }
+
+    /// `(1/κ, saturated)` at the elapsed time `dt = t − t0` of a time that
+    /// the caller knows to be inside the window (a [`TickClock`](crate::TickClock)
+    /// decides it on integers): `1/κ = α Tc/η − α dt`, floored at
+    /// `1/kappa_max`.
+    #[inline]
+    pub fn kappa_inv_elapsed(&self, dt: T) -> (T, bool) {
+        let kinv = self.kinv0 - self.alpha * dt;
+        if kinv > self.kinv_min {
+            (kinv, false)
+        } else {
+            (self.kinv_min, true)
         }
     }
 
@@ -248,7 +258,11 @@ impl<T: Real> TimeBaseGenerator<T> {
     /// `κ` saturates, `ln(kappa_max · α Tc/η)/α`). Consistent with the
     /// saturated gain: `τ = ln(κ(t)/κ(t0))/α`.
     pub fn tau(&self, t: T) -> T {
-        let dt = t - self.t0;
+        self.tau_elapsed(t - self.t0)
+    }
+
+    /// `τ` at the elapsed time `dt = t − t0` (see [`Self::tau`]).
+    pub fn tau_elapsed(&self, dt: T) -> T {
         let tau_sat = (self.kinv0 / self.kinv_min).ln() / self.alpha;
         if dt <= T::zero() {
             return T::zero();

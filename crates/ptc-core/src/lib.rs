@@ -57,6 +57,7 @@
 #![deny(missing_docs)]
 
 pub mod auxiliary;
+pub mod clock;
 pub mod controller;
 pub mod design;
 pub mod discrete;
@@ -74,9 +75,10 @@ pub mod real;
 struct ReadmeDoctests;
 
 pub use auxiliary::AuxiliarySystem;
+pub use clock::TickClock;
 pub use controller::{
-    AutonomousController, Controller, Diagnostics, PredefinedTimeController, Saturation,
-    SwitchingController,
+    AutonomousController, Controller, ControllerExt, Diagnostics, PredefinedTimeController,
+    Saturation, State, SwitchingController, TickController,
 };
 pub use discrete::{ImplicitController, ImplicitStep};
 pub use error::Error;

@@ -23,6 +23,9 @@ pub trait Real: RealField + Copy + Default + sealed::Sealed {
     fn of_f64(v: f64) -> Self;
     /// Converts to `f64` (exact).
     fn as_f64(self) -> f64;
+    /// Converts from `u32` (rounding to nearest for `f32` above `2^24`;
+    /// one instruction on an FPU, no `f64` involved).
+    fn of_u32(v: u32) -> Self;
     /// `true` unless the value is infinite or NaN.
     fn finite(self) -> bool;
     /// `true` if the value is NaN.
@@ -44,6 +47,10 @@ impl Real for f32 {
     #[inline]
     fn as_f64(self) -> f64 {
         f64::from(self)
+    }
+    #[inline]
+    fn of_u32(v: u32) -> Self {
+        v as f32
     }
     #[inline]
     fn finite(self) -> bool {
@@ -69,6 +76,10 @@ impl Real for f64 {
     #[inline]
     fn as_f64(self) -> f64 {
         self
+    }
+    #[inline]
+    fn of_u32(v: u32) -> Self {
+        f64::from(v)
     }
     #[inline]
     fn finite(self) -> bool {

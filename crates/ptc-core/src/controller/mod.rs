@@ -34,13 +34,19 @@
 //! | `output` | the output stage: [`Saturation`], [`Diagnostics`], clamping and sanitising |
 //! | `predefined` | [`PredefinedTimeController`], Theorem 1 |
 //! | `autonomous` | [`AutonomousController`], `u = w(x)` |
+//! | `state` | [`State`] (arrays in) and [`ControllerExt`], the calls that take it |
+//! | `ticks` | [`TickController`], Theorem 1's controller on integer ticks since the arming |
 
 mod autonomous;
 mod output;
 mod predefined;
+mod state;
+mod ticks;
 mod traits;
 
 pub use autonomous::AutonomousController;
 pub use output::{Diagnostics, Saturation};
 pub use predefined::PredefinedTimeController;
+pub use state::{ControllerExt, State};
+pub use ticks::TickController;
 pub use traits::{Controller, SwitchingController};

@@ -11,6 +11,7 @@ use nalgebra::SVector;
 
 /// What a control call had to saturate or sanitise.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Saturation {
     /// `κ` was held at `kappa_max`.
     pub kappa: bool,
@@ -31,6 +32,7 @@ impl Saturation {
 
 /// One control sample with what led to it, for logging.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Diagnostics<T> {
     /// The control `u`.
     pub u: T,

@@ -38,15 +38,24 @@ struct WindowGain<T> {
 #[inline]
 fn window_gain<T: Real>(gain: &TimeBaseGenerator<T>, t: T) -> Option<WindowGain<T>> {
     gain.kappa_inv_in_window(t)
-        .map(|(kappa_inv, saturated)| WindowGain {
-            kappa: if saturated {
-                gain.kappa_max()
-            } else {
-                T::one() / kappa_inv
-            },
-            kappa_inv,
-            saturated,
-        })
+        .map(|kinv| window_gain_of(gain, kinv))
+}
+
+/// The [`WindowGain`] of `(1/κ, saturated)`.
+#[inline]
+fn window_gain_of<T: Real>(
+    gain: &TimeBaseGenerator<T>,
+    (kappa_inv, saturated): (T, bool),
+) -> WindowGain<T> {
+    WindowGain {
+        kappa: if saturated {
+            gain.kappa_max()
+        } else {
+            T::one() / kappa_inv
+        },
+        kappa_inv,
+        saturated,
+    }
 }
 
 /// The predefined-time controller of Theorem 1: the redesigned law `w_L0`
@@ -283,9 +292,68 @@ impl<T: Real, const N: usize, W0: Law<T, N>, WL: Law<T, N>> Controller<T, N>
     }
 
     fn diagnostics(&self, t: T, x: &SVector<T, N>) -> Diagnostics<T> {
-        let mut saturation = Saturation::default();
         // One window test for both `u` and `υ`.
-        let gain = window_gain(&self.gain, t);
+        self.diagnostics_with(
+            window_gain(&self.gain, t),
+            self.gain.phase(t),
+            self.gain.tau(t),
+            x,
+        )
+    }
+
+    #[inline]
+    fn kappa(&self, t: T) -> T {
+        self.gain.kappa(t)
+    }
+}
+
+impl<T: Real, const N: usize, W0: Law<T, N>, WL: Law<T, N>> PredefinedTimeController<T, N, W0, WL> {
+    /// `u` at the elapsed time `dt = t − t0` of a time the caller has placed
+    /// in the window (`Some(dt)`) or outside it (`None`): what
+    /// [`TickController`](crate::TickController) calls after deciding the
+    /// phase on integers.
+    #[inline]
+    pub(crate) fn control_elapsed(&self, dt: Option<T>, x: &SVector<T, N>) -> T {
+        let mut sat = Saturation::default();
+        self.evaluate_with(
+            dt.map(|dt| window_gain_of(&self.gain, self.gain.kappa_inv_elapsed(dt))),
+            x,
+            &mut sat,
+            |z, kappa| self.w0.eval(z, kappa),
+            |x| self.wl.eval(x, T::one()),
+        )
+    }
+
+    /// [`Controller::diagnostics`] at the elapsed time `dt` (as
+    /// [`Self::control_elapsed`]) in the given phase.
+    pub(crate) fn diagnostics_elapsed(
+        &self,
+        dt: Option<T>,
+        phase: crate::gain::Phase,
+        x: &SVector<T, N>,
+    ) -> Diagnostics<T> {
+        let tau = match (dt, phase) {
+            (Some(dt), _) => self.gain.tau_elapsed(dt),
+            (None, crate::gain::Phase::Before) => T::zero(),
+            (None, _) => self.gain.tau_elapsed(self.gain.tc()),
+        };
+        self.diagnostics_with(
+            dt.map(|dt| window_gain_of(&self.gain, self.gain.kappa_inv_elapsed(dt))),
+            phase,
+            tau,
+            x,
+        )
+    }
+
+    /// The diagnostics for a window gain (or `None`), phase and `τ`.
+    fn diagnostics_with(
+        &self,
+        gain: Option<WindowGain<T>>,
+        phase: crate::gain::Phase,
+        tau: T,
+        x: &SVector<T, N>,
+    ) -> Diagnostics<T> {
+        let mut saturation = Saturation::default();
         let u = self.evaluate_with(
             gain,
             x,
@@ -309,17 +377,12 @@ impl<T: Real, const N: usize, W0: Law<T, N>, WL: Law<T, N>> Controller<T, N>
         };
         Diagnostics {
             u,
-            phase: self.gain.phase(t),
+            phase,
             kappa,
-            tau: self.gain.tau(t),
+            tau,
             upsilon,
             saturation,
         }
-    }
-
-    #[inline]
-    fn kappa(&self, t: T) -> T {
-        self.gain.kappa(t)
     }
 }
 

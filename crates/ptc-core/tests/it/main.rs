@@ -20,3 +20,4 @@ mod gain;
 mod gammas;
 mod laws;
 mod properties;
+mod ticks;
