@@ -19,9 +19,14 @@ timeout 120 "${QEMU_M4F[@]}" "$FW_TARGET/thumbv7em-none-eabihf/release/check"
 echo "--> firmware: closed-loop check on the Cortex-M0 (microbit, soft float)"
 timeout 300 "${QEMU_M0[@]}" "$FW_TARGET/thumbv6m-none-eabi/release/check"
 
+echo "--> firmware: the SysTick example (1 kHz interrupt, uptime 0 s / 1 h / 30 days) on the Cortex-M4F"
+# -icount: virtual time follows the instructions, idle time is skipped (the
+# 30 000 interrupts take a second, not 30).
+timeout 60 "${QEMU_M4F[@]}" "$FW_TARGET/thumbv7em-none-eabihf/release/systick" -icount shift=0,sleep=off
+
 echo "--> firmware: no-panic proof (host, release)"
 (cd firmware/no-panic-check && cargo test --release --locked)
 
 echo "--> firmware: instructions per call and stack against the budgets (M4F)"
 ./scripts/firmware-report.sh --quick
-echo "firmware: 4 passed, 0 failed"  # M4F check, M0 check, no-panic, budgets
+echo "firmware: 5 passed, 0 failed"  # M4F check, M0 check, SysTick example, no-panic, budgets

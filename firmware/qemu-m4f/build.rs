@@ -6,6 +6,9 @@
 #[allow(dead_code)]
 #[path = "src/common.rs"]
 mod common;
+#[allow(dead_code)]
+#[path = "src/control_loop.rs"]
+mod control_loop;
 
 use common::*;
 use ptc_core::{examples, Controller, ImplicitController, Real};
@@ -118,7 +121,13 @@ fn main() {
     };
     std::fs::copy(memory, out_dir.join("memory.x")).unwrap();
     println!("cargo:rustc-link-search={}", out_dir.display());
-    for f in ["memory-m4f.x", "memory-m0.x", "src/common.rs", "build.rs"] {
+    for f in [
+        "memory-m4f.x",
+        "memory-m0.x",
+        "src/common.rs",
+        "src/control_loop.rs",
+        "build.rs",
+    ] {
         println!("cargo:rerun-if-changed={f}");
     }
 
@@ -216,5 +225,27 @@ fn main() {
         |t, x| s32.apply(t, x),
         |t, x| s64.apply(t, x),
     );
+    // The SysTick example's runs (src/control_loop.rs), on the host.
+    out.push_str(
+        "/// The SysTick example per uptime: (checksum of u, max |u|, settled at tick).\n\
+         pub const SYSTICK: [(u64, f32, u32); 3] = [\n",
+    );
+    let ctrl = control_loop::build().unwrap();
+    for uptime_s in control_loop::UPTIMES {
+        let uptime = uptime_s * u64::from(control_loop::HZ);
+        let mut l = control_loop::ControlLoop::new(ctrl, uptime, control_loop::x0());
+        for _ in 0..control_loop::TICKS {
+            l.tick();
+        }
+        writeln!(
+            out,
+            "  (0x{:016x}, {}, {}),",
+            l.sum,
+            lit32(l.max_u),
+            l.settled_at
+        )
+        .unwrap();
+    }
+    out.push_str("];\n");
     std::fs::write(out_dir.join("expected.rs"), out).unwrap();
 }
