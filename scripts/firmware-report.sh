@@ -107,7 +107,7 @@ budget() { # name value limit
             case $l in
                 linear3) budget "$l $p M4F instructions" "$c4" 300 ;;
                 aldana2) budget "$l $p M4F instructions" "$c4" 1500 ;;
-                basin3) budget "$l $p M4F instructions" "$c4" 3000 ;;
+                basin3) budget "$l $p M4F instructions" "$c4" 800 ;;
                 *-implicit) ;; # reported against the explicit call below, no budget
             esac
             budget "$l $p M4F stack" "$s4" 512

@@ -2,8 +2,9 @@
 # Firmware stage: builds firmware/qemu-m4f (its own workspace) for the
 # Cortex-M4F and the Cortex-M0, runs the on-target closed-loop check under
 # QEMU on both (each under `timeout`; any mismatch, panic or HardFault exits
-# nonzero), checks that the per-sample calls cannot panic (no-panic crate,
-# host release build), and runs the cheap part of the report (the M4F
+# nonzero), runs the SysTick example, checks that the per-sample calls
+# cannot panic (no-panic crate, host release build), builds and runs the
+# README's Rust quickstart as an external crate, and runs the cheap part of the report (the M4F
 # instruction counts and stack, checked against the budgets).
 # Installs what it needs (qemu-system-arm, rustup targets, llvm-tools).
 set -euo pipefail
@@ -27,6 +28,8 @@ timeout 60 "${QEMU_M4F[@]}" "$FW_TARGET/thumbv7em-none-eabihf/release/systick" -
 echo "--> firmware: no-panic proof (host, release)"
 (cd firmware/no-panic-check && cargo test --release --locked)
 
+./scripts/check-quickstart.sh
+
 echo "--> firmware: instructions per call and stack against the budgets (M4F)"
 ./scripts/firmware-report.sh --quick
-echo "firmware: 5 passed, 0 failed"  # M4F check, M0 check, SysTick example, no-panic, budgets
+echo "firmware: 6 passed, 0 failed"  # M4F check, M0 check, SysTick example, no-panic, quickstart, budgets

@@ -183,7 +183,10 @@ mod tests {
         for k in (0..65_000u64).step_by(7) {
             let want = k as f64 / 1000.0;
             let got = f64::from(c.elapsed_in_window(k).unwrap());
-            assert!((got - want).abs() <= 0.5 * f64::from(f32::EPSILON) * want, "k = {k}");
+            assert!(
+                (got - want).abs() <= 0.5 * f64::from(f32::EPSILON) * want,
+                "k = {k}"
+            );
         }
     }
 }

@@ -125,7 +125,7 @@ enum Side {
 ///
 /// ```
 /// use ptc_core::{discrete::ImplicitController, examples};
-/// use nalgebra::SVector;
+/// use ptc_core::nalgebra::SVector;
 /// let ctrl = ImplicitController::new(examples::polyakov::<f64>()?, 1e-3)?;
 /// let u = ctrl.control(9.99, &SVector::from([1e-3, -2e-3]));
 /// assert!(u.is_finite());

@@ -20,10 +20,10 @@
 //!   and `e^x` by its series to `x⁴`.
 //!
 //! Error (docs/method.md §5.2.1 derives it): `L` is within `2^−34` of
-//! `log2|s|`, so each power is within relative `2^−30` of `|s|^a` for
-//! exponents below 8; the significands add with one truncation; the one rounding to
-//! `f32` adds half an ulp. The result is within `0.5 + 2^−5` ulp of the
-//! exact `|s|^a + |s|^b` of the `f32` arguments, for `a`, `b` in
+//! `log2|s|`, so each power is within relative `2^−28.9` of `|s|^a` for
+//! exponents below 8; the significands add with one truncation; the one
+//! rounding to `f32` adds half an ulp. The result is within `0.5 + 2^−4`
+//! ulp of the exact `|s|^a + |s|^b` of the `f32` arguments, for `a`, `b` in
 //! `[2^−8, 8)`. Outside that range of exponents, or for a negative or
 //! non-finite exponent, it falls back to two `powf`.
 
@@ -237,7 +237,7 @@ fn to_f32(n: i32, m: u32) -> f32 {
 }
 
 /// `sig(s, a) + sig(s, b) = sign(s) (|s|^a + |s|^b)` (see the module docs),
-/// within `0.5 + 2^−5` ulp for `a`, `b` in `[2^−8, 8)`; by two `powf`
+/// within `0.5 + 2^−4` ulp for `a`, `b` in `[2^−8, 8)`; by two `powf`
 /// for other exponents. `sig(0) = 0`; NaN gives NaN, `±∞` gives `±∞`.
 ///
 /// ```
@@ -302,12 +302,24 @@ mod tests {
             let c = (2f64.powi(31) / (1.0 + (j as f64 + 0.5) / 64.0)).round();
             assert_eq!(u64::from(RECIP[j]), c as u64, "c_{j}");
             let nl = -(c / 2f64.powi(31)).log2() * 2f64.powi(48);
-            assert!((NEG_LOG2_RECIP[j] as f64 - nl).abs() <= 0.5 + 1e-3, "log c_{j}");
+            assert!(
+                (NEG_LOG2_RECIP[j] as f64 - nl).abs() <= 0.5 + 1e-3,
+                "log c_{j}"
+            );
             let e = (j as f64 / 64.0).exp2() * 2f64.powi(31);
-            assert!((f64::from(EXP2_FRAC[j]) - e).abs() <= 0.5 + 1e-6, "2^({j}/64)");
+            assert!(
+                (f64::from(EXP2_FRAC[j]) - e).abs() <= 0.5 + 1e-6,
+                "2^({j}/64)"
+            );
         }
-        assert_eq!(INV_LN2_Q30, (2f64.powi(30) / core::f64::consts::LN_2).round() as i32);
-        assert_eq!(LN2_Q32, (2f64.powi(32) * core::f64::consts::LN_2).round() as u32);
+        assert_eq!(
+            INV_LN2_Q30,
+            (2f64.powi(30) / core::f64::consts::LN_2).round() as i32
+        );
+        assert_eq!(
+            LN2_Q32,
+            (2f64.powi(32) * core::f64::consts::LN_2).round() as u32
+        );
     }
 
     /// `|got − want|` in ulps of `want` rounded to f32 (`want` exact in f64
@@ -328,7 +340,7 @@ mod tests {
 
     /// Every binade of `s` (normal and subnormal, both signs, 64 significands
     /// per binade), exponent pairs over `[2^−8, 8)` and Ex:Basin1's: within
-    /// `0.5 + 2^−5` ulp of the f64 value of `|s|^a + |s|^b`.
+    /// the derived `0.5 + 2^−4` ulp of the f64 value of `|s|^a + |s|^b`.
     #[test]
     fn sig_pair_f32_is_within_half_an_ulp_and_a_bit() {
         let pairs: [(f32, f32); 8] = [
@@ -351,7 +363,7 @@ mod tests {
                     let got = sig_pair_f32(sign * s, a, b);
                     let err = ulp_error(got * sign, want);
                     assert!(
-                        err <= 0.5 + 1.0 / 32.0,
+                        err <= 0.5 + 1.0 / 16.0,
                         "s = {:e}, ({a}, {b}): {got:e} vs {want:e}, {err} ulp",
                         sign * s
                     );
@@ -376,8 +388,17 @@ mod tests {
         assert_eq!(sig_pair_f32(f32::MAX, 1.0, 1.0), f32::INFINITY);
         assert_eq!(sig_pair_f32(-f32::MAX, 1.5, 1.0), f32::NEG_INFINITY);
         assert!(sig_pair_f32(1e30, 1.0, 0.5).is_finite());
-        for (s, a, b) in [(3.0f32, 9.0f32, 0.5f32), (0.7, -1.0, 2.0), (2.0, 0.0, 1.0), (5.0, 1e-3, 1.0)] {
-            assert_eq!(sig_pair_f32(s, a, b), sig(s, a) + sig(s, b), "({s}, {a}, {b})");
+        for (s, a, b) in [
+            (3.0f32, 9.0f32, 0.5f32),
+            (0.7, -1.0, 2.0),
+            (2.0, 0.0, 1.0),
+            (5.0, 1e-3, 1.0),
+        ] {
+            assert_eq!(
+                sig_pair_f32(s, a, b),
+                sig(s, a) + sig(s, b),
+                "({s}, {a}, {b})"
+            );
         }
         // The smallest subnormal and its powers near the bottom of the range.
         let tiny = f32::from_bits(1);

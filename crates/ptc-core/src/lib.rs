@@ -26,10 +26,45 @@
 //!
 //! ## Features
 //!
-//! * `std` (off): links the standard library (no API difference).
-//! * `serde` (off, no_std): `Serialize`/`Deserialize` on the configuration
-//!   types ([`AldanaLopezParams`]), so a configuration file's schema can be
-//!   the core types themselves.
+//! | feature | default | what |
+//! |---|---|---|
+//! | `std` | off | builds against `std` instead of `core`: no API or numeric difference (the math is the `libm` crate either way, through nalgebra; nalgebra's own `std` feature, if another crate of the build enables it, switches nalgebra's `f32`/`f64` functions to the platform's) |
+//! | `serde` | off, no_std | `Serialize`/`Deserialize` on the configuration types ([`AldanaLopezParams`]), so a configuration file's schema can be the core types themselves |
+//! | `defmt` | off, no_std | `defmt::Format` on [`Error`], [`Phase`], [`Saturation`], [`Diagnostics`] and [`TickClock`], for logging from firmware |
+//!
+//! Without features the crate is `#![no_std]` and allocation-free; it needs
+//! no `libm` feature: `libm` is always its math library.
+//!
+//! ## Firmware: f32, arrays, ticks
+//!
+//! The state can be an array ([`ControllerExt::control_at`] takes `[T; N]`,
+//! `SVector<T, N>` or a reference to either); nalgebra is re-exported as
+//! [`nalgebra`], so a firmware crate needs no nalgebra dependency of its
+//! own. A timer interrupt counts integer ticks: [`TickController`] is armed
+//! at an uptime tick and evaluated at the ticks since then, so an `f32`
+//! controller keeps its time resolution whatever the uptime
+//! (docs/method.md §2.1).
+//!
+//! ```
+//! use ptc_core::{examples, TickController};
+//! // Ex:Basin1 in f32 on a 1 kHz tick, armed at boot + 1 h.
+//! let mut ctrl = TickController::new(examples::basin::<f32>()?, 1000)?;
+//! let now: u64 = 3_600_000;
+//! ctrl.arm(now);
+//! let x = [1.5f32, 5.0, 0.0];                    // read from the sensors
+//! let u = ctrl.control(now + 10, x);             // 10 ms after the arming
+//! assert!(u.is_finite());
+//! # Ok::<(), ptc_core::Error>(())
+//! ```
+//!
+//! Construction is not `const`: every constructor validates its parameters
+//! and computes with them (Routh–Hurwitz, `Q⁻¹`, the Aldana-López `γ`'s by
+//! `tgamma`) through the [`Real`] trait, and trait methods cannot run in a
+//! `const fn` on stable Rust. Build the controller once at start-up and
+//! share it with the interrupt through a
+//! `static C: critical_section::Mutex<RefCell<Option<…>>>` (whose
+//! initialiser `Mutex::new(RefCell::new(None))` is `const`):
+//! firmware/qemu-m4f/src/bin/systick.rs is the example to copy.
 //!
 //! ## Formulas that differ from the printed paper
 //!
@@ -47,7 +82,7 @@
 //!
 //! ```
 //! use ptc_core::{examples, Controller};
-//! use nalgebra::SVector;
+//! use ptc_core::nalgebra::SVector;
 //! let ctrl = examples::linear::<f64>()?;          // Ex:Linear, Tc = 10
 //! let u = ctrl.control(0.0, &SVector::from([50.0, 50.0, 50.0]));
 //! assert!(u.is_finite());

@@ -1,5 +1,6 @@
 //! Link-time proof that `Controller::control` of every paper controller,
-//! and `ImplicitController::control` and `step` of its implicit
+//! `TickController::control` (ticks since the arming, the state as an
+//! array), and `ImplicitController::control` and `step` of its implicit
 //! discretization, cannot panic, for `f32` and `f64`.
 //!
 //! Each function below is `#[no_panic]`: the `no-panic` crate wraps its body
@@ -18,7 +19,7 @@ use ptc_core::examples::{BasinExample, LinearExample, PolyakovExample};
 use ptc_core::nalgebra::SVector;
 use ptc_core::PredefinedTimeController;
 use ptc_core::{AldanaLopezLaw, AutonomousController, BasinLaw, Controller, LinearLaw};
-use ptc_core::{ImplicitController, ImplicitStep};
+use ptc_core::{ImplicitController, ImplicitStep, TickController};
 
 macro_rules! checked {
     ($($name:ident: $ty:ty, $t:ty, $n:literal;)*) => {$(
@@ -45,6 +46,41 @@ checked! {
     aldana2_f64: PolyakovExample<f64>, f64, 2;
     basin3_autonomous_f32: AutonomousController<f32, BasinLaw<f32, 3>>, f32, 3;
     aldana2_autonomous_f32: AutonomousController<f32, AldanaLopezLaw<f32>>, f32, 2;
+}
+
+/// A [`PredefinedTimeController`] type's tick-driven form.
+pub type Ticked<C> = <C as IntoTicked>::Ticked;
+
+/// Maps a controller type to its [`TickController`].
+pub trait IntoTicked {
+    /// The tick-driven controller.
+    type Ticked;
+}
+
+impl<T: ptc_core::Real, const N: usize, W0, WL> IntoTicked
+    for PredefinedTimeController<T, N, W0, WL>
+{
+    type Ticked = TickController<T, N, W0, WL>;
+}
+
+macro_rules! checked_ticks {
+    ($($name:ident: $ty:ty, $t:ty, $n:literal;)*) => {$(
+        /// The tick-driven per-sample call, proved panic-free at link time.
+        #[no_panic::no_panic]
+        #[inline(never)]
+        pub fn $name(c: &Ticked<$ty>, now: u64, x: &[$t; $n]) -> $t {
+            c.control(now, x)
+        }
+    )*};
+}
+
+checked_ticks! {
+    ticks_linear3_f32: LinearExample<f32>, f32, 3;
+    ticks_linear3_f64: LinearExample<f64>, f64, 3;
+    ticks_basin3_f32: BasinExample<f32>, f32, 3;
+    ticks_basin3_f64: BasinExample<f64>, f64, 3;
+    ticks_aldana2_f32: PolyakovExample<f32>, f32, 2;
+    ticks_aldana2_f64: PolyakovExample<f64>, f64, 2;
 }
 
 macro_rules! checked_implicit {

@@ -4,7 +4,8 @@
 
 use ptc_core::nalgebra::SVector;
 use ptc_core::{
-    examples, ImplicitController, LinearLaw, PredefinedTimeController, TimeBaseGenerator,
+    examples, ImplicitController, LinearLaw, PredefinedTimeController, TickController,
+    TimeBaseGenerator,
 };
 use ptc_no_panic_check::*;
 
@@ -106,6 +107,47 @@ fn every_per_sample_call_links_without_a_panic_path_and_is_finite() {
             outs64.iter().all(|u| u.is_finite()),
             "t={t} x=({a},{b},{c}) {outs64:?}"
         );
+    });
+}
+
+/// The tick-driven calls at ticks before the arming, in the window, at its
+/// end and long after, on the same hostile states.
+#[test]
+fn every_tick_driven_call_links_without_a_panic_path_and_is_finite() {
+    let hz = 1000;
+    let mut l3s = TickController::new(examples::linear::<f32>().unwrap(), hz).unwrap();
+    let mut l3d = TickController::new(examples::linear::<f64>().unwrap(), hz).unwrap();
+    let mut bs = TickController::new(examples::basin::<f32>().unwrap(), hz).unwrap();
+    let mut bd = TickController::new(examples::basin::<f64>().unwrap(), hz).unwrap();
+    let mut as_ = TickController::new(examples::polyakov::<f32>().unwrap(), hz).unwrap();
+    let mut ad = TickController::new(examples::polyakov::<f64>().unwrap(), hz).unwrap();
+    let armed = 3_600_000u64;
+    l3s.arm(armed);
+    l3d.arm(armed);
+    bs.arm(armed);
+    bd.arm(armed);
+    as_.arm(armed);
+    ad.arm(armed);
+    let ticks = [0u64, armed - 1, armed, armed + 9_999, armed + 10_000, armed + 64_999, u64::MAX];
+    each_input(|t, x3d, x2d| {
+        // The time grid picks a tick (each tick is met many times).
+        let i = TIMES.iter().position(|v| v.to_bits() == t.to_bits()).unwrap_or(0);
+        let now = ticks[i % ticks.len()];
+        let x3: [f64; 3] = x3d.into();
+        let x2: [f64; 2] = x2d.into();
+        let (x3s, x2s) = (x3.map(|v| v as f32), x2.map(|v| v as f32));
+        let outs32 = [
+            ticks_linear3_f32(&l3s, now, &x3s),
+            ticks_basin3_f32(&bs, now, &x3s),
+            ticks_aldana2_f32(&as_, now, &x2s),
+        ];
+        let outs64 = [
+            ticks_linear3_f64(&l3d, now, &x3),
+            ticks_basin3_f64(&bd, now, &x3),
+            ticks_aldana2_f64(&ad, now, &x2),
+        ];
+        assert!(outs32.iter().all(|u| u.is_finite()), "{now} {x3:?} {outs32:?}");
+        assert!(outs64.iter().all(|u| u.is_finite()), "{now} {x3:?} {outs64:?}");
     });
 }
 

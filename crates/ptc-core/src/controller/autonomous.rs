@@ -23,7 +23,7 @@ impl<T: Real, W> AutonomousController<T, W> {
     ///
     /// ```
     /// use ptc_core::{AutonomousController, Controller, LinearLaw};
-    /// use nalgebra::SVector;
+    /// use ptc_core::nalgebra::SVector;
     /// let c = AutonomousController::new(LinearLaw::<f64, 2>::new([3.0, 2.0])?);
     /// assert_eq!(c.control(0.0, &SVector::from([1.0, 0.0])), -2.0);
     /// # Ok::<(), ptc_core::Error>(())

@@ -86,7 +86,7 @@ impl<T: Real, const N: usize, W0: Law<T, N>, WL: Law<T, N>> PredefinedTimeContro
     ///
     /// ```
     /// use ptc_core::{Controller, LinearLaw, PredefinedTimeController, TimeBaseGenerator};
-    /// use nalgebra::SVector;
+    /// use ptc_core::nalgebra::SVector;
     /// let gain = TimeBaseGenerator::new(10.0, 1.0, 1.0)?;
     /// let w0 = LinearLaw::new([21.0, 134.75, 257.25])?;
     /// let wl = LinearLaw::new([6.0, 11.0, 6.0])?;
@@ -141,7 +141,7 @@ impl<T: Real, const N: usize, W0: Law<T, N>, WL: Law<T, N>> PredefinedTimeContro
     ///
     /// ```
     /// use ptc_core::{examples, Controller};
-    /// use nalgebra::SVector;
+    /// use ptc_core::nalgebra::SVector;
     /// let ctrl = examples::linear::<f64>()?.with_u_max(100.0)?;
     /// assert_eq!(ctrl.control(9.9, &SVector::from([5e4, 5e4, 5e4])).abs(), 100.0);
     /// # Ok::<(), ptc_core::Error>(())

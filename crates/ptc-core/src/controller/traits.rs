@@ -41,7 +41,7 @@ pub trait Controller<T: Real, const N: usize> {
 ///
 /// ```
 /// use ptc_core::{Controller, Diagnostics, Phase, Saturation, SwitchingController};
-/// use nalgebra::SVector;
+/// use ptc_core::nalgebra::SVector;
 ///
 /// /// `u = −x_1 − 2 x_2`, as firmware would write it.
 /// struct Pd;

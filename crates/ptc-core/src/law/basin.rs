@@ -159,7 +159,7 @@ impl<T: Real, const N: usize> BasinLaw<T, N> {
 /// [`sig_pair_f32`](crate::fixed_log::sig_pair_f32): the logarithm carried in
 /// fixed point (Q48) rather than rounded to `f32`, whose error (up to about
 /// 2.5e-5, `|ln|s|| ≤ 88`) the law's cancelling terms would amplify past
-/// 1e-3; the sum is within `0.5 + 2^−5` ulp (docs/method.md §5.2.1).
+/// 1e-3; the sum is within `0.5 + 2^−4` ulp (docs/method.md §5.2.1).
 #[inline]
 fn g_term<T: Real>(s: T, a: T, b: T) -> T {
     T::sig_sum(s, a, b)

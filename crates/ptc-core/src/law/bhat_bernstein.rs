@@ -45,7 +45,7 @@ impl<T: Real, const N: usize> BhatBernsteinLaw<T, N> {
     ///
     /// ```
     /// use ptc_core::{BhatBernsteinLaw, Law};
-    /// use nalgebra::SVector;
+    /// use ptc_core::nalgebra::SVector;
     /// let w = BhatBernsteinLaw::<f64, 2>::new(0.5)?;
     /// // z = (1, 0): φ = 1, w = −1^(1/3) = −1.
     /// assert_eq!(w.eval(&SVector::from([1.0, 0.0]), 1.0), -1.0);

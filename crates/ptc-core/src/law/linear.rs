@@ -26,7 +26,7 @@ impl<T: Real, const N: usize> LinearLaw<T, N> {
     ///
     /// ```
     /// use ptc_core::{Law, LinearLaw};
-    /// use nalgebra::SVector;
+    /// use ptc_core::nalgebra::SVector;
     /// let w_l = LinearLaw::<f64, 3>::new([6.0, 11.0, 6.0])?; // (s+1)(s+2)(s+3)
     /// assert_eq!(w_l.eval(&SVector::from([1.0, 0.0, 0.0]), 1.0), -6.0);
     /// assert!(LinearLaw::<f64, 2>::new([-1.0, 1.0]).is_err());

@@ -10,7 +10,7 @@ use nalgebra::SVector;
 ///
 /// ```
 /// use ptc_core::{FnLaw, Law};
-/// use nalgebra::SVector;
+/// use ptc_core::nalgebra::SVector;
 /// let w = FnLaw::new(|z: &SVector<f64, 2>, _kappa: f64| -z[0] - 2.0 * z[1]);
 /// assert_eq!(w.eval(&SVector::from([1.0, 1.0]), 1.0), -3.0);
 /// ```
@@ -34,7 +34,7 @@ impl<F, T: Real> FnLaw<F, T> {
     ///
     /// ```
     /// use ptc_core::FnLaw;
-    /// use nalgebra::SVector;
+    /// use ptc_core::nalgebra::SVector;
     /// let w = FnLaw::new(|z: &SVector<f64, 1>, _k: f64| -z[0].signum())
     ///     .with_settling_bound(3.0)?;
     /// # Ok::<(), ptc_core::Error>(())

@@ -23,7 +23,11 @@ fn control_elapsed_is_control_at_k_over_hz() {
         assert_eq!(got.to_bits(), want.to_bits(), "k = {k}");
         let d = c.diagnostics_elapsed(k, x);
         assert_eq!(d.u.to_bits(), got.to_bits(), "k = {k}");
-        let phase = if k < 65_000 { Phase::Window } else { Phase::After };
+        let phase = if k < 65_000 {
+            Phase::Window
+        } else {
+            Phase::After
+        };
         assert_eq!(d.phase, phase, "k = {k}");
         if let Some(dt) = c.clock().elapsed_in_window(k) {
             assert_eq!(d, inner.diagnostics(dt, &SVector::from(x)), "k = {k}");
@@ -46,7 +50,8 @@ fn before_the_arming_tick_is_w_l() {
     assert_eq!(d.tau, 0.0);
     assert_eq!(c.control(999, x), -(6.0 + 22.0 + 18.0));
     assert_eq!(c.control(1_000, x), inner.control_at(0.0, x));
-    assert_eq!(c.control(1_250, &x), inner.control_at(2.5, &x));
+    let by_ref: &[f64; 3] = &x; // a reference is a State too
+    assert_eq!(c.control(1_250, by_ref), inner.control_at(2.5, by_ref));
     assert_eq!(c.diagnostics(2_000, x).phase, Phase::After);
     assert_eq!(c.diagnostics(2_000, x).tau, inner.gain().tau(10.0));
 }
@@ -99,10 +104,10 @@ fn uptime_does_not_change_the_f32_loop() {
     let (u64_, settle64) = sampled_loop::<f64>(x0, |k, x| c64.control_at(k as f64 * 1e-3, x));
     let mut runs = [(0.0, 0.0); 3];
     let mut absolute = [(0.0, 0.0); 3];
-    for ((run, abs_run), uptime_s) in runs
-        .iter_mut()
-        .zip(absolute.iter_mut())
-        .zip([0u64, 3_600, 30 * 86_400])
+    for ((run, abs_run), uptime_s) in
+        runs.iter_mut()
+            .zip(absolute.iter_mut())
+            .zip([0u64, 3_600, 30 * 86_400])
     {
         let mut c = TickController::new(examples::linear::<f32>().unwrap(), 1000).unwrap();
         let armed = uptime_s * 1000;
@@ -124,8 +129,16 @@ fn uptime_does_not_change_the_f32_loop() {
         assert_eq!(run.0.to_bits(), runs[0].0.to_bits());
         assert_eq!(run.1, runs[0].1);
     }
-    assert!((runs[0].0 - u64_).abs() <= 1e-3 * u64_, "{} vs {u64_}", runs[0].0);
-    assert!((runs[0].1 - settle64).abs() <= 1e-3 + 1e-9, "{} vs {settle64}", runs[0].1);
+    assert!(
+        (runs[0].0 - u64_).abs() <= 1e-3 * u64_,
+        "{} vs {u64_}",
+        runs[0].0
+    );
+    assert!(
+        (runs[0].1 - settle64).abs() <= 1e-3 + 1e-9,
+        "{} vs {settle64}",
+        runs[0].1
+    );
     // The absolute f32 time at 30 days (spacing 0.25 s): the settling time
     // moves by more than a sample.
     assert!((absolute[2].1 - settle64).abs() > 1e-3 + 1e-9);
