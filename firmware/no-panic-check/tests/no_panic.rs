@@ -128,10 +128,21 @@ fn every_tick_driven_call_links_without_a_panic_path_and_is_finite() {
     bd.arm(armed);
     as_.arm(armed);
     ad.arm(armed);
-    let ticks = [0u64, armed - 1, armed, armed + 9_999, armed + 10_000, armed + 64_999, u64::MAX];
+    let ticks = [
+        0u64,
+        armed - 1,
+        armed,
+        armed + 9_999,
+        armed + 10_000,
+        armed + 64_999,
+        u64::MAX,
+    ];
     each_input(|t, x3d, x2d| {
         // The time grid picks a tick (each tick is met many times).
-        let i = TIMES.iter().position(|v| v.to_bits() == t.to_bits()).unwrap_or(0);
+        let i = TIMES
+            .iter()
+            .position(|v| v.to_bits() == t.to_bits())
+            .unwrap_or(0);
         let now = ticks[i % ticks.len()];
         let x3: [f64; 3] = x3d.into();
         let x2: [f64; 2] = x2d.into();
@@ -146,8 +157,14 @@ fn every_tick_driven_call_links_without_a_panic_path_and_is_finite() {
             ticks_basin3_f64(&bd, now, &x3),
             ticks_aldana2_f64(&ad, now, &x2),
         ];
-        assert!(outs32.iter().all(|u| u.is_finite()), "{now} {x3:?} {outs32:?}");
-        assert!(outs64.iter().all(|u| u.is_finite()), "{now} {x3:?} {outs64:?}");
+        assert!(
+            outs32.iter().all(|u| u.is_finite()),
+            "{now} {x3:?} {outs32:?}"
+        );
+        assert!(
+            outs64.iter().all(|u| u.is_finite()),
+            "{now} {x3:?} {outs64:?}"
+        );
     });
 }
 

@@ -164,7 +164,7 @@ const BALL_LINEAR: Ball = Ball {
 };
 /// Ex:Basin1: the state is below `2e-41` from `t ≈ 35` on (docs/sampled.md,
 /// f64: at most `3.11e-41`); in f32 that is below the smallest normal
-/// (`1.2e-38`; f32 measured: below `1e-28`, where f32 rounding of the
+/// (`1.2e-38`; f32 measured: below `2e-28`, where f32 rounding of the
 /// law's fractional powers stops the decay). The ball is `1e-6`, the
 /// target for the undisturbed laws in docs/sampled.md.
 const BALL_BASIN: Ball = Ball {

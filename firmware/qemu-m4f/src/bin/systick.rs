@@ -84,8 +84,11 @@ fn main() -> ! {
             cortex_m::asm::wfi();
             let done = critical_section::with(|cs| {
                 LOOP.borrow_ref(cs).as_ref().and_then(|l| {
-                    (l.uptime - l.ctrl.armed_at() >= u64::from(TICKS))
-                        .then_some((l.sum, l.max_u, l.settled_at))
+                    (l.uptime - l.ctrl.armed_at() >= u64::from(TICKS)).then_some((
+                        l.sum,
+                        l.max_u,
+                        l.settled_at,
+                    ))
                 })
             });
             if let Some(r) = done {
@@ -97,7 +100,8 @@ fn main() -> ! {
         let (sum, max_u, settled_at) = result;
         let same = sum == exp.0 && max_u.to_bits() == exp.1.to_bits() && settled_at == exp.2;
         let (first_sum, first_u, first_settle) = SYSTICK[0];
-        let as_first = sum == first_sum && max_u.to_bits() == first_u.to_bits() && settled_at == first_settle;
+        let as_first =
+            sum == first_sum && max_u.to_bits() == first_u.to_bits() && settled_at == first_settle;
         hprintln!(
             "{} systick run {}: armed at uptime {} s: max|u| = {:e}, settled at {} ms; host {}; same as at 0 s: {}",
             if same && as_first { "ok  " } else { "FAIL" },
