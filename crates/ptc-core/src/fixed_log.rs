@@ -289,6 +289,9 @@ pub fn sig_pair_f32(s: f32, a: f32, b: f32) -> f32 {
 #[cfg(test)]
 #[allow(clippy::unwrap_used, clippy::indexing_slicing)]
 mod tests {
+    // The crate is no_std unless its `std` feature is on (as it is when the
+    // whole workspace is built: feature unification).
+    #[cfg(not(feature = "std"))]
     extern crate std;
     use super::*;
     use std::eprintln;
