@@ -227,16 +227,18 @@ macro_rules! hand {
             /// `(|s|^a + |s|^b) sign(s)` as ptc's Basin law computes it: in
             /// f64 sharing `L = ln|s|`, `e^(aL) + e^(bL)` (as
             /// `ptc_core::real::sig_pair`), `powf` if that overflows; in f32
-            /// by two `powf` (the same accuracy choice as ptc); `0` at `0`.
+            /// by `ptc_core::fixed_log::sig_pair_f32` (the logarithm in fixed
+            /// point, as ptc); `0` at `0`.
             #[inline(always)]
             fn sig_pair(s: $t, a: $t, b: $t) -> $t {
                 if s == 0.0 {
                     return 0.0;
                 }
-                let m = s.abs();
                 if <$t>::EPSILON > 1e-10 {
-                    return (m.powf(a) + m.powf(b)).copysign(s);
+                    // f32 here: the casts are the identity.
+                    return ptc_core::fixed_log::sig_pair_f32(s as f32, a as f32, b as f32) as $t;
                 }
+                let m = s.abs();
                 let l = m.ln();
                 let r = (a * l).exp() + (b * l).exp();
                 let r = if r.is_finite() || s.is_nan() {
