@@ -23,10 +23,18 @@ pub trait Real: RealField + Copy + Default + sealed::Sealed {
     fn of_f64(v: f64) -> Self;
     /// Converts to `f64` (exact).
     fn as_f64(self) -> f64;
+    /// Converts from `u32` (rounding to nearest for `f32` above `2^24`;
+    /// one instruction on an FPU, no `f64` involved).
+    fn of_u32(v: u32) -> Self;
     /// `true` unless the value is infinite or NaN.
     fn finite(self) -> bool;
     /// `true` if the value is NaN.
     fn nan(self) -> bool;
+    /// `sig(s, a) + sig(s, b)` with one logarithm shared by both powers:
+    /// [`sig_pair`] in `f64` (natural logarithm and `exp` in `f64`),
+    /// [`sig_pair_f32`](crate::fixed_log::sig_pair_f32) in `f32` (the
+    /// logarithm and both powers in fixed point, rounded once).
+    fn sig_sum(s: Self, a: Self, b: Self) -> Self;
 }
 
 impl Real for f32 {
@@ -41,12 +49,20 @@ impl Real for f32 {
         f64::from(self)
     }
     #[inline]
+    fn of_u32(v: u32) -> Self {
+        v as f32
+    }
+    #[inline]
     fn finite(self) -> bool {
         self.is_finite()
     }
     #[inline]
     fn nan(self) -> bool {
         self.is_nan()
+    }
+    #[inline]
+    fn sig_sum(s: Self, a: Self, b: Self) -> Self {
+        crate::fixed_log::sig_pair_f32(s, a, b)
     }
 }
 
@@ -62,12 +78,20 @@ impl Real for f64 {
         self
     }
     #[inline]
+    fn of_u32(v: u32) -> Self {
+        f64::from(v)
+    }
+    #[inline]
     fn finite(self) -> bool {
         self.is_finite()
     }
     #[inline]
     fn nan(self) -> bool {
         self.is_nan()
+    }
+    #[inline]
+    fn sig_sum(s: Self, a: Self, b: Self) -> Self {
+        sig_pair(s, a, b)
     }
 }
 

@@ -27,3 +27,4 @@ mod plant_reference;
 mod plant_rk4;
 mod plant_tracking;
 mod properties;
+mod ticks;
