@@ -4,6 +4,10 @@
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
+mod family;
+
+pub use family::DisturbanceFamily;
+
 /// A disturbance `δ(t)` entering with the control: `x_n' = u + δ(t)`.
 pub trait Disturbance: Sync {
     /// `δ(t)`.
@@ -24,7 +28,8 @@ impl<F: Fn(f64) -> f64 + Sync> Disturbance for F {
 /// The built-in disturbances.
 ///
 /// Serde reads and writes them as a table tagged by `kind` (`"zero"`,
-/// `"sine"`, `"constant"`, `"random"`) with the variant's fields, `phase` and
+/// `"sine"`, `"constant"`, `"random"`, `"square"`, `"piecewise_constant"`)
+/// with the variant's fields, `phase` and
 /// `seed` defaulting to 0, unknown fields rejected: the `ptc` command's
 /// `[disturbance]` table (`docs/config.md`).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
@@ -61,6 +66,31 @@ pub enum BuiltinDisturbance {
         #[serde(default)]
         seed: u64,
     },
+    /// A square wave at the bound: `δ = amplitude` where
+    /// `sin(2π t / period + phase) >= 0`, `−amplitude` where it is negative
+    /// (the sign of that sine, `+1` at its zeros).
+    Square {
+        /// Amplitude (`= L`).
+        amplitude: f64,
+        /// Period.
+        period: f64,
+        /// Phase in radians.
+        #[serde(default)]
+        phase: f64,
+    },
+    /// A seeded random piecewise-constant signal: `δ = bound · r_k` on
+    /// `[k·interval, (k+1)·interval)`, `r_k` uniform in `[−1, 1)` from a
+    /// counter-based hash of `(seed, k)` (reproducible, independent of
+    /// evaluation order).
+    PiecewiseConstant {
+        /// `L`.
+        bound: f64,
+        /// The length of each constant piece.
+        interval: f64,
+        /// Seed.
+        #[serde(default)]
+        seed: u64,
+    },
 }
 
 impl BuiltinDisturbance {
@@ -71,6 +101,8 @@ impl BuiltinDisturbance {
             Self::Sine { amplitude, .. } => amplitude.abs(),
             Self::Constant { value } => value.abs(),
             Self::Random { bound, .. } => bound.abs(),
+            Self::Square { amplitude, .. } => amplitude.abs(),
+            Self::PiecewiseConstant { bound, .. } => bound.abs(),
         }
     }
 
@@ -86,7 +118,15 @@ impl BuiltinDisturbance {
             Self::Constant { value } => value.is_finite(),
             Self::Random {
                 bound, interval, ..
+            }
+            | Self::PiecewiseConstant {
+                bound, interval, ..
             } => bound.is_finite() && interval.is_finite() && interval > 0.0,
+            Self::Square {
+                amplitude,
+                period,
+                phase,
+            } => amplitude.is_finite() && phase.is_finite() && period.is_finite() && period > 0.0,
         };
         if ok {
             Ok(())
@@ -136,6 +176,25 @@ impl Disturbance for BuiltinDisturbance {
                 let b = uniform_pm1(seed, k.wrapping_add(1));
                 bound * (a + (b - a) * frac)
             }
+            Self::Square {
+                amplitude,
+                period,
+                phase,
+            } => {
+                // The fraction of the period past the sine's last upward
+                // zero: the sine is >= 0 on [0, 1/2).
+                let cycle = (t / period + phase / (2.0 * PI)).rem_euclid(1.0);
+                if cycle < 0.5 {
+                    amplitude
+                } else {
+                    -amplitude
+                }
+            }
+            Self::PiecewiseConstant {
+                bound,
+                interval,
+                seed,
+            } => bound * uniform_pm1(seed, (t / interval).floor() as i64),
         }
     }
     fn is_zero(&self) -> bool {
@@ -143,7 +202,8 @@ impl Disturbance for BuiltinDisturbance {
             Self::Zero => true,
             Self::Sine { amplitude, .. } => amplitude == 0.0,
             Self::Constant { value } => value == 0.0,
-            Self::Random { bound, .. } => bound == 0.0,
+            Self::Random { bound, .. } | Self::PiecewiseConstant { bound, .. } => bound == 0.0,
+            Self::Square { amplitude, .. } => amplitude == 0.0,
         }
     }
 }

@@ -11,6 +11,12 @@ use ptc_core::SwitchingController;
 use rayon::prelude::*;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
+mod columns;
+mod failure;
+
+pub use columns::{scaled_norm, RunColumns, RunRecord};
+pub use failure::{FailedRun, FailureKind};
+
 /// The default relative tolerance of a sweep (looser than a single run's
 /// [`DEFAULT_RTOL`](crate::closed_loop::DEFAULT_RTOL): a settling time at
 /// `eps = 1e-6` needs no more, and a sweep makes many runs).
@@ -20,8 +26,15 @@ pub const SWEEP_RTOL: f64 = 1e-8;
 pub const SWEEP_ATOL: f64 = 1e-10;
 
 /// How many failure messages a sweep keeps (the first ones, in input order);
-/// [`SweepResult::n_failed`] counts every failed run.
+/// [`SweepResult::n_failed`] counts every failed run and
+/// [`RunColumns::failed`] has the kind and time of each.
 pub const MAX_FAILURES: usize = 10;
+
+/// A sweep runs its states in blocks of this many: the runs of a block go
+/// in parallel, then are folded into the result in input order, so that
+/// what a run leaves besides its columns (a failure's message) is held
+/// for one block at most.
+pub const SWEEP_BLOCK: usize = 4096;
 
 /// A sweep runs at most this many threads per core: more only adds
 /// scheduling and stack memory, since every run is CPU-bound.
@@ -64,7 +77,9 @@ impl ThreadCount {
     }
 }
 
-/// The outcome of a sweep.
+/// The outcome of a sweep: the aggregate (the empirical least UBST and
+/// where it was attained), and one entry per run, in input order, in the
+/// per-run columns.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SweepResult<const N: usize> {
     /// The initial states, in input order.
@@ -81,15 +96,18 @@ pub struct SweepResult<const N: usize> {
     /// Runs that did not settle.
     pub unsettled: usize,
     /// Messages of the first failed runs, in input order (at most
-    /// [`MAX_FAILURES`]).
+    /// [`MAX_FAILURES`]); `failed` has a row for every failed run.
     pub failures: Vec<String>,
-    /// How many runs failed (all of them, not only those in `failures`).
+    /// How many runs failed (all of them: `failed.len()`).
     pub n_failed: usize,
-    /// Total RHS evaluations.
+    /// Total RHS evaluations (of the runs that did not fail).
     pub rhs_evals: usize,
     /// Why the sweep ran fewer threads than requested, if it did
     /// ([`ThreadCount`]).
     pub note: Option<String>,
+    /// The per-run columns: settling times at every threshold, `max |u|`,
+    /// `max κ`, the final `‖x‖₂`, and every failure.
+    pub runs: RunColumns,
 }
 
 /// A regular grid over the box `[lo, hi]` with `per_axis` points per axis
@@ -167,7 +185,7 @@ where
     D: Disturbance + ?Sized,
 {
     let opts = sweep_options(opts, eps)?;
-    sweep_runs(x0s, eps, ubst, threads, progress, |x0| {
+    sweep_runs(x0s, eps, &opts.settle_eps, ubst, threads, progress, |x0| {
         simulate(ctrl, dist, x0, &opts)
     })
 }
@@ -196,13 +214,14 @@ where
 {
     let opts = sweep_options(opts, eps)?;
     sampled.validate(opts.t_end - opts.t_start)?;
-    sweep_runs(x0s, eps, ubst, threads, progress, |x0| {
+    sweep_runs(x0s, eps, &opts.settle_eps, ubst, threads, progress, |x0| {
         simulate_sampled(ctrl, dist, x0, &opts, sampled)
     })
 }
 
 /// The options of every run of a sweep for `eps`: `eps` among the settling
-/// thresholds, no step log, no output grid.
+/// thresholds (appended to `opts.settle_eps` if missing: the thresholds of
+/// [`RunColumns::settle_at`], in that order), no step log, no output grid.
 fn sweep_options(opts: &SimOptions, eps: f64) -> Result<SimOptions, String> {
     let mut opts = opts.clone();
     if !opts.settle_eps.contains(&eps) {
@@ -214,11 +233,13 @@ fn sweep_options(opts: &SimOptions, eps: f64) -> Result<SimOptions, String> {
     Ok(opts)
 }
 
-/// Runs `run` on every initial state (as [`sweep`]) and gathers the
-/// settling times for `eps`; a run that failed or diverged is a failure.
+/// Runs `run` on every initial state (as [`sweep`]) in blocks of
+/// [`SWEEP_BLOCK`], and gathers the settling times for `eps` and the other
+/// thresholds of `settle_eps`; a run that failed or diverged is a failure.
 fn sweep_runs<const N: usize, F>(
     x0s: &[SVector<f64, N>],
     eps: f64,
+    settle_eps: &[f64],
     ubst: Option<f64>,
     threads: Option<usize>,
     progress: Option<&(dyn Fn(usize, usize) + Sync)>,
@@ -229,32 +250,15 @@ where
 {
     let done = AtomicUsize::new(0);
     let total = x0s.len();
-    let work = || {
-        x0s.par_iter()
-            .map(|x0| {
-                let r = run(*x0);
-                let n = done.fetch_add(1, Ordering::Relaxed) + 1;
-                if let Some(p) = progress {
-                    p(n, total);
-                }
-                match r {
-                    Ok(r) => match &r.divergence {
-                        Some(d) => Err(format!("x0 = {:?}: {d}", x0.as_slice())),
-                        None => Ok((r.settling_time(eps), r.stats.ode.rhs_evals)),
-                    },
-                    Err(e) => Err(format!("x0 = {:?}: {e}", x0.as_slice())),
-                }
-            })
-            .collect::<Vec<_>>()
-    };
     let count = threads.map(|n| ThreadCount::for_machine(n, total));
-    let results = match &count {
-        Some(c) => rayon::ThreadPoolBuilder::new()
-            .num_threads(c.used)
-            .build()
-            .map_err(|e| e.to_string())?
-            .install(work),
-        None => work(),
+    let pool = match &count {
+        Some(c) => Some(
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(c.used)
+                .build()
+                .map_err(|e| e.to_string())?,
+        ),
+        None => None,
     };
     let mut out = SweepResult {
         x0: x0s.to_vec(),
@@ -267,29 +271,51 @@ where
         n_failed: 0,
         rhs_evals: 0,
         note: count.and_then(|c| c.note),
+        runs: RunColumns::new(settle_eps.to_vec(), total),
     };
-    for (x0, r) in x0s.iter().zip(results) {
-        match r {
-            Ok((ts, evals)) => {
-                out.rhs_evals += evals;
-                if ts.is_none() {
-                    out.unsettled += 1;
-                }
-                if let Some(t) = ts {
-                    if out.max_settle.is_none_or(|m| t > m) {
-                        out.max_settle = Some(t);
-                        out.argmax = Some(*x0);
+    for (b, block) in x0s.chunks(SWEEP_BLOCK).enumerate() {
+        let first = b * SWEEP_BLOCK;
+        let work = || {
+            block
+                .par_iter()
+                .map(|x0| {
+                    let r = run(*x0);
+                    let n = done.fetch_add(1, Ordering::Relaxed) + 1;
+                    if let Some(p) = progress {
+                        p(n, total);
+                    }
+                    RunRecord::of_run(&r, settle_eps, |e| format!("x0 = {:?}: {e}", x0.as_slice()))
+                })
+                .collect::<Vec<_>>()
+        };
+        let records = match &pool {
+            Some(p) => p.install(work),
+            None => work(),
+        };
+        for (j, (x0, rec)) in block.iter().zip(records).enumerate() {
+            let ts = rec.settle_time(settle_eps, eps);
+            match &rec.failure {
+                None => {
+                    out.rhs_evals += rec.rhs_evals;
+                    match ts {
+                        None => out.unsettled += 1,
+                        Some(t) => {
+                            if out.max_settle.is_none_or(|m| t > m) {
+                                out.max_settle = Some(t);
+                                out.argmax = Some(*x0);
+                            }
+                        }
                     }
                 }
-                out.settle.push(ts);
-            }
-            Err(e) => {
-                out.n_failed += 1;
-                if out.failures.len() < MAX_FAILURES {
-                    out.failures.push(e);
+                Some((_, _, message)) => {
+                    out.n_failed += 1;
+                    if out.failures.len() < MAX_FAILURES {
+                        out.failures.push(message.clone());
+                    }
                 }
-                out.settle.push(None);
             }
+            out.settle.push(ts);
+            out.runs.push(first + j, rec);
         }
     }
     out.slack = match (ubst, out.max_settle) {

@@ -1,7 +1,7 @@
 //! [`SweepOutput`]: a sweep's result with the plant order erased.
 
-use crate::sweep::SweepResult;
 pub use crate::sweep::MAX_FAILURES;
+use crate::sweep::{RunColumns, SweepResult};
 
 /// The outcome of a sweep over initial states of order `n`
 /// ([`SweepResult`] with the order erased).
@@ -18,7 +18,7 @@ pub struct SweepOutput {
     /// Runs that did not settle.
     pub unsettled: usize,
     /// Messages of the first failed runs, in input order (at most
-    /// [`MAX_FAILURES`]).
+    /// [`MAX_FAILURES`]); `runs.failed` has a row for every failed run.
     pub failures: Vec<String>,
     /// How many runs failed (all of them, not only those in `failures`).
     pub n_failed: usize,
@@ -27,6 +27,9 @@ pub struct SweepOutput {
     /// Why the sweep ran fewer threads than requested, if it did
     /// ([`ThreadCount`](crate::sweep::ThreadCount)).
     pub note: Option<String>,
+    /// The per-run columns ([`RunColumns`]: settling times at every
+    /// threshold, `max |u|`, `max κ`, final `‖x‖₂`, every failure).
+    pub runs: RunColumns,
 }
 
 impl SweepOutput {
@@ -43,14 +46,16 @@ impl SweepOutput {
             n_failed: r.n_failed,
             rhs_evals: r.rhs_evals,
             note: r.note,
+            runs: r.runs,
         }
     }
 
     /// Appends the result of the next chunk of initial states (a sweep run
     /// in chunks): the first state attaining the largest settling time keeps
-    /// it, the failed runs are counted, and at most [`MAX_FAILURES`] failure
-    /// messages are kept. `slack` and `note` are
-    /// left to the caller ([`SweepOutput::set_slack`]).
+    /// it, the failed runs are counted, at most [`MAX_FAILURES`] failure
+    /// messages are kept, and the per-run columns are appended (the chunk's
+    /// failure rows renumbered after the runs already here). `slack` and
+    /// `note` are left to the caller ([`SweepOutput::set_slack`]).
     pub fn absorb(&mut self, chunk: SweepOutput) {
         self.settle.extend(chunk.settle);
         if let Some(m) = chunk.max_settle {
@@ -64,6 +69,7 @@ impl SweepOutput {
         self.failures.extend(chunk.failures.into_iter().take(room));
         self.n_failed += chunk.n_failed;
         self.rhs_evals += chunk.rhs_evals;
+        self.runs.append(chunk.runs);
     }
 
     /// `slack = ubst − max_settle` when both are known, else `None`.

@@ -115,7 +115,7 @@ fn basin_sweep_stays_below_tc_with_any_thread_count() {
 
 #[test]
 fn every_failed_run_is_counted_and_the_first_messages_kept() {
-    use ptc_sim::sweep::MAX_FAILURES;
+    use ptc_sim::sweep::{FailureKind, MAX_FAILURES};
     let ctrl = examples::basin::<f64>().unwrap();
     let x0s = random_box(LO, HI, 25, 7);
     // Two steps cannot reach t_end: every run fails.
@@ -137,6 +137,16 @@ fn every_failed_run_is_counted_and_the_first_messages_kept() {
         .unwrap();
         assert_eq!(r.n_failed, 25);
         assert_eq!(r.failures.len(), MAX_FAILURES);
+        // Every failure has its row, with its reason, in input order.
+        assert_eq!(r.runs.failed.len(), 25);
+        assert!(r
+            .runs
+            .failed
+            .iter()
+            .enumerate()
+            .all(|(i, f)| f.index == i && f.kind == FailureKind::TooManySteps));
+        assert_eq!(r.runs.failure_counts(), [(FailureKind::TooManySteps, 25)]);
+        assert!(r.runs.max_abs_u.iter().all(|u| u.is_nan()));
         assert!(r.settle.iter().all(Option::is_none));
         // The kept messages are those of the first states, in input order.
         let first = format!("x0 = {:?}", x0s[0].as_slice());
@@ -189,4 +199,58 @@ fn thread_count_is_capped_by_cores_and_states() {
     let plain = run(Some(1));
     assert_eq!(plain.note, None);
     assert_eq!(capped.settle, plain.settle);
+}
+
+#[test]
+fn the_per_run_columns_are_each_runs_own_values() {
+    use ptc_sim::closed_loop::simulate;
+    use ptc_sim::sweep::scaled_norm;
+    let ctrl = examples::basin::<f64>().unwrap();
+    let x0s = random_box(LO, HI, 6, 3);
+    let opts = SimOptions {
+        rtol: 1e-8,
+        atol: 1e-10,
+        origin_cutoff: Some(1e-12),
+        settle_eps: vec![1e-2, 1e-4],
+        ..SimOptions::new(0.0, 66.0)
+    };
+    let dist = BuiltinDisturbance::Zero;
+    let r = sweep(&ctrl, &dist, &x0s, &opts, 1e-6, Some(65.0), Some(2), None).unwrap();
+    // The sweep's eps is appended to the thresholds.
+    assert_eq!(r.runs.settle_eps, [1e-2, 1e-4, 1e-6]);
+    assert_eq!(r.runs.len(), 6);
+    let mut single = opts.clone();
+    single.settle_eps.push(1e-6);
+    single.record_steps = false;
+    for (i, x0) in x0s.iter().enumerate() {
+        let one = simulate(&ctrl, &dist, *x0, &single).unwrap();
+        for (k, eps) in [1e-2, 1e-4, 1e-6].into_iter().enumerate() {
+            let t = one.settling_time(eps).unwrap();
+            assert_eq!(r.runs.settle_at[k][i], t, "run {i}, eps {eps}");
+        }
+        assert_eq!(r.settle[i], one.settling_time(1e-6));
+        assert_eq!(r.runs.max_abs_u[i], one.max_abs_u);
+        assert_eq!(r.runs.max_kappa[i], one.max_kappa);
+        assert_eq!(r.runs.final_norm[i], scaled_norm(one.x_end.as_slice()));
+        // Settling is monotone in the threshold.
+        assert!(r.runs.settle_at[0][i] <= r.runs.settle_at[1][i]);
+        assert!(r.runs.settle_at[1][i] <= r.runs.settle_at[2][i]);
+    }
+    // Every run settled by Tc = 65 and, undisturbed, stays settled to t_end.
+    assert!(
+        r.runs.final_norm.iter().all(|n| *n <= 1e-6),
+        "{:?}",
+        r.runs.final_norm
+    );
+    assert!(r.runs.failed.is_empty());
+    // max_settle is the maximum (not any other order statistic) and the
+    // slack is measured from it.
+    let largest = r
+        .settle
+        .iter()
+        .flatten()
+        .copied()
+        .fold(f64::NEG_INFINITY, f64::max);
+    assert_eq!(r.max_settle, Some(largest));
+    assert_eq!(r.slack, Some(65.0 - largest));
 }

@@ -236,6 +236,7 @@ fn sweep_chunks_absorb_into_one_sweep() {
         n_failed: failures,
         rhs_evals: 10,
         note: None,
+        ..SweepOutput::default()
     };
     let mut all = SweepOutput::default();
     all.absorb(chunk(vec![Some(1.0), None], 1.0, 7));
