@@ -2,7 +2,9 @@
 # Python stage: builds the `ptc` abi3 wheel (crates/ptc-py) with
 # scripts/build-wheel.sh, installs it into a venv, checks the stub against
 # the compiled module (mypy's stubtest), type-checks the package (mypy --strict) and runs the
-# pytest suite (warnings are errors, see crates/ptc-py/pyproject.toml).
+# pytest suite (warnings are errors, see crates/ptc-py/pyproject.toml), the
+# Dask tests included (a LocalCluster of two worker processes; dask,
+# distributed and scipy are pinned below).
 #
 # Environment:
 #   PTC_VENV          the venv to create/update (default: <repo>/.venv)
@@ -24,7 +26,8 @@ py="$venv/bin/python"
 # Test requirements (no network traffic when they are already satisfied).
 "$py" -m pip install --quiet --disable-pip-version-check \
     "maturin>=1.9,<2" "numpy>=1.24" "pytest>=8" "hypothesis>=6.100" "mypy>=1.10" \
-    "matplotlib>=3.7" "pandas>=2.0"
+    "matplotlib>=3.7" "pandas>=2.0" \
+    "dask==2026.8.0" "distributed==2026.8.0" "scipy==1.17.1" "tqdm==4.70.1"
 
 start=$(date +%s)
 if [ "${PTC_PY_DEVELOP:-0}" = 1 ]; then

@@ -1,12 +1,18 @@
 //! `ptc sweep CONFIG.toml --box lo1,hi1,... (--grid K | --random M --seed S)`:
-//! the empirical least UBST over a box of initial states.
+//! the empirical least UBST over a box of initial states, optionally under
+//! every member of a disturbance family, with every run's row streamed to
+//! `--out DIR/sweep.csv` and the summary (every failure's reason included)
+//! in `DIR/sweep.json`.
 
 use crate::config::{self, RunSetup};
+use crate::output_files::OutputFiles;
 use clap::Args;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use ptc_sim::dynamic;
-use std::io::IsTerminal;
-use std::path::PathBuf;
+use ptc_sim::disturbance::{BuiltinDisturbance, DisturbanceFamily};
+use ptc_sim::dynamic::{self, SweepOutput};
+use ptc_sim::sweep::FailedRun;
+use std::io::{IsTerminal, Write};
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 /// Arguments of `ptc sweep`.
@@ -37,7 +43,34 @@ pub struct SweepArgs {
     /// Worker threads (default: all cores; at most min(4 x cores, states)).
     #[arg(long, allow_negative_numbers = true, value_parser = whole_number)]
     pub threads: Option<usize>,
+    /// More settling thresholds, reported per run in the CSV: e1,e2,...
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    pub settle_eps: Vec<f64>,
+    /// A disturbance family as a sweep dimension (replacing the config's
+    /// disturbance): sines, square or piecewise_constant.
+    #[arg(long, requires = "members")]
+    pub family: Option<String>,
+    /// Its bound L (default: the config disturbance's bound).
+    #[arg(long, allow_hyphen_values = true)]
+    pub family_bound: Option<f64>,
+    /// Its range: frequencies (sines) or periods (square) lo,hi; the piece
+    /// length (piecewise_constant).
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    pub family_range: Vec<f64>,
+    /// How many members of the family each state runs under.
+    #[arg(long, allow_negative_numbers = true, value_parser = whole_number)]
+    pub members: Option<usize>,
+    /// The family's seed.
+    #[arg(long, default_value_t = 0, allow_negative_numbers = true, value_parser = seed)]
+    pub family_seed: u64,
+    /// Writes sweep.csv (one row per run, streamed) and sweep.json here.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
 }
+
+/// How many states a streamed sweep runs at a time (its rows are then
+/// written and dropped): memory stays bounded whatever the state count.
+const STREAM_CHUNK: usize = 8192;
 
 /// How many failure messages `ptc sweep` prints (it counts every failure).
 const SHOWN_FAILURES: usize = 3;
@@ -108,6 +141,118 @@ fn states(n: usize, a: &SweepArgs) -> Result<Vec<f64>, String> {
     }
 }
 
+/// The disturbances the states run under: the config's, or the members of
+/// `--family`.
+fn scenarios(a: &SweepArgs, dist: BuiltinDisturbance) -> Result<Vec<BuiltinDisturbance>, String> {
+    let Some(kind) = &a.family else {
+        return Ok(vec![dist]);
+    };
+    let bound = a.family_bound.unwrap_or(dist.bound());
+    let range = |what: &str| match a.family_range.as_slice() {
+        [lo, hi] => Ok([*lo, *hi]),
+        _ => Err(format!(
+            "--family {kind} needs --family-range lo,hi ({what})"
+        )),
+    };
+    let fam = match kind.as_str() {
+        "sines" => DisturbanceFamily::Sines {
+            bound,
+            frequency: range("frequencies")?,
+        },
+        "square" => DisturbanceFamily::Square {
+            bound,
+            period: range("periods")?,
+        },
+        "piecewise_constant" => match a.family_range.as_slice() {
+            [interval] => DisturbanceFamily::PiecewiseConstant {
+                bound,
+                interval: *interval,
+            },
+            _ => return Err("--family piecewise_constant needs --family-range INTERVAL".into()),
+        },
+        other => {
+            return Err(format!(
+                "--family {other:?}: expected sines, square or piecewise_constant"
+            ))
+        }
+    };
+    fam.validate()?;
+    match a.members {
+        Some(0) | None => Err("--members must be >= 1".into()),
+        Some(k) => Ok(fam.members(k, a.family_seed)),
+    }
+}
+
+/// The sweep's aggregate over chunks whose rows were written and dropped.
+struct Summary {
+    out: SweepOutput,
+    failed: Vec<FailedRun>,
+    runs: usize,
+}
+
+impl Summary {
+    /// Folds in the chunk of runs starting at run `first` (its columns are
+    /// left out; its failure rows are renumbered).
+    fn absorb(&mut self, first: usize, mut part: SweepOutput) {
+        self.failed
+            .extend(part.runs.failed.drain(..).map(|f| FailedRun {
+                index: f.index + first,
+                ..f
+            }));
+        self.runs += part.settle.len();
+        part.runs = Default::default();
+        part.settle.clear();
+        self.out.absorb(part);
+    }
+}
+
+/// A CSV field: the shortest round-trip decimal, empty for NaN (none).
+fn field(v: f64) -> String {
+    if v.is_nan() {
+        String::new()
+    } else {
+        format!("{v:?}")
+    }
+}
+
+/// Writes the rows of a chunk: run, scenario, x1..xn, settle@eps...,
+/// max_abs_u, max_kappa, final_norm, failure.
+fn write_rows(
+    w: &mut impl Write,
+    first: usize,
+    scenario: usize,
+    n: usize,
+    x0s: &[f64],
+    part: &SweepOutput,
+) -> std::io::Result<()> {
+    let mut kinds = part.runs.failed.iter().peekable();
+    for (j, x0) in x0s.chunks_exact(n.max(1)).enumerate() {
+        let mut line = format!("{},{scenario}", first + j);
+        for v in x0 {
+            line.push(',');
+            line.push_str(&field(*v));
+        }
+        for col in &part.runs.settle_at {
+            line.push(',');
+            line.push_str(&field(col.get(j).copied().unwrap_or(f64::NAN)));
+        }
+        for col in [
+            &part.runs.max_abs_u,
+            &part.runs.max_kappa,
+            &part.runs.final_norm,
+        ] {
+            line.push(',');
+            line.push_str(&field(col.get(j).copied().unwrap_or(f64::NAN)));
+        }
+        line.push(',');
+        if let Some(f) = kinds.next_if(|f| f.index == j) {
+            line.push_str(f.kind.name());
+        }
+        writeln!(w, "{line}")?;
+    }
+    Ok(())
+}
+
 /// `ptc sweep ...`.
 pub fn run(a: &SweepArgs) -> Result<(), String> {
     let cfg = config::load(&a.config)?;
@@ -115,12 +260,21 @@ pub fn run(a: &SweepArgs) -> Result<(), String> {
     if a.threads == Some(0) {
         return Err("--threads must be >= 1".into());
     }
+    if let Some(e) = a.settle_eps.iter().find(|e| !(e.is_finite() && **e > 0.0)) {
+        return Err(format!(
+            "--settle-eps {e}: every threshold must be finite and > 0"
+        ));
+    }
     let setup = RunSetup::from_config(&cfg)?;
+    let dists = scenarios(a, setup.dist)?;
     // Every run uses the simulator of [mode] (sampled: its period, hold,
     // discretization and divergence bound); a diverged run is a failure.
-    let opts = &setup.opts;
+    let mut opts = setup.opts.clone();
+    opts.settle_eps = a.settle_eps.clone();
     let ubst = setup.ctrl.info().ubst;
-    let total = x0s.len() / cfg.n;
+    let n = cfg.n;
+    let per_scenario = x0s.len() / n;
+    let total = per_scenario * dists.len();
     let bar = ProgressBar::with_draw_target(Some(total as u64), ProgressDrawTarget::stderr());
     if !std::io::stderr().is_terminal() || total < 200 {
         bar.set_draw_target(ProgressDrawTarget::hidden());
@@ -132,21 +286,81 @@ pub fn run(a: &SweepArgs) -> Result<(), String> {
     }
     let progress = |_done: usize, _total: usize| bar.inc(1);
     let start = Instant::now();
-    let r = dynamic::sweep(
-        setup.ctrl.as_ref(),
-        &setup.dist,
-        &x0s,
-        opts,
-        &setup.mode,
-        a.eps,
-        ubst,
-        a.threads,
-        Some(&progress),
-    )
-    .map_err(|e| format!("sweep failed: {e}"))?;
+    let mut sum = Summary {
+        out: SweepOutput::default(),
+        failed: Vec::new(),
+        runs: 0,
+    };
+    let mut thresholds = Vec::new();
+    let mut sweep_all = |csv: &mut Option<&mut dyn Write>| -> Result<(), String> {
+        for (s, dist) in dists.iter().enumerate() {
+            for (c, chunk) in x0s.chunks(STREAM_CHUNK * n).enumerate() {
+                let first = s * per_scenario + c * STREAM_CHUNK;
+                let part = dynamic::sweep(
+                    setup.ctrl.as_ref(),
+                    dist,
+                    chunk,
+                    &opts,
+                    &setup.mode,
+                    a.eps,
+                    ubst,
+                    a.threads,
+                    Some(&progress),
+                )
+                .map_err(|e| format!("sweep failed: {e}"))?;
+                if first == 0 {
+                    thresholds = part.runs.settle_eps.clone();
+                    if let Some(w) = csv.as_mut() {
+                        let mut head = String::from("run,scenario");
+                        for i in 1..=n {
+                            head.push_str(&format!(",x{i}"));
+                        }
+                        for e in &thresholds {
+                            head.push_str(&format!(",settle@{e:e}"));
+                        }
+                        head.push_str(",max_abs_u,max_kappa,final_norm,failure");
+                        writeln!(w, "{head}").map_err(|e| e.to_string())?;
+                    }
+                }
+                if let Some(w) = csv.as_mut() {
+                    write_rows(w, first, s, n, chunk, &part).map_err(|e| e.to_string())?;
+                }
+                sum.absorb(first, part);
+            }
+        }
+        Ok(())
+    };
+    match &a.out {
+        None => sweep_all(&mut None)?,
+        Some(dir) => {
+            std::fs::create_dir_all(dir)
+                .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+            let mut files = OutputFiles::new(dir);
+            files.stage("sweep", "csv", |p: &Path| {
+                let f = std::fs::File::create(p).map_err(|e| e.to_string())?;
+                let mut w = std::io::BufWriter::new(f);
+                sweep_all(&mut Some(&mut w))?;
+                w.flush().map_err(|e| e.to_string())
+            })?;
+            let json = summary_json(&sum, ubst, a.eps, &thresholds, &dists, total);
+            let text = serde_json::to_string_pretty(&json).map_err(|e| e.to_string())?;
+            files.stage_text("sweep", "json", &text)?;
+            for f in files.commit()? {
+                println!("wrote {f}");
+            }
+        }
+    }
     bar.finish_and_clear();
+    let mut r = sum.out;
+    r.set_slack(ubst);
     let wall = start.elapsed().as_secs_f64();
     println!("states      = {total}");
+    if dists.len() > 1 {
+        println!(
+            "scenarios   = {} disturbances x {per_scenario} states",
+            dists.len()
+        );
+    }
     if let Some(note) = &r.note {
         println!("note        = {note}");
     }
@@ -168,6 +382,9 @@ pub fn run(a: &SweepArgs) -> Result<(), String> {
     println!("unsettled   = {}", r.unsettled);
     if r.n_failed > 0 {
         println!("failures    = {}", r.n_failed);
+        let counts = failure_counts(&sum.failed);
+        let by_kind: Vec<String> = counts.iter().map(|(k, c)| format!("{k}: {c}")).collect();
+        println!("  by reason: {}", by_kind.join(", "));
         for f in r.failures.iter().take(SHOWN_FAILURES) {
             println!("  {f}");
         }
@@ -184,4 +401,57 @@ pub fn run(a: &SweepArgs) -> Result<(), String> {
         return Err(format!("every one of the {total} runs failed"));
     }
     Ok(())
+}
+
+/// How many runs failed with each reason, in the order of
+/// [`ptc_sim::sweep::FailureKind::ALL`].
+fn failure_counts(failed: &[FailedRun]) -> Vec<(&'static str, usize)> {
+    ptc_sim::sweep::FailureKind::ALL
+        .iter()
+        .map(|k| (k.name(), failed.iter().filter(|f| f.kind == *k).count()))
+        .filter(|(_, c)| *c > 0)
+        .collect()
+}
+
+/// The JSON summary: the aggregate, the failure counts by reason, the
+/// first messages and every failure as `[run, reason, t]`.
+fn summary_json(
+    sum: &Summary,
+    ubst: Option<f64>,
+    eps: f64,
+    thresholds: &[f64],
+    dists: &[BuiltinDisturbance],
+    total: usize,
+) -> serde_json::Value {
+    let r = &sum.out;
+    let slack = match (ubst, r.max_settle) {
+        (Some(b), Some(m)) => Some(b - m),
+        _ => None,
+    };
+    let counts: serde_json::Map<String, serde_json::Value> = failure_counts(&sum.failed)
+        .into_iter()
+        .map(|(k, c)| (k.to_string(), c.into()))
+        .collect();
+    let rows: Vec<serde_json::Value> = sum
+        .failed
+        .iter()
+        .map(|f| serde_json::json!([f.index, f.kind.name(), f.t.is_finite().then_some(f.t)]))
+        .collect();
+    serde_json::json!({
+        "runs": total,
+        "eps": eps,
+        "settle_eps": thresholds,
+        "disturbances": dists,
+        "max_settle": r.max_settle,
+        "argmax": r.argmax,
+        "bound": ubst,
+        "slack": slack,
+        "unsettled": r.unsettled,
+        "n_failed": r.n_failed,
+        "failure_counts": counts,
+        "failure_messages": r.failures,
+        "failures": rows,
+        "rhs_evals": r.rhs_evals,
+        "note": r.note,
+    })
 }

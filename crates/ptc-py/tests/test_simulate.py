@@ -293,7 +293,7 @@ def test_sweep_counts_every_failed_run() -> None:
     for threads in (None, 2):
         s = ptc.sweep(examples.polyakov(), x0s, 20.0, threads=threads)
         assert s.n_failed == 64
-        assert len(s.failures) == 10
+        assert len(s.failures) == 64
         assert np.all(np.isnan(s.settle)) and s.max_settle is None
         assert "failures=64" in repr(s)
 

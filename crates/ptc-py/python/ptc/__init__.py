@@ -25,7 +25,11 @@ Contents:
   samples also shaped like python-control's ``TimeResponseData``
   (``.time``, ``.states``, ``.inputs``, ``.outputs``), and for a sampled run stopped as diverged its :class:`Divergence`) and
   :func:`sweep` (many initial states in parallel, giving a
-  :class:`SweepResult`); :mod:`ptc.disturbance`: the built-in disturbances.
+  :class:`SweepResult`, with every run's columns, every failure's reason
+  and ``to_pandas()``; on a Dask cluster with ``client=``, see
+  :mod:`ptc.parallel`); :func:`worst_case` (a global search for the
+  slowest-settling initial state and disturbance); :mod:`ptc.disturbance`:
+  the built-in disturbances and their seeded families.
 
 The plant order ``n`` is chosen at run time, from 1 to :data:`N_MAX` (8).
 Every object is picklable and has a repr that rebuilds it.
@@ -33,7 +37,7 @@ Every object is picklable and has a repr that rebuilds it.
 
 from __future__ import annotations
 
-from . import design, disturbance, examples, laws
+from . import design, disturbance, examples, laws, parallel
 from ._ptc import (
     N_MAX,
     AldanaLopezLaw,
@@ -50,7 +54,8 @@ from ._ptc import (
     q_matrix,
 )
 from .laws import *  # noqa: F403  (every law class of ptc.laws, listed in laws.__all__)
-from .simulation import Divergence, SimulationResult, SweepResult, Trajectory, simulate, sweep
+from .simulation import Divergence, Failures, SimulationResult, SweepResult, Trajectory, simulate, sweep
+from .worst_case import WorstCase, worst_case
 
 __all__ = [
     "N_MAX",
@@ -59,6 +64,7 @@ __all__ = [
     "BasinLaw",
     "Disturbance",
     "Divergence",
+    "Failures",
     "LinearLaw",
     "PredefinedTimeController",
     "PythonLaw",
@@ -66,15 +72,18 @@ __all__ = [
     "SweepResult",
     "TimeBaseGenerator",
     "Trajectory",
+    "WorstCase",
     "__version__",
     "aux_coefficients",
     "design",
     "disturbance",
     "examples",
     "laws",
+    "parallel",
     "q_inverse",
     "q_matrix",
     "simulate",
     "sweep",
+    "worst_case",
 ]
 __all__ += laws.__all__

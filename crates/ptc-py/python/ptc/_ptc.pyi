@@ -33,6 +33,9 @@ __all__ = [
     "PythonLaw",
     "TimeBaseGenerator",
     "__version__",
+    "_family_members",
+    "_has_python_law",
+    "_run_cases",
     "_simulate",
     "_sweep",
     "aux_coefficients",
@@ -451,7 +454,8 @@ class Disturbance:
     def __new__(cls, kind: str, params: Sequence[float], seed: int = 0) -> Disturbance: ...
     @property
     def kind(self) -> str:
-        """``"zero"``, ``"sine"``, ``"constant"`` or ``"random"``."""
+        """``"zero"``, ``"sine"``, ``"constant"``, ``"random"``, ``"square"``
+        or ``"piecewise_constant"``."""
     @property
     def bound(self) -> float:
         """The bound ``L`` with ``|delta(t)| <= L``."""
@@ -510,6 +514,43 @@ def _sweep(
     mode: str,
     h: float | None,
     discretization: str,
+    settle_eps: Sequence[float],
+    noise: tuple[float, int] | None,
+    u_sat: float | None,
+    divergence_bound: float | None,
+    progress: Callable[[int, int], object] | None,
 ) -> dict[str, Any]:
     """A sweep as a dict (use :func:`ptc.sweep`, which has the defaults and
-    passes every argument)."""
+    passes every argument). ``progress(done, total)`` is called with the GIL
+    between chunks."""
+
+def _run_cases(
+    controller: PredefinedTimeController | AutonomousController,
+    x0s: _ArrayLike,
+    disturbances: Sequence[Disturbance],
+    t_end: float,
+    eps: float,
+    threads: int | None,
+    rtol: float,
+    atol: float,
+    origin_cutoff: float | None,
+    mode: str,
+    h: float | None,
+    discretization: str,
+) -> dict[str, Any]:
+    """Row ``i`` of ``x0s`` under ``disturbances[i]`` (one for all, or none),
+    in parallel: the per-run columns as ``_sweep``'s dict has them."""
+
+def _has_python_law(controller: PredefinedTimeController | AutonomousController) -> bool:
+    """Whether the controller runs a Python-written law."""
+
+def _family_members(
+    kind: str,
+    bound: float,
+    a: float,
+    b: float,
+    count: int,
+    seed: int,
+    points: Sequence[Sequence[float]] | None = None,
+) -> list[Disturbance]:
+    """Members of a disturbance family (use :class:`ptc.disturbance.Family`)."""

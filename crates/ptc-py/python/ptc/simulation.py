@@ -7,9 +7,11 @@ The plant is the chain of integrators ``x_i' = x_{i+1}``,
 
 from __future__ import annotations
 
+import math
+import os
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, fields
-from typing import Any, Literal, SupportsFloat
+from typing import Any, Literal, SupportsFloat, overload
 
 import numpy as np
 import numpy.typing as npt
@@ -17,7 +19,7 @@ import numpy.typing as npt
 from . import _ptc
 from ._ptc import AutonomousController, Disturbance, PredefinedTimeController
 
-__all__ = ["Divergence", "SimulationResult", "SweepResult", "Trajectory", "simulate", "sweep"]
+__all__ = ["Divergence", "Failures", "SimulationResult", "SweepResult", "Trajectory", "simulate", "sweep"]
 
 _Array = npt.NDArray[np.float64]
 _Controller = PredefinedTimeController | AutonomousController
@@ -401,19 +403,102 @@ def simulate(
     return SimulationResult(data, _tc_of(controller))
 
 
-class SweepResult:
-    """The result of :func:`sweep`.
+class Failures(Sequence[str]):
+    """Every failed run of a sweep, in input order: a sequence of messages
+    (``str``), with the compact rows behind it as arrays: :attr:`run_index`
+    (the run's row in the result), :attr:`kind` (the reason's name, see
+    :attr:`kinds`) and :attr:`t` (when it failed; NaN when the simulator
+    gave no time). The first 10 messages are the simulator's own; the others
+    are made on access from the rows (``"x0 = [...]: <kind> at t = ..."``),
+    so that a sweep with millions of failures holds 24 bytes per failure,
+    not a string. Compares equal to a list of the same messages.
+    """
 
-    * ``x0``: the initial states, shape ``(m, n)``;
+    #: Every reason a run can fail with, in the order of their codes.
+    kinds: list[str]
+    #: The failed runs' rows in the result, shape ``(n_failed,)``.
+    run_index: npt.NDArray[np.int64]
+    #: The failed runs' time of failure, shape ``(n_failed,)``.
+    t: _Array
+
+    def __init__(self, data: dict[str, Any]) -> None:
+        self._messages = list(data["failures"])
+        self.kinds = list(data["failure_kinds"])
+        self.run_index = np.asarray(data["failed_index"]).astype(np.int64)
+        self._codes = np.asarray(data["failed_kind"]).astype(np.int64)
+        self.t = np.asarray(data["failed_t"], dtype=np.float64)
+        self._x0 = data["x0"]
+
+    @property
+    def kind(self) -> list[str]:
+        """Each failed run's reason, e.g. ``"too_many_steps"``,
+        ``"beyond_bound"`` (a list of ``n_failed`` str)."""
+        return [self.kinds[c] for c in self._codes]
+
+    def counts(self) -> dict[str, int]:
+        """How many runs failed with each reason (reasons that occurred)."""
+        codes, counts = np.unique(self._codes, return_counts=True)
+        return {self.kinds[int(c)]: int(k) for c, k in zip(codes, counts)}
+
+    def __len__(self) -> int:
+        return int(self.run_index.shape[0])
+
+    def _message(self, i: int) -> str:
+        if i < len(self._messages):
+            return str(self._messages[i])
+        x0 = [float(v) for v in self._x0[self.run_index[i]]]
+        return f"x0 = {x0}: {self.kinds[self._codes[i]]} at t = {float(self.t[i]):g}"
+
+    @overload
+    def __getitem__(self, i: int) -> str: ...
+    @overload
+    def __getitem__(self, i: slice) -> list[str]: ...
+    def __getitem__(self, i: int | slice) -> str | list[str]:
+        if isinstance(i, slice):
+            return [self._message(j) for j in range(*i.indices(len(self)))]
+        n = len(self)
+        if not -n <= i < n:
+            raise IndexError(f"failure {i} out of range ({n} failures)")
+        return self._message(i % n)
+
+    def __eq__(self, other: object) -> bool:
+        if isinstance(other, (Failures, list, tuple)):
+            return len(self) == len(other) and all(a == b for a, b in zip(self, other))
+        return NotImplemented
+
+    __hash__ = None  # type: ignore[assignment]
+
+    def __repr__(self) -> str:
+        return f"Failures({len(self)}: {self.counts()})"
+
+
+class SweepResult:
+    """The result of :func:`sweep`, one entry per run in input order (a
+    sweep over several scenarios runs every initial state under each:
+    scenario ``s``, state ``i`` is run ``s * m + i``).
+
+    * ``x0``: the initial states, shape ``(runs, n)``;
     * ``settle``: their settling times for ``eps`` (NaN: not settled within
-      the run, or the run failed), shape ``(m,)``;
+      the run, or the run failed), shape ``(runs,)``;
+    * ``settle_at``: ``{threshold: settling times}`` for ``eps`` and every
+      ``settle_eps`` (arrays as ``settle``);
+    * ``max_abs_u``, ``max_kappa``: each run's ``max |u|`` and largest gain
+      ``kappa``; ``final_norm``: its ``||x(t_end)||_2`` (scaled, no overflow)
+      (NaN for a run that failed; a diverged sampled run's are up to the
+      divergence);
     * ``max_settle``: the empirical least UBST (the largest settling time),
       ``argmax``: the state attaining it, ``slack``: ``ubst - max_settle``;
     * ``unsettled``: runs that did not settle; ``n_failed``: how many runs
-      failed, ``failures``: the messages of the first of them (at most 10);
-      ``rhs_evals``: total work;
+      failed (every one), ``failures``: every failed run's reason
+      (:class:`Failures`: messages, with ``.run_index``, ``.kind``, ``.t`` and
+      ``.counts()``); ``rhs_evals``: total work;
+    * ``scenario``: each run's scenario index, shape ``(runs,)``, and
+      ``scenarios``: what each scenario was (``disturbance``, ``h``,
+      ``noise``, ``u_sat``);
     * ``note``: why fewer threads than requested ran (at most
       ``min(4 x cores, states)``), or ``None``.
+
+    :meth:`to_pandas` gives one row per run.
     """
 
     x0: _Array
@@ -422,12 +507,18 @@ class SweepResult:
     argmax: _Array | None
     slack: float | None
     unsettled: int
-    failures: list[str]
+    failures: Failures
     n_failed: int
     note: str | None
     rhs_evals: int
     eps: float
     ubst: float | None
+    settle_at: dict[float, _Array]
+    max_abs_u: _Array
+    max_kappa: _Array
+    final_norm: _Array
+    scenario: npt.NDArray[np.int64]
+    scenarios: list[dict[str, Any]]
 
     def __init__(self, data: dict[str, Any]) -> None:
         self.x0 = data["x0"]
@@ -436,12 +527,50 @@ class SweepResult:
         self.argmax = data["argmax"]
         self.slack = data["slack"]
         self.unsettled = int(data["unsettled"])
-        self.failures = list(data["failures"])
+        self.failures = Failures(data)
         self.n_failed = int(data["n_failed"])
         self.note = data["note"]
         self.rhs_evals = int(data["rhs_evals"])
         self.eps = float(data["eps"])
         self.ubst = data["ubst"]
+        self.settle_at = {float(e): data["settle_at"][k] for k, e in enumerate(data["settle_eps"])}
+        self.max_abs_u = data["max_abs_u"]
+        self.max_kappa = data["max_kappa"]
+        self.final_norm = data["final_norm"]
+        runs = len(self.settle)
+        self.scenario = np.asarray(data.get("scenario", np.zeros(runs, dtype=np.int64)), dtype=np.int64)
+        self.scenarios = list(data.get("scenarios", [{}]))
+
+    def to_pandas(self) -> Any:
+        """A pandas DataFrame, one row per run: ``x1`` ... ``xn``, ``settle``,
+        ``settle@<eps>`` for each threshold, ``max_abs_u``, ``max_kappa``,
+        ``final_norm``, ``failure`` (the reason, or ``None``), ``scenario``
+        and, for a sweep over several scenarios, the scenario's
+        ``disturbance`` (repr), ``h``, ``noise`` and ``u_sat``. Needs pandas."""
+        try:
+            import pandas as pd  # type: ignore[import-untyped,unused-ignore]
+        except ImportError as e:  # pragma: no cover - depends on the venv
+            raise ImportError(
+                "to_pandas() needs pandas, which is not installed: "
+                "pip install pandas (or the ptc[pandas] extra)"
+            ) from e
+        cols: dict[str, Any] = {}
+        for i in range(self.x0.shape[1]):
+            cols[f"x{i + 1}"] = self.x0[:, i]
+        cols["settle"] = self.settle
+        for threshold, v in self.settle_at.items():
+            cols[f"settle@{threshold:g}"] = v
+        cols.update(max_abs_u=self.max_abs_u, max_kappa=self.max_kappa, final_norm=self.final_norm)
+        failure: list[str | None] = [None] * len(self.settle)
+        for i, k in zip(self.failures.run_index, self.failures.kind):
+            failure[int(i)] = k
+        cols["failure"] = failure
+        cols["scenario"] = self.scenario
+        if len(self.scenarios) > 1:
+            for key in ("disturbance", "h", "noise", "u_sat"):
+                vals = [self.scenarios[int(s)].get(key) for s in self.scenario]
+                cols[key] = [repr(v) if key == "disturbance" else v for v in vals]
+        return pd.DataFrame(cols)
 
     def __repr__(self) -> str:
         return (
@@ -450,11 +579,42 @@ class SweepResult:
         )
 
 
+def _grid(value: Any) -> list[Any]:
+    """A sweep dimension: a list gives its values, anything else is one."""
+    return list(value) if isinstance(value, list) else [value]
+
+
+def _progress_of(progress: bool | Callable[[int, int], object] | None, total: int) -> tuple[Any, Any]:
+    """The callback ``f(done, total)`` for ``progress`` and what closes it:
+    ``True`` draws a tqdm bar (if tqdm is installed; otherwise a line on
+    stderr at the end), a callable is called as it is."""
+    if progress is None or progress is False:
+        return None, None
+    if callable(progress):
+        return progress, None
+    try:
+        from tqdm import tqdm  # type: ignore[import-untyped,unused-ignore]
+    except ImportError:
+        import sys
+
+        def line(done: int, tot: int) -> None:
+            if done == tot:
+                print(f"ptc.sweep: {done}/{tot} runs", file=sys.stderr)
+
+        return line, None
+    bar = tqdm(total=total, unit="run")
+
+    def update(done: int, tot: int) -> None:
+        bar.update(done - bar.n)
+
+    return update, bar.close
+
+
 def sweep(
     controller: _Controller,
     x0s: npt.ArrayLike,
     t_end: float,
-    disturbance: _Dist = None,
+    disturbance: _Dist | list[Disturbance] = None,
     eps: float = 1e-6,
     ubst: float | None = None,
     threads: int | None = None,
@@ -462,34 +622,118 @@ def sweep(
     atol: float = 1e-10,
     origin_cutoff: float | None = None,
     mode: str = "continuous",
-    h: float | None = None,
+    h: float | list[float] | None = None,
     discretization: str = "explicit",
+    *,
+    settle_eps: Sequence[float] = (),
+    noise: tuple[float, int] | list[tuple[float, int] | None] | None = None,
+    u_sat: float | list[float | None] | None = None,
+    divergence_bound: float | None = None,
+    progress: bool | Callable[[int, int], object] | None = None,
+    client: Any = None,
+    processes: int | None = None,
+    chunk_size: int | None = None,
 ) -> SweepResult:
     """Simulates (over ``[0, t_end]``) from every row of ``x0s`` (shape
-    ``(m, n)``) and reports the settling times for ``eps``.
+    ``(m, n)``) and reports the settling times for ``eps`` (and for each of
+    ``settle_eps``), each run's ``max |u|``, ``max kappa`` and final norm,
+    and every failure with its reason.
 
     ``mode``, ``h`` and ``discretization`` choose the simulator as in
     :func:`simulate`: ``"continuous"`` (the default) or ``"sampled"`` with
     the period ``h`` (required) and ``discretization`` ``"explicit"`` (the
-    default) or ``"implicit"``. A sampled run that diverged counts as failed
-    (in ``n_failed``, its message, saying when and why, in ``failures``) and
-    has no settling time; ``h`` or an implicit discretization with
-    ``mode="continuous"`` raise ``ValueError``.
+    default) or ``"implicit"``; ``noise=(amplitude, seed)``, ``u_sat`` and
+    ``divergence_bound`` as there. A sampled run that diverged counts as
+    failed (in ``n_failed``, its reason in ``failures``) and has no settling
+    time; the sampling options with ``mode="continuous"`` raise
+    ``ValueError``.
 
-    With a native law and disturbance the GIL is released and the runs go in
-    parallel on ``threads`` threads (all cores if ``None``; at most
-    ``min(4 x cores, m)``, a larger request is capped and the result's
-    ``note`` says so). With a Python
-    callable law or disturbance the runs go one after the other on the
-    calling thread, holding the GIL (``threads`` is then ignored), and an
-    exception of the callable propagates. A native sweep goes in chunks of
-    about 0.1 s of runs with a check for signals between them: Ctrl-C stops
-    it with ``KeyboardInterrupt``. ``ubst``: the bound to report the
-    slack against (e.g. ``Tc``).
+    **Scenarios.** A *list* as ``disturbance`` (e.g.
+    ``ptc.disturbance.sine_family(1.0).members(16, seed=0)``), ``h``,
+    ``noise`` or ``u_sat`` is a sweep dimension: every initial state runs
+    under every combination (disturbance outermost, then ``h``, ``noise``,
+    ``u_sat``), scenario by scenario; ``result.scenario`` and
+    ``result.scenarios`` say which run had which.
+
+    **Where the runs go.** With a native law and disturbance the GIL is
+    released and the runs go in parallel on ``threads`` threads (all cores
+    if ``None``; at most ``min(4 x cores, m)``, a larger request is capped
+    and the result's ``note`` says so), in chunks of about 0.1 s with a
+    check for signals between them (Ctrl-C stops the sweep with
+    ``KeyboardInterrupt``). A Python-written law (or a Python callable
+    disturbance) holds the GIL, so its runs are spread over ``processes``
+    worker processes (all cores if ``None``; ``1``: one after the other in
+    this process, where an exception of the callable propagates as itself);
+    the law and disturbance must then pickle (a lambda does not: such a
+    sweep runs in this process). With a ``dask.distributed.Client`` as
+    ``client``, the states go in chunks of ``chunk_size`` (default
+    :func:`ptc.parallel.default_chunk_size`) to the cluster's workers, each
+    chunk on ``threads`` threads (default 1); the results come back in
+    order, bit for bit the local sweep's, and a chunk whose worker died is
+    rerun elsewhere. ``progress``: ``True`` for a tqdm bar (if tqdm is
+    installed), or a callable ``progress(done, total)`` called as chunks
+    finish. ``ubst``: the bound to report the slack against (e.g. ``Tc``).
     """
-    # Every argument, in the order of the parameters (`_sweep` has no defaults).
-    data = _ptc._sweep(
-        controller, x0s, float(t_end), disturbance, eps, ubst, threads, rtol, atol, origin_cutoff,
-        mode, h, discretization
+    from . import parallel
+
+    scenarios = [
+        {"disturbance": d, "h": hv, "noise": nv, "u_sat": uv}
+        for d in _grid(disturbance)
+        for hv in _grid(h)
+        for nv in _grid(noise)
+        for uv in _grid(u_sat)
+    ]
+    python_law = _ptc._has_python_law(controller)
+    python_dist = any(
+        sc["disturbance"] is not None and not isinstance(sc["disturbance"], Disturbance) for sc in scenarios
     )
+    elsewhere = client is not None or ((python_law or python_dist) and processes != 1)
+    if elsewhere and not parallel.picklable(controller, [sc["disturbance"] for sc in scenarios]):
+        if client is not None:
+            raise ValueError("client: the controller and disturbance must pickle to run on a cluster")
+        elsewhere = False
+    states = np.asarray(x0s, dtype=np.float64) if elsewhere or len(scenarios) > 1 else x0s
+    m = int(np.shape(states)[0]) if np.ndim(states) == 2 else 1
+    total = m * len(scenarios)
+    report, close = _progress_of(progress, total)
+
+    def args(sc: dict[str, Any], rows: Any, part_threads: int | None, cb: Any) -> dict[str, Any]:
+        # Every argument of `_sweep` (it has no defaults).
+        return dict(
+            controller=controller, x0s=rows, t_end=float(t_end), disturbance=sc["disturbance"], eps=eps,
+            ubst=ubst, threads=part_threads, rtol=rtol, atol=atol, origin_cutoff=origin_cutoff, mode=mode,
+            h=sc["h"], discretization=discretization, settle_eps=[float(e) for e in settle_eps],
+            noise=sc["noise"], u_sat=sc["u_sat"], divergence_bound=divergence_bound, progress=cb,
+        )
+
+    try:
+        parts: list[dict[str, Any]] = []
+        if elsewhere:
+            if client is not None:
+                workers = max(1, len(client.scheduler_info().get("workers", {})))
+            else:
+                workers = processes or os.cpu_count() or 1
+            chunk = chunk_size or parallel.default_chunk_size(m, workers)
+            if client is None:
+                chunk = chunk_size or max(1, math.ceil(m / (4 * workers)))
+            payloads = [
+                args(sc, rows, threads if threads is not None else 1, None)
+                for sc in scenarios
+                for rows in parallel.split(np.asarray(states, dtype=np.float64), chunk)
+            ]
+            if client is not None:
+                parts = parallel.run_on_client(client, payloads, report, total)
+            else:
+                parts = parallel.run_on_pool(payloads, processes, report, total)
+        else:
+            for s, sc in enumerate(scenarios):
+                offset = s * m
+                cb = None if report is None else (lambda done, tot, o=offset: report(o + done, total))
+                parts.append(_ptc._sweep(**args(sc, states, threads, cb)))
+    finally:
+        if close is not None:
+            close()
+    data = parallel.merge(parts, ubst)
+    data["scenario"] = np.repeat(np.arange(len(scenarios), dtype=np.int64), m)
+    data["scenarios"] = scenarios
     return SweepResult(data)

@@ -5,7 +5,7 @@
 use crate::errors::{type_err, value_err};
 use crate::fmt::fmt_f;
 use crate::sim::sim_disturbance::SimDisturbance;
-use ptc_sim::disturbance::{BuiltinDisturbance, Disturbance};
+use ptc_sim::disturbance::{BuiltinDisturbance, Disturbance, DisturbanceFamily};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyType;
@@ -31,7 +31,22 @@ impl PyDisturbance {
                 interval,
                 seed,
             } => ("random", vec![bound, interval], seed),
+            BuiltinDisturbance::Square {
+                amplitude,
+                period,
+                phase,
+            } => ("square", vec![amplitude, period, phase], 0),
+            BuiltinDisturbance::PiecewiseConstant {
+                bound,
+                interval,
+                seed,
+            } => ("piecewise_constant", vec![bound, interval], seed),
         }
+    }
+
+    /// The native disturbance.
+    pub fn builtin(&self) -> BuiltinDisturbance {
+        self.inner
     }
 }
 
@@ -60,12 +75,27 @@ impl PyDisturbance {
                 interval: *i,
                 seed,
             },
+            ("square", [a, p]) => BuiltinDisturbance::Square {
+                amplitude: *a,
+                period: *p,
+                phase: 0.0,
+            },
+            ("square", [a, p, ph]) => BuiltinDisturbance::Square {
+                amplitude: *a,
+                period: *p,
+                phase: *ph,
+            },
+            ("piecewise_constant", [b, i]) => BuiltinDisturbance::PiecewiseConstant {
+                bound: *b,
+                interval: *i,
+                seed,
+            },
             _ => {
                 return Err(value_err(
                     "kind",
                     format!(
                         "unknown disturbance {kind:?} with {} parameters \
-                         (zero: 0; sine: 2 or 3; constant: 1; random: 2 and a seed)",
+                         (zero: 0; sine, square: 2 or 3; constant: 1; random, piecewise_constant: 2 and a seed)",
                         params.len()
                     ),
                 ))
@@ -75,7 +105,8 @@ impl PyDisturbance {
         Ok(Self { inner })
     }
 
-    /// The kind: ``"zero"``, ``"sine"``, ``"constant"`` or ``"random"``.
+    /// The kind: ``"zero"``, ``"sine"``, ``"constant"``, ``"random"``,
+    /// ``"square"`` or ``"piecewise_constant"``.
     #[getter]
     fn kind(&self) -> &'static str {
         self.kind_params().0
@@ -114,6 +145,25 @@ impl PyDisturbance {
                 seed,
             } => format!(
                 "ptc.disturbance.random({}, {}, {seed})",
+                fmt_f(bound),
+                fmt_f(interval)
+            ),
+            BuiltinDisturbance::Square {
+                amplitude,
+                period,
+                phase,
+            } => format!(
+                "ptc.disturbance.square({}, {}, phase={})",
+                fmt_f(amplitude),
+                fmt_f(period),
+                fmt_f(phase)
+            ),
+            BuiltinDisturbance::PiecewiseConstant {
+                bound,
+                interval,
+                seed,
+            } => format!(
+                "ptc.disturbance.piecewise_constant({}, {}, {seed})",
                 fmt_f(bound),
                 fmt_f(interval)
             ),
@@ -167,7 +217,52 @@ pub fn disturbance_of(obj: Option<&Bound<'_, PyAny>>) -> PyResult<SimDisturbance
     }
 }
 
-/// Adds `Disturbance` to `m`.
+/// Members of a disturbance family (`ptc.disturbance.Family`): `kind`
+/// `"sines"` (`bound`, frequencies `[a, b]`), `"square"` (`bound`, periods
+/// `[a, b]`) or `"piecewise_constant"` (`bound`, interval `a`; `b`
+/// unused); with `points` (rows in the unit cube), the members at those
+/// points, else the first `count` members for `seed`.
+#[pyfunction]
+#[pyo3(signature = (kind, bound, a, b, count, seed, points=None))]
+fn _family_members(
+    kind: &str,
+    bound: f64,
+    a: f64,
+    b: f64,
+    count: usize,
+    seed: u64,
+    points: Option<Vec<Vec<f64>>>,
+) -> PyResult<Vec<PyDisturbance>> {
+    let fam = match kind {
+        "sines" => DisturbanceFamily::Sines {
+            bound,
+            frequency: [a, b],
+        },
+        "square" => DisturbanceFamily::Square {
+            bound,
+            period: [a, b],
+        },
+        "piecewise_constant" => DisturbanceFamily::PiecewiseConstant { bound, interval: a },
+        other => {
+            return Err(value_err(
+                "kind",
+                format!("expected \"sines\", \"square\" or \"piecewise_constant\", got {other:?}"),
+            ))
+        }
+    };
+    fam.validate().map_err(PyValueError::new_err)?;
+    let members = match points {
+        Some(p) => p.iter().map(|u| fam.from_unit(u)).collect(),
+        None => fam.members(count, seed),
+    };
+    Ok(members
+        .into_iter()
+        .map(|inner| PyDisturbance { inner })
+        .collect())
+}
+
+/// Adds `Disturbance` and `_family_members` to `m`.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
-    m.add_class::<PyDisturbance>()
+    m.add_class::<PyDisturbance>()?;
+    m.add_function(wrap_pyfunction!(_family_members, m)?)
 }

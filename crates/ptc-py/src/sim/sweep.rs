@@ -1,16 +1,19 @@
 //! `ptc._ptc._sweep`: the settling times of many initial states, returned
-//! as a dict (made a `ptc.SweepResult` by `ptc.sweep`).
+//! as a dict (made a `ptc.SweepResult` by `ptc.sweep`), and
+//! `ptc._ptc._run_cases`: runs each under its own disturbance (the
+//! population of `ptc.worst_case`).
 
 use crate::arrays::{array_out, States};
 use crate::controller::controller_of;
 use crate::errors::value_err;
 use crate::pending;
-use crate::sim::disturbances::disturbance_of;
+use crate::sim::disturbances::{disturbance_of, PyDisturbance};
 use crate::sim::options::{run_options, sim_mode};
 use crate::sim::sim_disturbance::SimDisturbance;
 use ptc_sim::closed_loop::SimOptions;
-use ptc_sim::dynamic::{DynController, SimMode, SweepOutput, MAX_FAILURES};
-use ptc_sim::sweep::ThreadCount;
+use ptc_sim::disturbance::{BuiltinDisturbance, Disturbance};
+use ptc_sim::dynamic::{record_of_output, run_cases, DynController, SimMode, SweepOutput};
+use ptc_sim::sweep::{FailureKind, RunColumns, ThreadCount, MAX_FAILURES};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
@@ -21,7 +24,7 @@ use std::time::Instant;
 /// defaults are written there only).
 #[pyfunction]
 #[pyo3(signature = (controller, x0s, t_end, disturbance, eps, ubst, threads, rtol, atol,
-    origin_cutoff, mode, h, discretization))]
+    origin_cutoff, mode, h, discretization, settle_eps, noise, u_sat, divergence_bound, progress))]
 #[allow(clippy::too_many_arguments)]
 fn _sweep<'py>(
     py: Python<'py>,
@@ -38,6 +41,11 @@ fn _sweep<'py>(
     mode: &str,
     h: Option<f64>,
     discretization: &str,
+    settle_eps: Vec<f64>,
+    noise: Option<(f64, u64)>,
+    u_sat: Option<f64>,
+    divergence_bound: Option<f64>,
+    progress: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let (ctrl, py_law) = controller_of(controller)?;
     let n = ctrl.n();
@@ -48,8 +56,15 @@ fn _sweep<'py>(
     }
     let m = flat.len() / n.max(1);
     let dist = disturbance_of(disturbance)?;
-    let opts = run_options(t_end, rtol, atol, origin_cutoff, vec![eps]);
-    let mode = sim_mode(mode, h, None, None, None, discretization)?;
+    let mut opts = run_options(
+        t_end,
+        rtol,
+        atol,
+        origin_cutoff,
+        thresholds(&settle_eps, eps),
+    );
+    opts.divergence_bound = divergence_bound;
+    let mode = sim_mode(mode, h, noise, u_sat, divergence_bound, discretization)?;
     if let SimMode::Sampled(s) = &mode {
         s.validate(opts.t_end - opts.t_start)
             .map_err(PyValueError::new_err)?;
@@ -62,6 +77,7 @@ fn _sweep<'py>(
         opts: &opts,
         mode: &mode,
         eps,
+        progress,
     };
     let mut out: SweepOutput = if python {
         serial_sweep(&job)?
@@ -86,7 +102,43 @@ fn _sweep<'py>(
     d.set_item("rhs_evals", out.rhs_evals)?;
     d.set_item("eps", eps)?;
     d.set_item("ubst", ubst)?;
+    columns_into(py, &d, out.runs)?;
     Ok(d)
+}
+
+/// The settling thresholds of a sweep: `extra`, then `eps` if it is not
+/// among them (the order of the `settle_at` columns).
+fn thresholds(extra: &[f64], eps: f64) -> Vec<f64> {
+    let mut all = extra.to_vec();
+    if !all.contains(&eps) {
+        all.push(eps);
+    }
+    all
+}
+
+/// Puts the per-run columns into `d`: `settle_eps` (list), `settle_at`
+/// (shape `(len(settle_eps), m)`), `max_abs_u`, `max_kappa`, `final_norm`
+/// (shape `(m,)`), and the failure rows `failed_index`, `failed_kind`
+/// (codes into `failure_kinds`), `failed_t`.
+fn columns_into<'py>(py: Python<'py>, d: &Bound<'py, PyDict>, c: RunColumns) -> PyResult<()> {
+    let m = c.len();
+    let k = c.settle_eps.len();
+    d.set_item("settle_eps", PyList::new(py, &c.settle_eps)?)?;
+    let flat: Vec<f64> = c.settle_at.into_iter().flatten().collect();
+    d.set_item("settle_at", array_out(py, flat, &[k, m])?)?;
+    d.set_item("max_abs_u", array_out(py, c.max_abs_u, &[m])?)?;
+    d.set_item("max_kappa", array_out(py, c.max_kappa, &[m])?)?;
+    d.set_item("final_norm", array_out(py, c.final_norm, &[m])?)?;
+    let f = c.failed.len();
+    let index: Vec<f64> = c.failed.iter().map(|r| r.index as f64).collect();
+    let kind: Vec<f64> = c.failed.iter().map(|r| f64::from(r.kind.code())).collect();
+    let t: Vec<f64> = c.failed.iter().map(|r| r.t).collect();
+    d.set_item("failed_index", array_out(py, index, &[f])?)?;
+    d.set_item("failed_kind", array_out(py, kind, &[f])?)?;
+    d.set_item("failed_t", array_out(py, t, &[f])?)?;
+    let names: Vec<&str> = FailureKind::ALL.iter().map(|k| k.name()).collect();
+    d.set_item("failure_kinds", PyList::new(py, names)?)?;
+    Ok(())
 }
 
 /// What a sweep runs: every row of `flat` (row-major, `ctrl.n()` columns)
@@ -99,6 +151,16 @@ struct SweepJob<'a> {
     opts: &'a SimOptions,
     mode: &'a SimMode,
     eps: f64,
+    progress: Option<&'a Bound<'a, PyAny>>,
+}
+
+/// Calls the sweep's `progress(done, total)`, if given (with the GIL); an
+/// exception it raises stops the sweep.
+fn report(job: &SweepJob<'_>, done: usize, total: usize) -> PyResult<()> {
+    if let Some(p) = job.progress {
+        p.call1((done, total))?;
+    }
+    Ok(())
 }
 
 /// The wall time each chunk of a native sweep aims at. Between chunks the
@@ -130,15 +192,13 @@ fn chunked_sweep(
         // At least one chunk, so that an empty sweep still validates `opts`.
         let (chunk, tail) = rest.split_at((rows * n).min(rest.len()));
         let start = Instant::now();
+        let (ctrl, dist, opts, mode, eps) = (job.ctrl, job.dist, job.opts, job.mode, job.eps);
         let part = py
-            .detach(|| {
-                job.ctrl.sweep(
-                    job.dist, chunk, job.opts, job.mode, job.eps, None, threads, None,
-                )
-            })
+            .detach(|| ctrl.sweep(dist, chunk, opts, mode, eps, None, threads, None))
             .map_err(PyValueError::new_err)?;
         let per_row = start.elapsed().as_secs_f64() / (chunk.len() / n).max(1) as f64;
         out.absorb(part);
+        report(job, out.settle.len(), job.flat.len() / n)?;
         rest = tail;
         if rest.is_empty() {
             break;
@@ -161,23 +221,23 @@ fn serial_sweep(job: &SweepJob<'_>) -> PyResult<SweepOutput> {
     let mut opts = job.opts.clone();
     opts.record_steps = false;
     opts.validate().map_err(PyValueError::new_err)?;
-    let mut out = SweepOutput::default();
+    let n = job.ctrl.n().max(1);
+    let total = job.flat.len() / n;
+    let mut out = SweepOutput {
+        runs: RunColumns::new(opts.settle_eps.clone(), total),
+        ..SweepOutput::default()
+    };
     let _ = pending::take();
-    for x0 in job.flat.chunks_exact(job.ctrl.n().max(1)) {
+    for (i, x0) in job.flat.chunks_exact(n).enumerate() {
         let r = job.ctrl.simulate(job.dist, x0, &opts, job.mode);
         if let Some(e) = pending::take() {
             return Err(e);
         }
-        let r = r
-            .map_err(|e| e.to_string())
-            .and_then(|r| match &r.divergence {
-                Some(d) => Err(d.to_string()),
-                None => Ok(r),
-            });
-        match r {
-            Ok(r) => {
-                out.rhs_evals += r.stats.ode.rhs_evals;
-                let ts = r.settling_time(job.eps);
+        let rec = record_of_output(&r, &opts.settle_eps, |e| format!("x0 = {x0:?}: {e}"));
+        let ts = rec.settle_time(&opts.settle_eps, job.eps);
+        match &rec.failure {
+            None => {
+                out.rhs_evals += rec.rhs_evals;
                 match ts {
                     None => out.unsettled += 1,
                     Some(t) => {
@@ -187,21 +247,95 @@ fn serial_sweep(job: &SweepJob<'_>) -> PyResult<SweepOutput> {
                         }
                     }
                 }
-                out.settle.push(ts);
             }
-            Err(e) => {
+            Some((_, _, message)) => {
                 out.n_failed += 1;
                 if out.failures.len() < MAX_FAILURES {
-                    out.failures.push(format!("x0 = {x0:?}: {e}"));
+                    out.failures.push(message.clone());
                 }
-                out.settle.push(None);
             }
         }
+        out.settle.push(ts);
+        out.runs.push(i, rec);
     }
+    report(job, total, total)?;
     Ok(out)
 }
 
-/// Adds `_sweep` to `m`.
+/// The per-run columns of runs each under its own built-in disturbance
+/// (`ptc.worst_case`'s population): row `i` of `x0s` under
+/// `disturbances[i]` (one for every row if a single one, zero if none), in
+/// parallel with the GIL released (a Python law: one after the other,
+/// holding it). Returns a dict as `_sweep`'s columns.
+#[pyfunction]
+#[pyo3(signature = (controller, x0s, disturbances, t_end, eps, threads, rtol, atol,
+    origin_cutoff, mode, h, discretization))]
+#[allow(clippy::too_many_arguments)]
+fn _run_cases<'py>(
+    py: Python<'py>,
+    controller: &Bound<'py, PyAny>,
+    x0s: &Bound<'py, PyAny>,
+    disturbances: Vec<Bound<'py, PyDisturbance>>,
+    t_end: f64,
+    eps: f64,
+    threads: Option<usize>,
+    rtol: f64,
+    atol: f64,
+    origin_cutoff: Option<f64>,
+    mode: &str,
+    h: Option<f64>,
+    discretization: &str,
+) -> PyResult<Bound<'py, PyDict>> {
+    let (ctrl, py_law) = controller_of(controller)?;
+    let n = ctrl.n();
+    let states = States::parse(x0s, "x0s", Some(n))?;
+    let flat: Vec<f64> = states.view()?.iter().copied().collect();
+    if flat.iter().any(|v| !v.is_finite()) {
+        return Err(value_err("x0s", "must be finite (no NaN or inf)"));
+    }
+    let dists: Vec<BuiltinDisturbance> = disturbances.iter().map(|d| d.get().builtin()).collect();
+    let refs: Vec<&dyn Disturbance> = dists.iter().map(|d| d as &dyn Disturbance).collect();
+    let opts = run_options(t_end, rtol, atol, origin_cutoff, vec![eps]);
+    let mode = sim_mode(mode, h, None, None, None, discretization)?;
+    let cols = if py_law {
+        let _ = pending::take();
+        let mut cols = RunColumns::new(opts.settle_eps.clone(), flat.len() / n.max(1));
+        for (i, x0) in flat.chunks_exact(n.max(1)).enumerate() {
+            let d = match refs.as_slice() {
+                [] => &BuiltinDisturbance::Zero as &dyn Disturbance,
+                [one] => *one,
+                many => many.get(i).copied().ok_or_else(|| {
+                    value_err("disturbances", "give one, or one per initial state")
+                })?,
+            };
+            let mut o = opts.clone();
+            o.record_steps = false;
+            let r = ctrl.simulate(d, x0, &o, &mode);
+            if let Some(e) = pending::take() {
+                return Err(e);
+            }
+            cols.push(i, record_of_output(&r, &o.settle_eps, |e| e.to_string()));
+        }
+        cols
+    } else {
+        py.detach(|| run_cases(ctrl.as_ref(), &refs, &flat, &opts, &mode, threads))
+            .map_err(PyValueError::new_err)?
+    };
+    let d = PyDict::new(py);
+    columns_into(py, &d, cols)?;
+    Ok(d)
+}
+
+/// Whether `controller` runs a Python-written law (`PythonLaw`): its
+/// sweeps then hold the GIL, and `ptc.sweep` spreads them over processes.
+#[pyfunction]
+fn _has_python_law(controller: &Bound<'_, PyAny>) -> PyResult<bool> {
+    Ok(controller_of(controller)?.1)
+}
+
+/// Adds `_sweep`, `_run_cases` and `_has_python_law` to `m`.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
-    m.add_function(wrap_pyfunction!(_sweep, m)?)
+    m.add_function(wrap_pyfunction!(_sweep, m)?)?;
+    m.add_function(wrap_pyfunction!(_run_cases, m)?)?;
+    m.add_function(wrap_pyfunction!(_has_python_law, m)?)
 }

@@ -18,6 +18,7 @@
 //! | a built controller of order `n` | [`DynController`] (from any `SwitchingController<f64, N>` by [`Erased`]) |
 //! | continuous or sampled-data (serde: the `[mode]` table) | [`SimMode`], [`ModeSpec`] |
 //! | a run's and a sweep's results | [`RunOutput`] ([`TrajectoryOutput`]), [`SweepOutput`] |
+//! | runs each under its own disturbance (a search's population) | [`run_cases`] |
 //! | why a build failed | [`LawError`], [`BuildError`] |
 //! | a box of initial states for a sweep, row-major | [`grid_box`], [`random_box`] |
 //!
@@ -50,6 +51,7 @@ mod forward_law;
 
 mod any_law;
 mod builtin_law;
+mod cases;
 mod controller;
 mod controller_spec;
 mod dyn_law;
@@ -65,6 +67,7 @@ mod sweep_output;
 
 pub use any_law::AnyLaw;
 pub use builtin_law::{BuiltLaw, LawSpec};
+pub use cases::run_cases;
 pub use controller::{ControllerInfo, DynController, Erased, ProgressFn, StopFn};
 pub use controller_spec::{
     ControllerKind, ControllerSpec, EtaSpec, GainSpec, PostLaw, PostLawSpec,
@@ -78,7 +81,7 @@ pub use mode_spec::ModeSpec;
 pub use output::{RunOutput, TrajectoryOutput};
 pub use simulate::{simulate, sweep};
 pub use slice_law::SliceLaw;
-pub use sweep_output::{SweepOutput, MAX_FAILURES};
+pub use sweep_output::{record_of_output, SweepOutput, MAX_FAILURES};
 
 #[cfg(test)]
 mod tests;

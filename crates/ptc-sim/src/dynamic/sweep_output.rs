@@ -1,7 +1,10 @@
 //! [`SweepOutput`]: a sweep's result with the plant order erased.
 
+use super::output::RunOutput;
+use crate::closed_loop::SimError;
 pub use crate::sweep::MAX_FAILURES;
-use crate::sweep::{RunColumns, SweepResult};
+use crate::sweep::{scaled_norm, FailedRun, RunColumns, RunRecord, SweepResult};
+use core::fmt::Display;
 
 /// The outcome of a sweep over initial states of order `n`
 /// ([`SweepResult`] with the order erased).
@@ -78,5 +81,42 @@ impl SweepOutput {
             (Some(b), Some(m)) => Some(b - m),
             _ => None,
         };
+    }
+}
+
+/// The [`RunRecord`] of an order-erased run (as
+/// [`RunRecord::of_run`] for the generic result): the settling times at
+/// `settle_eps`, `max |u|`, `max κ`, the final norm, and the failure (the
+/// error, or a sampled run's divergence) with the message `message` makes.
+pub fn record_of_output(
+    r: &Result<RunOutput, SimError>,
+    settle_eps: &[f64],
+    message: impl Fn(&dyn Display) -> String,
+) -> RunRecord {
+    match r {
+        Ok(r) => {
+            let failure = r.divergence.as_ref().map(|d| {
+                let row = FailedRun::of_divergence(0, d);
+                (row.kind, row.t, message(d))
+            });
+            RunRecord {
+                settle_at: settle_eps
+                    .iter()
+                    .map(|&e| match failure {
+                        None => r.settling_time(e),
+                        Some(_) => None,
+                    })
+                    .collect(),
+                max_abs_u: r.max_abs_u,
+                max_kappa: r.max_kappa,
+                final_norm: scaled_norm(&r.x_end),
+                rhs_evals: r.stats.ode.rhs_evals,
+                failure,
+            }
+        }
+        Err(e) => {
+            let row = FailedRun::of_error(0, e);
+            RunRecord::failed(settle_eps.len(), row.kind, row.t, message(e))
+        }
     }
 }
