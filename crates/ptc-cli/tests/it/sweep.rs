@@ -89,3 +89,87 @@ fn sweep_honours_the_sampled_mode_and_its_discretization() {
     assert!(out.contains("failures    = "), "{out}\n{err}");
     assert!(out.contains("diverged at t = "), "{out}\n{err}");
 }
+
+#[test]
+fn sweep_out_streams_every_run_and_every_failure_reason() {
+    let d = tmp("sweep-out");
+    let base = std::fs::read_to_string(repo_root().join("examples/config/linear.toml")).unwrap();
+    let p = write_cfg(
+        &d,
+        "fail.toml",
+        &base.replace("[sim]\n", "[sim]\nmax_steps = 2\n"),
+    );
+    let out = d.join("out");
+    let o = ptc(&[
+        "sweep",
+        &p,
+        "--box=1,2,1,2,1,2",
+        "--random",
+        "14",
+        "--seed",
+        "1",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert_eq!(o.status.code(), Some(1), "{stdout}");
+    assert!(stdout.contains("by reason: too_many_steps: 14"), "{stdout}");
+    let csv = std::fs::read_to_string(out.join("sweep.csv")).unwrap();
+    let lines: Vec<&str> = csv.lines().collect();
+    assert_eq!(
+        lines[0],
+        "run,scenario,x1,x2,x3,settle@1e-6,max_abs_u,max_kappa,final_norm,failure"
+    );
+    assert_eq!(lines.len(), 15);
+    assert!(lines[1..].iter().all(|l| l.ends_with(",,,,,too_many_steps")), "{csv}");
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("sweep.json")).unwrap()).unwrap();
+    assert_eq!(json["n_failed"], 14);
+    assert_eq!(json["failures"].as_array().unwrap().len(), 14);
+    assert_eq!(json["failures"][13][0], 13);
+    assert_eq!(json["failures"][13][1], "too_many_steps");
+    assert_eq!(json["failure_counts"]["too_many_steps"], 14);
+}
+
+#[test]
+fn sweep_runs_every_state_under_every_family_member() {
+    let d = tmp("sweep-family");
+    let p = repo_root().join("examples/config/polyakov.toml");
+    let out = d.join("out");
+    let o = ptc(&[
+        "sweep",
+        p.to_str().unwrap(),
+        "--box=-2,2,-2,2",
+        "--grid",
+        "2",
+        "--eps",
+        "1e-3",
+        "--settle-eps",
+        "1e-2",
+        "--family",
+        "sines",
+        "--family-range",
+        "0.1,1",
+        "--members",
+        "3",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert!(o.status.success(), "{stdout}\n{}", String::from_utf8_lossy(&o.stderr));
+    assert!(stdout.contains("scenarios   = 3 disturbances x 4 states"), "{stdout}");
+    let csv = std::fs::read_to_string(out.join("sweep.csv")).unwrap();
+    let rows: Vec<Vec<&str>> = csv.lines().skip(1).map(|l| l.split(',').collect()).collect();
+    assert_eq!(rows.len(), 12);
+    for (i, r) in rows.iter().enumerate() {
+        assert_eq!(r[0], i.to_string());
+        assert_eq!(r[1], (i / 4).to_string());
+        // settle@1e-2 <= settle@1e-3 <= Tc = 10, under every member.
+        let (a, b): (f64, f64) = (r[4].parse().unwrap(), r[5].parse().unwrap());
+        assert!(a <= b && b <= 10.0, "{r:?}");
+    }
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("sweep.json")).unwrap()).unwrap();
+    assert_eq!(json["disturbances"].as_array().unwrap().len(), 3);
+    assert_eq!(json["disturbances"][0]["kind"], "sine");
+}

@@ -178,6 +178,7 @@ impl DisturbanceFamily {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used, clippy::indexing_slicing)]
 mod tests {
     use super::*;
     use crate::disturbance::Disturbance;

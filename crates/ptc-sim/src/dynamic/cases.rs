@@ -73,6 +73,7 @@ pub fn run_cases(
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used, clippy::indexing_slicing)]
 mod tests {
     use super::*;
     use crate::disturbance::BuiltinDisturbance;
