@@ -13,6 +13,7 @@ mod reproduce;
 mod simulate;
 mod sweep;
 mod timed_run;
+mod worst_case;
 
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
@@ -49,6 +50,8 @@ enum Command {
     Design(design::DesignArgs),
     /// Empirical UBST over a box of initial states.
     Sweep(sweep::SweepArgs),
+    /// The slowest-settling initial state (and disturbance) of a box: a global search.
+    WorstCase(worst_case::WorstCaseArgs),
 }
 
 fn main() -> ExitCode {
@@ -71,6 +74,7 @@ fn main() -> ExitCode {
         Command::Simulate { config, out } => simulate::run(&config, &out),
         Command::Design(a) => design::run(&a),
         Command::Sweep(a) => sweep::run(&a),
+        Command::WorstCase(a) => worst_case::run(&a),
     };
     match r {
         Ok(()) => ExitCode::SUCCESS,

@@ -46,9 +46,20 @@ pub struct SweepArgs {
     /// More settling thresholds, reported per run in the CSV: e1,e2,...
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
     pub settle_eps: Vec<f64>,
-    /// A disturbance family as a sweep dimension (replacing the config's
-    /// disturbance): sines, square or piecewise_constant.
-    #[arg(long, requires = "members")]
+    /// A disturbance family as a sweep dimension.
+    #[command(flatten)]
+    pub family: FamilyArgs,
+    /// Writes sweep.csv (one row per run, streamed) and sweep.json here.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+}
+
+/// A disturbance family on the command line (replacing the config's
+/// disturbance).
+#[derive(Debug, Args)]
+pub struct FamilyArgs {
+    /// The family: sines, square or piecewise_constant.
+    #[arg(long)]
     pub family: Option<String>,
     /// Its bound L (default: the config disturbance's bound).
     #[arg(long, allow_hyphen_values = true)]
@@ -57,15 +68,78 @@ pub struct SweepArgs {
     /// length (piecewise_constant).
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
     pub family_range: Vec<f64>,
-    /// How many members of the family each state runs under.
+    /// How many members of the family each state runs under (ptc sweep).
     #[arg(long, allow_negative_numbers = true, value_parser = whole_number)]
     pub members: Option<usize>,
-    /// The family's seed.
+    /// The family's seed (ptc sweep).
     #[arg(long, default_value_t = 0, allow_negative_numbers = true, value_parser = seed)]
     pub family_seed: u64,
-    /// Writes sweep.csv (one row per run, streamed) and sweep.json here.
-    #[arg(long)]
-    pub out: Option<PathBuf>,
+}
+
+impl FamilyArgs {
+    /// The family, if `--family` was given; `dist` is the config's
+    /// disturbance (its bound is the default bound).
+    pub fn family(&self, dist: BuiltinDisturbance) -> Result<Option<DisturbanceFamily>, String> {
+        let Some(kind) = &self.family else {
+            return Ok(None);
+        };
+        let bound = self.family_bound.unwrap_or(dist.bound());
+        let range = |what: &str| match self.family_range.as_slice() {
+            [lo, hi] => Ok([*lo, *hi]),
+            _ => Err(format!(
+                "--family {kind} needs --family-range lo,hi ({what})"
+            )),
+        };
+        let fam = match kind.as_str() {
+            "sines" => DisturbanceFamily::Sines {
+                bound,
+                frequency: range("frequencies")?,
+            },
+            "square" => DisturbanceFamily::Square {
+                bound,
+                period: range("periods")?,
+            },
+            "piecewise_constant" => match self.family_range.as_slice() {
+                [interval] => DisturbanceFamily::PiecewiseConstant {
+                    bound,
+                    interval: *interval,
+                },
+                _ => return Err("--family piecewise_constant needs --family-range INTERVAL".into()),
+            },
+            other => {
+                return Err(format!(
+                    "--family {other:?}: expected sines, square or piecewise_constant"
+                ))
+            }
+        };
+        fam.validate()?;
+        Ok(Some(fam))
+    }
+}
+
+/// The box `--box lo1,hi1,...` of order `n` as its lower and upper bounds.
+pub fn box_bounds(n: usize, bounds: &[f64]) -> Result<(Vec<f64>, Vec<f64>), String> {
+    if bounds.len() != 2 * n {
+        return Err(format!(
+            "--box has {} values; n = {n} needs 2n = {} (lo1,hi1,lo2,hi2,...)",
+            bounds.len(),
+            2 * n
+        ));
+    }
+    if bounds.iter().any(|v| !v.is_finite()) {
+        return Err("--box values must be finite".into());
+    }
+    let (mut lo, mut hi) = (Vec::with_capacity(n), Vec::with_capacity(n));
+    for (i, pair) in bounds.chunks_exact(2).enumerate() {
+        if let [l, h] = *pair {
+            if l > h {
+                return Err(format!("--box: axis {} has lo = {l} > hi = {h}", i + 1));
+            }
+            lo.push(l);
+            hi.push(h);
+        }
+    }
+    Ok((lo, hi))
 }
 
 /// How many states a streamed sweep runs at a time (its rows are then
@@ -77,7 +151,7 @@ const SHOWN_FAILURES: usize = 3;
 
 /// A count given on the command line: a whole number `>= 0`. A negative
 /// value is named as such instead of being read as a flag.
-fn whole_number(s: &str) -> Result<usize, String> {
+pub fn whole_number(s: &str) -> Result<usize, String> {
     if s.trim_start().starts_with('-') {
         return Err("must be a whole number >= 0, not negative".into());
     }
@@ -87,7 +161,7 @@ fn whole_number(s: &str) -> Result<usize, String> {
 
 /// The seed of `--random`: a whole number in `0..=2^64 - 1`. A negative
 /// value is named as such instead of being read as a flag.
-fn seed(s: &str) -> Result<u64, String> {
+pub fn seed(s: &str) -> Result<u64, String> {
     if s.trim_start().starts_with('-') {
         return Err("the seed must be a whole number >= 0, not negative".into());
     }
@@ -97,28 +171,9 @@ fn seed(s: &str) -> Result<u64, String> {
 
 /// The initial states of the box of order `n`, row-major.
 fn states(n: usize, a: &SweepArgs) -> Result<Vec<f64>, String> {
-    if a.bounds.len() != 2 * n {
-        return Err(format!(
-            "--box has {} values; n = {n} needs 2n = {} (lo1,hi1,lo2,hi2,...)",
-            a.bounds.len(),
-            2 * n
-        ));
-    }
-    if a.bounds.iter().any(|v| !v.is_finite()) {
-        return Err("--box values must be finite".into());
-    }
+    let (lo, hi) = box_bounds(n, &a.bounds)?;
     if !(a.eps.is_finite() && a.eps > 0.0) {
         return Err(format!("--eps = {}: must be finite and > 0", a.eps));
-    }
-    let (mut lo, mut hi) = (Vec::with_capacity(n), Vec::with_capacity(n));
-    for (i, pair) in a.bounds.chunks_exact(2).enumerate() {
-        if let [l, h] = *pair {
-            if l > h {
-                return Err(format!("--box: axis {} has lo = {l} > hi = {h}", i + 1));
-            }
-            lo.push(l);
-            hi.push(h);
-        }
     }
     match (a.grid, a.random) {
         (Some(k), None) => {
@@ -144,42 +199,12 @@ fn states(n: usize, a: &SweepArgs) -> Result<Vec<f64>, String> {
 /// The disturbances the states run under: the config's, or the members of
 /// `--family`.
 fn scenarios(a: &SweepArgs, dist: BuiltinDisturbance) -> Result<Vec<BuiltinDisturbance>, String> {
-    let Some(kind) = &a.family else {
+    let Some(fam) = a.family.family(dist)? else {
         return Ok(vec![dist]);
     };
-    let bound = a.family_bound.unwrap_or(dist.bound());
-    let range = |what: &str| match a.family_range.as_slice() {
-        [lo, hi] => Ok([*lo, *hi]),
-        _ => Err(format!(
-            "--family {kind} needs --family-range lo,hi ({what})"
-        )),
-    };
-    let fam = match kind.as_str() {
-        "sines" => DisturbanceFamily::Sines {
-            bound,
-            frequency: range("frequencies")?,
-        },
-        "square" => DisturbanceFamily::Square {
-            bound,
-            period: range("periods")?,
-        },
-        "piecewise_constant" => match a.family_range.as_slice() {
-            [interval] => DisturbanceFamily::PiecewiseConstant {
-                bound,
-                interval: *interval,
-            },
-            _ => return Err("--family piecewise_constant needs --family-range INTERVAL".into()),
-        },
-        other => {
-            return Err(format!(
-                "--family {other:?}: expected sines, square or piecewise_constant"
-            ))
-        }
-    };
-    fam.validate()?;
-    match a.members {
-        Some(0) | None => Err("--members must be >= 1".into()),
-        Some(k) => Ok(fam.members(k, a.family_seed)),
+    match a.family.members {
+        Some(0) | None => Err("--family needs --members K (K >= 1)".into()),
+        Some(k) => Ok(fam.members(k, a.family.family_seed)),
     }
 }
 

@@ -121,7 +121,12 @@ fn sweep_out_streams_every_run_and_every_failure_reason() {
         "run,scenario,x1,x2,x3,settle@1e-6,max_abs_u,max_kappa,final_norm,failure"
     );
     assert_eq!(lines.len(), 15);
-    assert!(lines[1..].iter().all(|l| l.ends_with(",,,,,too_many_steps")), "{csv}");
+    assert!(
+        lines[1..]
+            .iter()
+            .all(|l| l.ends_with(",,,,,too_many_steps")),
+        "{csv}"
+    );
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("sweep.json")).unwrap()).unwrap();
     assert_eq!(json["n_failed"], 14);
@@ -156,10 +161,21 @@ fn sweep_runs_every_state_under_every_family_member() {
         out.to_str().unwrap(),
     ]);
     let stdout = String::from_utf8_lossy(&o.stdout);
-    assert!(o.status.success(), "{stdout}\n{}", String::from_utf8_lossy(&o.stderr));
-    assert!(stdout.contains("scenarios   = 3 disturbances x 4 states"), "{stdout}");
+    assert!(
+        o.status.success(),
+        "{stdout}\n{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    assert!(
+        stdout.contains("scenarios   = 3 disturbances x 4 states"),
+        "{stdout}"
+    );
     let csv = std::fs::read_to_string(out.join("sweep.csv")).unwrap();
-    let rows: Vec<Vec<&str>> = csv.lines().skip(1).map(|l| l.split(',').collect()).collect();
+    let rows: Vec<Vec<&str>> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').collect())
+        .collect();
     assert_eq!(rows.len(), 12);
     for (i, r) in rows.iter().enumerate() {
         assert_eq!(r[0], i.to_string());
@@ -172,4 +188,31 @@ fn sweep_runs_every_state_under_every_family_member() {
         serde_json::from_str(&std::fs::read_to_string(out.join("sweep.json")).unwrap()).unwrap();
     assert_eq!(json["disturbances"].as_array().unwrap().len(), 3);
     assert_eq!(json["disturbances"][0]["kind"], "sine");
+}
+
+#[test]
+fn worst_case_finds_a_case_at_least_as_slow_as_the_random_sample() {
+    let p = repo_root().join("examples/config/linear.toml");
+    let o = ptc(&[
+        "worst-case",
+        p.to_str().unwrap(),
+        "--box=-1,1,-1,1,-1,1",
+        "--budget",
+        "120",
+        "--seed",
+        "2",
+    ]);
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(o.status.success(), "{out}\n{}", String::from_utf8_lossy(&o.stderr));
+    let value = |key: &str| -> f64 {
+        let line = out.lines().find(|l| l.starts_with(key)).unwrap();
+        let v = line.split('=').nth(1).unwrap().trim();
+        v.trim_end_matches(" s").split(' ').next().unwrap().parse().unwrap()
+    };
+    let worst = value("worst t_settle");
+    assert!(worst >= value("random best") && worst <= 10.0, "{out}");
+    assert!(out.contains("slack = ") && out.contains("evaluations = "), "{out}");
+    let bad = ptc(&["worst-case", p.to_str().unwrap(), "--box=-1,1,-1,1,-1,1", "--budget", "5"]);
+    assert_eq!(bad.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("budget = 5"));
 }

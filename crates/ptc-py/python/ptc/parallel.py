@@ -81,7 +81,9 @@ def merge(parts: Sequence[dict[str, Any]], ubst: float | None) -> dict[str, Any]
     out["x0"] = np.concatenate([p["x0"] for p in parts], axis=0)
     for key in ("settle", "max_abs_u", "max_kappa", "final_norm", "failed_kind", "failed_t"):
         out[key] = np.concatenate([p[key] for p in parts])
-    out["settle_at"] = np.concatenate([p["settle_at"] for p in parts], axis=1)
+    out["settle_at"] = [
+        np.concatenate([p["settle_at"][k] for p in parts]) for k in range(len(first["settle_eps"]))
+    ]
     offsets = np.cumsum([0] + [len(p["settle"]) for p in parts[:-1]])
     out["failed_index"] = np.concatenate([p["failed_index"] + off for p, off in zip(parts, offsets)])
     out["failures"] = [f for p in parts for f in p["failures"]][:MAX_FAILURES]

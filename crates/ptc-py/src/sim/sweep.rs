@@ -87,8 +87,21 @@ fn _sweep<'py>(
     out.set_slack(ubst);
     let d = PyDict::new(py);
     d.set_item("x0", array_out(py, flat, &[m, n])?)?;
-    let settle: Vec<f64> = out.settle.iter().map(|s| s.unwrap_or(f64::NAN)).collect();
-    d.set_item("settle", array_out(py, settle, &[m])?)?;
+    // The settling times for `eps` are the column of `eps` (NaN: none),
+    // the same array: a sweep of 10^7 states holds each column once.
+    let k_eps = out.runs.settle_eps.iter().position(|&e| e == eps);
+    let runs = std::mem::take(&mut out.runs);
+    columns_into(py, &d, runs)?;
+    match k_eps {
+        Some(k) => {
+            let col = d
+                .get_item("settle_at")?
+                .ok_or_else(|| PyValueError::new_err("settle_at missing"))?
+                .get_item(k)?;
+            d.set_item("settle", col)?;
+        }
+        None => d.set_item("settle", array_out(py, vec![f64::NAN; m], &[m])?)?,
+    }
     d.set_item("max_settle", out.max_settle)?;
     match out.argmax {
         Some(a) => d.set_item("argmax", array_out(py, a, &[n])?)?,
@@ -102,7 +115,6 @@ fn _sweep<'py>(
     d.set_item("rhs_evals", out.rhs_evals)?;
     d.set_item("eps", eps)?;
     d.set_item("ubst", ubst)?;
-    columns_into(py, &d, out.runs)?;
     Ok(d)
 }
 
@@ -116,16 +128,20 @@ fn thresholds(extra: &[f64], eps: f64) -> Vec<f64> {
     all
 }
 
-/// Puts the per-run columns into `d`: `settle_eps` (list), `settle_at`
-/// (shape `(len(settle_eps), m)`), `max_abs_u`, `max_kappa`, `final_norm`
+/// Puts the per-run columns into `d` (each moved into its array, not
+/// copied): `settle_eps` (list), `settle_at` (a list of arrays of shape
+/// `(m,)`, one per threshold), `max_abs_u`, `max_kappa`, `final_norm`
 /// (shape `(m,)`), and the failure rows `failed_index`, `failed_kind`
 /// (codes into `failure_kinds`), `failed_t`.
 fn columns_into<'py>(py: Python<'py>, d: &Bound<'py, PyDict>, c: RunColumns) -> PyResult<()> {
     let m = c.len();
-    let k = c.settle_eps.len();
     d.set_item("settle_eps", PyList::new(py, &c.settle_eps)?)?;
-    let flat: Vec<f64> = c.settle_at.into_iter().flatten().collect();
-    d.set_item("settle_at", array_out(py, flat, &[k, m])?)?;
+    let cols = c
+        .settle_at
+        .into_iter()
+        .map(|col| array_out(py, col, &[m]))
+        .collect::<PyResult<Vec<_>>>()?;
+    d.set_item("settle_at", PyList::new(py, cols)?)?;
     d.set_item("max_abs_u", array_out(py, c.max_abs_u, &[m])?)?;
     d.set_item("max_kappa", array_out(py, c.max_kappa, &[m])?)?;
     d.set_item("final_norm", array_out(py, c.final_norm, &[m])?)?;
@@ -197,8 +213,11 @@ fn chunked_sweep(
             .detach(|| ctrl.sweep(dist, chunk, opts, mode, eps, None, threads, None))
             .map_err(PyValueError::new_err)?;
         let per_row = start.elapsed().as_secs_f64() / (chunk.len() / n).max(1) as f64;
+        // The settling times are also the column of `eps`: kept once.
+        let mut part = part;
+        part.settle = Vec::new();
         out.absorb(part);
-        report(job, out.settle.len(), job.flat.len() / n)?;
+        report(job, out.runs.len(), job.flat.len() / n)?;
         rest = tail;
         if rest.is_empty() {
             break;
@@ -255,7 +274,6 @@ fn serial_sweep(job: &SweepJob<'_>) -> PyResult<SweepOutput> {
                 }
             }
         }
-        out.settle.push(ts);
         out.runs.push(i, rec);
     }
     report(job, total, total)?;

@@ -19,6 +19,7 @@
 //! | continuous or sampled-data (serde: the `[mode]` table) | [`SimMode`], [`ModeSpec`] |
 //! | a run's and a sweep's results | [`RunOutput`] ([`TrajectoryOutput`]), [`SweepOutput`] |
 //! | runs each under its own disturbance (a search's population) | [`run_cases`] |
+//! | the slowest-settling initial state (and disturbance) of a box | [`worst_case`] ([`SearchSpec`], [`WorstCase`]) |
 //! | why a build failed | [`LawError`], [`BuildError`] |
 //! | a box of initial states for a sweep, row-major | [`grid_box`], [`random_box`] |
 //!
@@ -64,6 +65,7 @@ mod output;
 mod simulate;
 mod slice_law;
 mod sweep_output;
+mod worst_case;
 
 pub use any_law::AnyLaw;
 pub use builtin_law::{BuiltLaw, LawSpec};
@@ -82,6 +84,7 @@ pub use output::{RunOutput, TrajectoryOutput};
 pub use simulate::{simulate, sweep};
 pub use slice_law::SliceLaw;
 pub use sweep_output::{record_of_output, SweepOutput, MAX_FAILURES};
+pub use worst_case::{worst_case, SearchSpec, WorstCase};
 
 #[cfg(test)]
 mod tests;
