@@ -196,3 +196,15 @@ def test_worst_case_searches_a_disturbance_family() -> None:
     again = ptc.sweep(ctrl, w.x0[None, :], 12.0, disturbance=w.disturbance, eps=1e-3)
     assert again.max_settle == w.settling_time
     assert w.slack is not None and w.slack >= 0.0
+
+
+def test_progress_bar_and_failure_column(capsys: pytest.CaptureFixture[str]) -> None:
+    x0s = np.array([[1.0, 1.0], [1e150, 1e150], [-1.0, 2.0]])
+    a = ptc.sweep(examples.polyakov(), x0s, 12.0, eps=1e-3)
+    b = ptc.sweep(examples.polyakov(), x0s, 12.0, eps=1e-3, progress=True)
+    same(a, b)
+    assert "3/3" in capsys.readouterr().err
+    df = b.to_pandas()
+    assert list(df["failure"].isna()) == [True, False, True]
+    assert df["failure"].iloc[1] == "step_size_underflow" and np.isnan(df["settle"].iloc[1])
+    assert b.failures == [b.failures[0]] and repr(b.failures).startswith("Failures(1")
