@@ -445,7 +445,9 @@ def design_alpha_for_slack(tc: float, t_f: float, t_hat: float, target: float) -
 class Disturbance:
     """A built-in matched disturbance ``delta(t)`` (build one with the
     :mod:`ptc.disturbance` functions: ``zero()``, ``sine(amplitude, period,
-    phase=0.0)``, ``constant(value)``, ``random(bound, interval, seed)``).
+    phase=0.0)``, ``constant(value)``, ``random(bound, interval, seed)``,
+    ``square(amplitude, period, phase=0.0)``, ``piecewise_constant(bound,
+    interval, seed)``, or a family's ``members``).
 
     Evaluated natively by the simulators; callable, picklable, comparable,
     hashable; the repr rebuilds it.

@@ -5,6 +5,12 @@ They are evaluated natively (the simulation releases the GIL and a sweep runs
 in parallel); a plain Python callable ``f(t) -> float`` works too, but is
 slower and makes the run hold the GIL. Each object is callable
 (``d(t) -> float``), picklable, comparable and has a repr that rebuilds it.
+
+:class:`Family` (:func:`sine_family`, :func:`square_family`,
+:func:`piecewise_constant_family`) draws seeded, reproducible members: a
+list of them as :func:`ptc.sweep`'s ``disturbance`` runs every initial
+state under each, and :func:`ptc.worst_case` searches a family's
+parameters.
 """
 
 from __future__ import annotations
