@@ -31,7 +31,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let start = Instant::now();
         let mut settled = 0usize;
         for x0 in &x0s {
-            if simulate(&ctrl, &dist, *x0, &opts)?.settling_time(1e-6).is_some() {
+            if simulate(&ctrl, &dist, *x0, &opts)?
+                .settling_time(1e-6)
+                .is_some()
+            {
                 settled += 1;
             }
         }

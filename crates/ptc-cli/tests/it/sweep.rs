@@ -203,16 +203,34 @@ fn worst_case_finds_a_case_at_least_as_slow_as_the_random_sample() {
         "2",
     ]);
     let out = String::from_utf8_lossy(&o.stdout);
-    assert!(o.status.success(), "{out}\n{}", String::from_utf8_lossy(&o.stderr));
+    assert!(
+        o.status.success(),
+        "{out}\n{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
     let value = |key: &str| -> f64 {
         let line = out.lines().find(|l| l.starts_with(key)).unwrap();
         let v = line.split('=').nth(1).unwrap().trim();
-        v.trim_end_matches(" s").split(' ').next().unwrap().parse().unwrap()
+        v.trim_end_matches(" s")
+            .split(' ')
+            .next()
+            .unwrap()
+            .parse()
+            .unwrap()
     };
     let worst = value("worst t_settle");
     assert!(worst >= value("random best") && worst <= 10.0, "{out}");
-    assert!(out.contains("slack = ") && out.contains("evaluations = "), "{out}");
-    let bad = ptc(&["worst-case", p.to_str().unwrap(), "--box=-1,1,-1,1,-1,1", "--budget", "5"]);
+    assert!(
+        out.contains("slack = ") && out.contains("evaluations = "),
+        "{out}"
+    );
+    let bad = ptc(&[
+        "worst-case",
+        p.to_str().unwrap(),
+        "--box=-1,1,-1,1,-1,1",
+        "--budget",
+        "5",
+    ]);
     assert_eq!(bad.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&bad.stderr).contains("budget = 5"));
 }
