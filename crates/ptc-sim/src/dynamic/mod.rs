@@ -18,6 +18,8 @@
 //! | a built controller of order `n` | [`DynController`] (from any `SwitchingController<f64, N>` by [`Erased`]) |
 //! | continuous or sampled-data (serde: the `[mode]` table) | [`SimMode`], [`ModeSpec`] |
 //! | a run's and a sweep's results | [`RunOutput`] ([`TrajectoryOutput`]), [`SweepOutput`] |
+//! | runs each under its own disturbance (a search's population) | [`run_cases`] |
+//! | the slowest-settling initial state (and disturbance) of a box | [`worst_case`] ([`SearchSpec`], [`WorstCase`]) |
 //! | why a build failed | [`LawError`], [`BuildError`] |
 //! | a box of initial states for a sweep, row-major | [`grid_box`], [`random_box`] |
 //!
@@ -50,6 +52,7 @@ mod forward_law;
 
 mod any_law;
 mod builtin_law;
+mod cases;
 mod controller;
 mod controller_spec;
 mod dyn_law;
@@ -62,9 +65,11 @@ mod output;
 mod simulate;
 mod slice_law;
 mod sweep_output;
+mod worst_case;
 
 pub use any_law::AnyLaw;
 pub use builtin_law::{BuiltLaw, LawSpec};
+pub use cases::run_cases;
 pub use controller::{ControllerInfo, DynController, Erased, ProgressFn, StopFn};
 pub use controller_spec::{
     ControllerKind, ControllerSpec, EtaSpec, GainSpec, PostLaw, PostLawSpec,
@@ -78,7 +83,8 @@ pub use mode_spec::ModeSpec;
 pub use output::{RunOutput, TrajectoryOutput};
 pub use simulate::{simulate, sweep};
 pub use slice_law::SliceLaw;
-pub use sweep_output::{SweepOutput, MAX_FAILURES};
+pub use sweep_output::{record_of_output, SweepOutput, MAX_FAILURES};
+pub use worst_case::{worst_case, SearchSpec, WorstCase};
 
 #[cfg(test)]
 mod tests;
