@@ -1,6 +1,20 @@
-//! Dense output: the 4th-order continuous extension of Dormand–Prince 5(4).
+//! Dense output: the continuous extension of one accepted step (4th order
+//! for Dormand–Prince 5(4), 7th order for DOP853).
 
 use nalgebra::SVector;
+
+/// Which polynomial an interpolant is (see [`DenseOutput`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DenseOrder {
+    /// Cubic Hermite through the step's end values and end derivatives
+    /// (order 3): a DOP853 step whose 7th-order extension was not asked for
+    /// (`Options::dense_every_step = false` and no event in the step).
+    Hermite3,
+    /// The 4th-order continuous extension of Dormand–Prince 5(4).
+    Dopri4,
+    /// The 7th-order continuous extension of DOP853.
+    Dop7,
+}
 
 /// The interpolant of one accepted step `[t_old, t_new]`, `h = t_new − t_old`.
 ///
@@ -13,8 +27,17 @@ use nalgebra::SVector;
 /// `u(θ) = r₁ + θ·(r₂ + θ₁·(r₃ + θ·(r₄ + θ₁·r₅)))`.
 ///
 /// It is a quartic in `θ`, matches `y_old`, `y_new`, and both end
-/// derivatives, and has local error `O(h⁵)` (order 4). `u(0) = y_old` and
-/// `u(1) = y_new` are returned exactly.
+/// derivatives, and has local error `O(h⁵)` (order 4) ([`DenseOrder::Dopri4`]).
+///
+/// For DOP853 (Hairer's `CONTD8`), with `k₁₃ = f(t_new, y_new)` and the
+/// coefficients `r₅ … r₈ = h·Σᵢ dⱼᵢ kᵢ` over the stages 1, 6–16:
+///
+/// `u(θ) = r₁ + θ·(r₂ + θ₁·(r₃ + θ·(r₄ + θ₁·P(θ))))`,
+/// `P(θ) = r₅ + θ·(r₆ + θ₁·(r₇ + θ·r₈))`,
+///
+/// a polynomial of degree 7 with local error `O(h⁸)` ([`DenseOrder::Dop7`]);
+/// with `P ≡ 0` it is the cubic Hermite interpolant ([`DenseOrder::Hermite3`]).
+/// `u(0) = y_old` and `u(1) = y_new` are returned exactly.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DenseOutput<const N: usize> {
     t_old: f64,
@@ -26,6 +49,9 @@ pub struct DenseOutput<const N: usize> {
     r3: SVector<f64, N>,
     r4: SVector<f64, N>,
     r5: SVector<f64, N>,
+    /// `r₆ … r₈` (zero unless [`DenseOrder::Dop7`]).
+    r6_8: [SVector<f64, N>; 3],
+    order: DenseOrder,
 }
 
 impl<const N: usize> DenseOutput<N> {
@@ -55,7 +81,44 @@ impl<const N: usize> DenseOutput<N> {
             r3,
             r4,
             r5: *r5,
+            r6_8: [SVector::zeros(); 3],
+            order: DenseOrder::Dopri4,
         }
+    }
+
+    /// The DOP853 interpolant: the cubic Hermite part from the step ends
+    /// (`k1 = f(t_old, y_old)`, `k13 = f(t_new, y_new)`) and, if `high` is
+    /// given, the 7th-order coefficients `r₅ … r₈`.
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn dop853(
+        t_old: f64,
+        t_new: f64,
+        h: f64,
+        y_old: &SVector<f64, N>,
+        y_new: &SVector<f64, N>,
+        k1: &SVector<f64, N>,
+        k13: &SVector<f64, N>,
+        high: Option<&[SVector<f64, N>; 4]>,
+    ) -> Self {
+        let mut d = Self::new(t_old, t_new, h, y_old, y_new, k1, k13, &SVector::zeros());
+        d.order = DenseOrder::Hermite3;
+        if let Some(r) = high {
+            d.set_high_order(r);
+        }
+        d
+    }
+
+    /// Upgrades a [`DenseOrder::Hermite3`] interpolant to the 7th-order one.
+    pub(crate) fn set_high_order(&mut self, r: &[SVector<f64, N>; 4]) {
+        let [r5, r6, r7, r8] = r;
+        self.r5 = *r5;
+        self.r6_8 = [*r6, *r7, *r8];
+        self.order = DenseOrder::Dop7;
+    }
+
+    /// Which polynomial this is.
+    pub fn order(&self) -> DenseOrder {
+        self.order
     }
 
     /// Start time `t_old` of the step.
@@ -93,7 +156,20 @@ impl<const N: usize> DenseOutput<N> {
             return self.y_new;
         }
         let theta1 = 1.0 - theta;
-        self.y_old + (self.r2 + (self.r3 + (self.r4 + self.r5 * theta1) * theta) * theta1) * theta
+        match self.order {
+            DenseOrder::Dopri4 => {
+                self.y_old
+                    + (self.r2 + (self.r3 + (self.r4 + self.r5 * theta1) * theta) * theta1) * theta
+            }
+            DenseOrder::Hermite3 => {
+                self.y_old + (self.r2 + (self.r3 + self.r4 * theta) * theta1) * theta
+            }
+            DenseOrder::Dop7 => {
+                let [r6, r7, r8] = &self.r6_8;
+                let p = self.r5 + (r6 + (r7 + r8 * theta) * theta1) * theta;
+                self.y_old + (self.r2 + (self.r3 + (self.r4 + p * theta1) * theta) * theta1) * theta
+            }
+        }
     }
 
     /// Evaluates the interpolant at time `t` (`θ = (t − t_old)/h`); returns

@@ -3,21 +3,52 @@
 
 use nalgebra::SVector;
 
-use super::dense::DenseOutput;
+use super::dense::{DenseOrder, DenseOutput};
+use super::dop853;
 use super::dopri5::trial_step;
 use super::error::{NonFiniteKind, OdeError};
 use super::events::{detect, locate, Event, EventHit};
+use super::method::Method;
 use super::options::{cancelled, Options, CANCEL_CHECK_INTERVAL};
 use super::stats::Stats;
-use super::step_size::{error_norm, initial_step, StepSizeController};
+use super::step_size::{error_norm, initial_step, ErrorOrder, StepSizeController};
 use super::{Control, OdeSystem, Outcome, StepView};
 
 fn all_finite<const N: usize>(v: &SVector<f64, N>) -> bool {
     v.iter().all(|x| x.is_finite())
 }
 
+/// The controller's error order of a resolved pair.
+fn error_order(method: Method) -> ErrorOrder {
+    match method {
+        Method::Dop853 => ErrorOrder::Eight,
+        Method::Dopri5 | Method::Auto => ErrorOrder::Five,
+    }
+}
+
+/// An attempted step: the new state, the derivative there (if evaluated),
+/// the error norm (`+∞` for a non-finite trial) and the stage data of the
+/// interpolant.
+struct Attempt<const N: usize> {
+    y_new: SVector<f64, N>,
+    f_new: SVector<f64, N>,
+    err: f64,
+    finite: bool,
+    data: StepData<N>,
+}
+
+/// What the interpolant of an accepted step is built from.
+enum StepData<const N: usize> {
+    /// Dormand–Prince 5(4): the dense coefficient `r₅`.
+    Dopri5(SVector<f64, N>),
+    /// DOP853: the stages (`k₁₃` filled in once evaluated).
+    Dop853(dop853::Stages<N>),
+}
+
 /// Adaptive Dormand–Prince 5(4) integrator (`DOPRI5`) for `y' = f(t, y)`,
-/// `y ∈ ℝᴺ`, forward in time.
+/// `y ∈ ℝᴺ`, forward in time; with [`Options::method`] =
+/// [`Method::Dop853`] (or [`Method::Auto`] at a tight tolerance) it steps
+/// with Dormand–Prince 8(5,3) (`DOP853`) instead, behind the same interface.
 ///
 /// The integrator owns the current state `(t, y)`, the FSAL derivative
 /// `f(t, y)`, the proposed next step size, the step-size controller history and the
@@ -30,6 +61,8 @@ fn all_finite<const N: usize>(v: &SVector<f64, N>) -> bool {
 #[derive(Clone, Debug)]
 pub struct Dopri5<const N: usize> {
     options: Options<N>,
+    /// The resolved pair (never [`Method::Auto`]).
+    method: Method,
     atol: SVector<f64, N>,
     rtol: SVector<f64, N>,
     t: f64,
@@ -62,14 +95,18 @@ impl<const N: usize> Dopri5<N> {
                 kind: NonFiniteKind::State,
             });
         }
+        let rtol = options.rtol.to_vector();
+        let method = options.method.resolve(rtol.min());
         let step_size = StepSizeController::new(
             options.safety,
             options.fac_min,
             options.fac_max,
             options.beta,
             options.predictive,
+            error_order(method),
         );
         Ok(Self {
+            method,
             atol: options.atol.to_vector(),
             rtol: options.rtol.to_vector(),
             options,
@@ -102,6 +139,12 @@ impl<const N: usize> Dopri5<N> {
     /// Statistics so far.
     pub fn stats(&self) -> Stats {
         self.stats
+    }
+
+    /// The pair stepping (never [`Method::Auto`]: that is resolved at
+    /// construction).
+    pub fn method(&self) -> Method {
+        self.method
     }
 
     /// The options in use.
@@ -234,6 +277,7 @@ impl<const N: usize> Dopri5<N> {
                         &self.atol,
                         &self.rtol,
                         cap,
+                        error_order(self.method),
                         &mut self.stats,
                     )
                 }
@@ -242,6 +286,72 @@ impl<const N: usize> Dopri5<N> {
             self.first_start = false;
         }
         Ok(())
+    }
+
+    /// One trial step of size `h` ending at `t_new` with the resolved pair.
+    ///
+    /// Dormand–Prince 5(4) evaluates `f(t_new, y_new)` in every attempt
+    /// (its 7th stage); DOP853 only once the error passes (or always in
+    /// fixed-step mode), and a non-finite `f(t_new, y_new)` then counts as a
+    /// non-finite trial.
+    fn attempt<S: OdeSystem<N> + ?Sized>(
+        &mut self,
+        sys: &mut S,
+        h: f64,
+        t_new: f64,
+        fixed: bool,
+    ) -> Attempt<N> {
+        match self.method {
+            Method::Dop853 => {
+                let trial =
+                    dop853::trial_step(sys, self.t, &self.y, &self.f, h, t_new, &mut self.stats);
+                let mut finite = all_finite(&trial.y_new);
+                let mut err = if finite {
+                    dop853::error_norm(h, &self.y, &self.f, &trial, &self.atol, &self.rtol)
+                } else {
+                    f64::INFINITY
+                };
+                let mut f_new = SVector::zeros();
+                if fixed || err <= 1.0 {
+                    f_new = sys.rhs(t_new, &trial.y_new);
+                    self.stats.rhs_evals = self.stats.rhs_evals.saturating_add(1);
+                    if !all_finite(&f_new) {
+                        finite = false;
+                        err = f64::INFINITY;
+                    }
+                }
+                Attempt {
+                    y_new: trial.y_new,
+                    f_new,
+                    err,
+                    finite,
+                    data: StepData::Dop853(dop853::Stages {
+                        t: self.t,
+                        h,
+                        y: self.y,
+                        k1: self.f,
+                        k6_12: trial.k6_12,
+                        k13: f_new,
+                    }),
+                }
+            }
+            Method::Dopri5 | Method::Auto => {
+                let trial = trial_step(sys, self.t, &self.y, &self.f, h, t_new, &mut self.stats);
+                let finite = all_finite(&trial.y_new) && all_finite(&trial.k7);
+                let err = if finite && !fixed {
+                    error_norm(&trial.y_err, &self.y, &trial.y_new, &self.atol, &self.rtol)
+                } else {
+                    f64::INFINITY
+                };
+                Attempt {
+                    y_new: trial.y_new,
+                    f_new: trial.k7,
+                    err,
+                    finite,
+                    data: StepData::Dopri5(trial.r5),
+                }
+            }
+        }
     }
 
     /// Integrates from the current time towards `t_end` (≥ current time).
@@ -336,8 +446,8 @@ impl<const N: usize> Dopri5<N> {
                 return self.underflow(h);
             }
             let t_new = if last { target } else { self.t + h };
-            let trial = trial_step(sys, self.t, &self.y, &self.f, h, t_new, &mut self.stats);
-            let finite = all_finite(&trial.y_new) && all_finite(&trial.k7);
+            let attempt = self.attempt(sys, h, t_new, fixed);
+            let finite = attempt.finite;
             if fixed {
                 if !finite {
                     self.stats.rejected = self.stats.rejected.saturating_add(1);
@@ -348,11 +458,7 @@ impl<const N: usize> Dopri5<N> {
                     });
                 }
             } else {
-                let err = if finite {
-                    error_norm(&trial.y_err, &self.y, &trial.y_new, &self.atol, &self.rtol)
-                } else {
-                    f64::INFINITY
-                };
+                let err = attempt.err;
                 let (accepted, h_new) = self.step_size.decide(h, err, self.options.h_max);
                 if !accepted {
                     self.stats.rejected = self.stats.rejected.saturating_add(1);
@@ -371,24 +477,52 @@ impl<const N: usize> Dopri5<N> {
                 };
             }
             self.stats.accepted = self.stats.accepted.saturating_add(1);
+            let trial_y_new = attempt.y_new;
+            let trial_f_new = attempt.f_new;
 
-            let dense = DenseOutput::new(
-                self.t,
-                t_new,
-                h,
-                &self.y,
-                &trial.y_new,
-                &self.f,
-                &trial.k7,
-                &trial.r5,
-            );
+            let (mut dense, pending) = match &attempt.data {
+                StepData::Dopri5(r5) => (
+                    DenseOutput::new(
+                        self.t,
+                        t_new,
+                        h,
+                        &self.y,
+                        &trial_y_new,
+                        &self.f,
+                        &trial_f_new,
+                        r5,
+                    ),
+                    None,
+                ),
+                StepData::Dop853(stages) => {
+                    let high = self
+                        .options
+                        .dense_every_step
+                        .then(|| dop853::dense_coefficients(sys, stages, &mut self.stats));
+                    let d = DenseOutput::dop853(
+                        self.t,
+                        t_new,
+                        h,
+                        &self.y,
+                        &trial_y_new,
+                        &self.f,
+                        &trial_f_new,
+                        high.as_ref(),
+                    );
+                    (d, high.is_none().then_some(stages))
+                }
+            };
 
             // Events: sign changes between the step ends, located on `dense`.
             self.hits.clear();
             for (index, (ev, g_old)) in events.iter_mut().zip(self.g_prev.iter_mut()).enumerate() {
-                let g_new = ev.eval(t_new, &trial.y_new);
+                let g_new = ev.eval(t_new, &trial_y_new);
                 self.stats.event_evals = self.stats.event_evals.saturating_add(1);
                 if let Some(crossing) = detect(ev.direction, *g_old, g_new) {
+                    if let (Some(stages), DenseOrder::Hermite3) = (pending, dense.order()) {
+                        let high = dop853::dense_coefficients(sys, stages, &mut self.stats);
+                        dense.set_high_order(&high);
+                    }
                     let (te, ye) = locate(
                         ev,
                         &dense,
@@ -431,8 +565,8 @@ impl<const N: usize> Dopri5<N> {
                 }
                 None => {
                     self.t = t_new;
-                    self.y = trial.y_new;
-                    self.f = trial.k7;
+                    self.y = trial_y_new;
+                    self.f = trial_f_new;
                     if at_stop {
                         // The caller may switch the right-hand side here.
                         self.f_valid = false;

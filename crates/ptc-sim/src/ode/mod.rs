@@ -1,5 +1,11 @@
-//! Adaptive Dormand–Prince 5(4) ODE integrator with dense output, hard stop
+//! Adaptive explicit Runge–Kutta ODE integrator (Dormand–Prince 5(4), and
+//! Dormand–Prince 8(5,3) as [`Method::Dop853`]) with dense output, hard stop
 //! times and events.
+//!
+//! DOP853 (Hairer's `dop853.f`, see `dop853.rs`) runs behind the same
+//! stepping interface: the same hard stops, events, observer and errors;
+//! only the stages, the error norm, the controller's exponent (1/8) and the
+//! interpolant (order 7) differ.
 //!
 //! Method: explicit Runge–Kutta pair of Dormand and Prince (1980), orders 5
 //! (propagated, "local extrapolation") and 4 (embedded error estimate),
@@ -37,22 +43,25 @@
 //! ```
 
 mod dense;
+mod dop853;
 mod dopri5;
 mod error;
 mod events;
 mod grid;
 mod integrator;
+mod method;
 mod options;
 mod stats;
 mod step_size;
 
 use nalgebra::SVector;
 
-pub use dense::DenseOutput;
+pub use dense::{DenseOrder, DenseOutput};
 pub use error::{NonFiniteKind, OdeError};
 pub use events::{Crossing, Direction, Event, EventHit};
 pub use grid::UniformGrid;
 pub use integrator::Dopri5;
+pub use method::{Method, UnknownMethod, AUTO_DOP853_BELOW};
 pub use options::{cancelled, CancelToken, Options, Tolerance, CANCEL_CHECK_INTERVAL};
 pub use stats::Stats;
 

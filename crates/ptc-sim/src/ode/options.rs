@@ -8,6 +8,7 @@ use std::sync::Arc;
 use nalgebra::SVector;
 
 use super::error::OdeError;
+use super::method::Method;
 
 /// A tolerance: one value for all components, or one per component.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -111,7 +112,8 @@ pub fn cancelled(cancel: Option<&CancelToken>) -> bool {
     cancel.is_some_and(CancelToken::is_cancelled)
 }
 
-/// Options of the [`Dopri5`](super::Dopri5) integrator.
+/// Options of the [`Dopri5`](super::Dopri5) integrator (which steps with
+/// the pair [`Options::method`] selects).
 ///
 /// All fields are public; the `with_*` methods are a builder shorthand.
 /// Options are validated by [`Dopri5::new`](super::Dopri5::new).
@@ -201,6 +203,20 @@ pub struct Options<const N: usize> {
     /// attempt and every [`CANCEL_CHECK_INTERVAL`] attempts after it), with
     /// the integrator at the last accepted state. Default `None`.
     pub cancel: Option<CancelToken>,
+    /// The Runge–Kutta pair. Default [`Method::Dopri5`]; [`Method::Auto`] is
+    /// resolved at construction from the smallest relative tolerance
+    /// ([`Method::resolve`]). The controller's exponents and the initial
+    /// step follow the pair's order (1/5 or 1/8); the other options apply
+    /// unchanged.
+    pub method: Method,
+    /// Whether every step's [`StepView::dense`](super::StepView::dense) is
+    /// the pair's full-order interpolant. Default `true`. With `false`, a
+    /// DOP853 step builds its 7th-order interpolant (3 more evaluations) only
+    /// when an event changes sign in it (event location always uses the
+    /// full order); the other steps carry the cubic Hermite interpolant of
+    /// their end values and derivatives ([`DenseOrder::Hermite3`](super::DenseOrder::Hermite3)).
+    /// Dormand–Prince 5(4)'s interpolant is free and always built.
+    pub dense_every_step: bool,
 }
 
 impl<const N: usize> Default for Options<N> {
@@ -222,6 +238,8 @@ impl<const N: usize> Default for Options<N> {
             underflow_ok_after: None,
             event_tol: 1e-14,
             cancel: None,
+            method: Method::Dopri5,
+            dense_every_step: true,
         }
     }
 }
@@ -311,6 +329,20 @@ impl<const N: usize> Options<N> {
     #[must_use]
     pub fn with_event_tol(mut self, tol: f64) -> Self {
         self.event_tol = tol;
+        self
+    }
+
+    /// Selects the Runge–Kutta pair.
+    #[must_use]
+    pub fn with_method(mut self, method: Method) -> Self {
+        self.method = method;
+        self
+    }
+
+    /// Sets [`Options::dense_every_step`].
+    #[must_use]
+    pub fn with_dense_every_step(mut self, every: bool) -> Self {
+        self.dense_every_step = every;
         self
     }
 

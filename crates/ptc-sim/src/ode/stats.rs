@@ -2,10 +2,14 @@
 
 /// Work statistics, cumulative over the life of a [`Dopri5`](super::Dopri5).
 ///
-/// With FSAL, every step attempt (accepted or rejected) costs 6 evaluations
-/// of the right-hand side, so that
+/// With Dormand–Prince 5(4) (FSAL) every step attempt, accepted or
+/// rejected, costs 6 evaluations of the right-hand side, so that
 ///
 /// `rhs_evals = 6·(accepted + rejected) + starts + initial_step_evals`.
+///
+/// With DOP853 an attempt costs 11, an accepted step (or an attempt whose
+/// error passed) 1 more for `f(t_new, y_new)`, and a 7th-order dense output 3
+/// more (`dense_evals`).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Stats {
     /// Number of evaluations of the right-hand side `f(t, y)`.
@@ -22,6 +26,10 @@ pub struct Stats {
     /// Right-hand-side evaluations spent by the automatic initial step
     /// selection (one per selection).
     pub initial_step_evals: usize,
+    /// Right-hand-side evaluations spent on dense output beyond the steps
+    /// themselves (DOP853's three extra stages per interpolant built; 0 for
+    /// Dormand–Prince 5(4)).
+    pub dense_evals: usize,
     /// Number of evaluations of event functions `g(t, y)`.
     pub event_evals: usize,
 }

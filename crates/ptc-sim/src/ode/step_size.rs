@@ -46,6 +46,47 @@ pub(crate) fn error_norm<const N: usize>(
 /// Hairer's `RADAU5`) in the predictive controller, as a fifth root.
 const ERR_ACC_FLOOR_ROOT: f64 = 0.398_107_170_553_497_3;
 
+/// `(1e-2)^(1/8) = 10^(−1/4)`: the same floor as an eighth root (DOP853).
+const ERR_ACC_FLOOR_ROOT8: f64 = 0.562_341_325_190_349_1;
+
+/// The exponents of the controller for a pair whose error norm behaves as
+/// `O(h^(1/q))`: `q = 1/5` for Dormand–Prince 5(4), `q = 1/8` for DOP853
+/// (Hairer: `expo1 = 1/5 − 0.75·beta` in `DOPRI5`, `1/8 − 0.2·beta` in
+/// `DOP853`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum ErrorOrder {
+    /// Error `O(h⁵)`, `q = 1/5`.
+    Five,
+    /// Error `O(h⁸)`, `q = 1/8`.
+    Eight,
+}
+
+impl ErrorOrder {
+    /// `q`.
+    pub(crate) fn q(self) -> f64 {
+        match self {
+            Self::Five => 0.2,
+            Self::Eight => 0.125,
+        }
+    }
+
+    /// The weight of `beta` in `expo1 = q − weight·beta`.
+    fn beta_weight(self) -> f64 {
+        match self {
+            Self::Five => 0.75,
+            Self::Eight => 0.2,
+        }
+    }
+
+    /// `(1e-2)^q`.
+    fn floor_root(self) -> f64 {
+        match self {
+            Self::Five => ERR_ACC_FLOOR_ROOT,
+            Self::Eight => ERR_ACC_FLOOR_ROOT8,
+        }
+    }
+}
+
 /// PI step-size controller of Hairer's `DOPRI5`, optionally with the
 /// predictive (Gustafsson) bound of Hairer's `RADAU5`.
 #[derive(Clone, Copy, Debug)]
@@ -57,6 +98,9 @@ pub(crate) struct StepSizeController {
     facc2: f64,
     beta: f64,
     expo1: f64,
+    /// `q`: the predictive bound's root.
+    q: f64,
+    floor_root: f64,
     fac_old: f64,
     last_rejected: bool,
     predictive: bool,
@@ -71,13 +115,16 @@ impl StepSizeController {
         fac_max: f64,
         beta: f64,
         predictive: bool,
+        order: ErrorOrder,
     ) -> Self {
         Self {
             safety,
             facc1: 1.0 / fac_min,
             facc2: 1.0 / fac_max,
             beta,
-            expo1: 0.2 - beta * 0.75,
+            expo1: order.q() - beta * order.beta_weight(),
+            q: order.q(),
+            floor_root: order.floor_root(),
             fac_old: 1e-4,
             last_rejected: false,
             predictive,
@@ -105,19 +152,19 @@ impl StepSizeController {
             };
             let mut fac = (fac / self.safety).min(self.facc1).max(self.facc2);
             if self.predictive {
-                // err^(1/5): the predictive bound extrapolates the error's
-                // trend, h_new = safety·h·(h/h_acc)·(err_acc/err²)^(1/5), and
+                // err^q: the predictive bound extrapolates the error's
+                // trend, h_new = safety·h·(h/h_acc)·(err_acc/err²)^q, and
                 // the smaller of the two steps is taken.
-                let root = if self.expo1 == 0.2 {
+                let root = if self.expo1 == self.q {
                     fac11
                 } else {
-                    err.powf(0.2)
+                    err.powf(self.q)
                 };
                 if let Some((h_acc, root_acc)) = self.accepted {
                     let gus = (h_acc / h) * (root * root / root_acc) / self.safety;
                     fac = fac.max(gus.min(self.facc1).max(self.facc2));
                 }
-                self.accepted = Some((h, root.max(ERR_ACC_FLOOR_ROOT)));
+                self.accepted = Some((h, root.max(self.floor_root)));
             }
             let mut h_new = h / fac;
             self.fac_old = err.max(1e-4);
@@ -139,12 +186,13 @@ impl StepSizeController {
 }
 
 /// Hairer's `HINIT`: initial step guess from `f0 = f(t, y)` and one more
-/// evaluation `f1 = f(t + h, y + h·f0)`, for a method of order 5.
+/// evaluation `f1 = f(t + h, y + h·f0)`, for a method of order `1/q`
+/// (`q` = [`ErrorOrder::q`]: 5 or 8).
 ///
 /// With `sk = atol + rtol·|y|`, `dnf = Σ (f0/sk)²`, `dny = Σ (y/sk)²`:
 /// `h = 0.01·sqrt(dny/dnf)` (or 1e-6 if either is ≤ 1e-10), capped by
 /// `h_cap`; `der2 = ‖(f1 − f0)/sk‖₂ / h`, `der12 = max(der2, sqrt(dnf))`,
-/// `h1 = (0.01/der12)^(1/5)` (or `max(1e-6, 1e-3·h)` if `der12 ≤ 1e-15`),
+/// `h1 = (0.01/der12)^q` (or `max(1e-6, 1e-3·h)` if `der12 ≤ 1e-15`),
 /// result `min(100·h, h1, h_cap)`.
 ///
 /// `h_cap` should be `min(h_max, distance to the next stop)` so that the
@@ -158,6 +206,7 @@ pub(crate) fn initial_step<const N: usize, S: OdeSystem<N> + ?Sized>(
     atol: &SVector<f64, N>,
     rtol: &SVector<f64, N>,
     h_cap: f64,
+    order: ErrorOrder,
     stats: &mut Stats,
 ) -> f64 {
     let sk = atol + rtol.component_mul(&y.abs());
@@ -193,7 +242,7 @@ pub(crate) fn initial_step<const N: usize, S: OdeSystem<N> + ?Sized>(
     let h1 = if der12 <= 1e-15 {
         (h * 1e-3).max(1e-6)
     } else {
-        (0.01 / der12).powf(0.2)
+        (0.01 / der12).powf(order.q())
     };
     (100.0 * h).min(h1).min(h_cap)
 }
@@ -223,7 +272,7 @@ mod tests {
 
     #[test]
     fn pi_controller_limits_and_no_growth_after_rejection() {
-        let mut c = StepSizeController::new(0.9, 0.2, 10.0, 0.04, false);
+        let mut c = StepSizeController::new(0.9, 0.2, 10.0, 0.04, false, ErrorOrder::Five);
         // err = 0: maximal growth 10x.
         assert_eq!(c.decide(1.0, 0.0, f64::INFINITY), (true, 10.0));
         // h_max caps.
@@ -247,7 +296,7 @@ mod tests {
 
     #[test]
     fn predictive_bound_shrinks_before_a_rising_error() {
-        let mut c = StepSizeController::new(0.92, 0.2, 10.0, 0.0, true);
+        let mut c = StepSizeController::new(0.92, 0.2, 10.0, 0.0, true, ErrorOrder::Five);
         // First accepted step: the I controller alone.
         let (acc, h) = c.decide(1.0, 0.1, f64::INFINITY);
         assert!(acc && (h - 0.92 * 0.1_f64.powf(-0.2)).abs() < 1e-12);

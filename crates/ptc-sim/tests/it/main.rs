@@ -15,6 +15,7 @@ mod cancel;
 mod firmware_controller;
 mod implicit;
 mod ode_accuracy;
+mod ode_dop853;
 mod ode_errors;
 mod ode_events;
 mod ode_order;
