@@ -306,7 +306,9 @@ where
         .with_atol(opts.atol)
         .with_max_steps(opts.max_steps)
         .with_stops(&switches)
-        .with_cancel(opts.cancel.clone());
+        .with_cancel(opts.cancel.clone())
+        .with_method(opts.method)
+        .with_dense_every_step(opts.grid_dt.is_some());
     if opts.h_max.is_finite() {
         ode_opts = ode_opts.with_h_max(opts.h_max);
     }

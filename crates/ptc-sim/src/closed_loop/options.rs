@@ -1,6 +1,6 @@
 //! What a closed-loop simulation is asked to do.
 
-use crate::ode::CancelToken;
+use crate::ode::{CancelToken, Method};
 
 /// The default relative tolerance of a closed-loop run (the paper's
 /// examples are reproduced at it; every front end's default refers here).
@@ -54,6 +54,10 @@ pub struct SimOptions {
     /// samples (sampled mode); see [`CancelToken`] for the design. `None`
     /// (the default): never. A sweep gives every run the same token.
     pub cancel: Option<CancelToken>,
+    /// The integrator's Runge–Kutta pair (continuous mode). Default
+    /// [`Method::Auto`]: DOP853 below rtol [`AUTO_DOP853_BELOW`](crate::ode::AUTO_DOP853_BELOW)
+    /// (so at the default tolerances), Dormand–Prince 5(4) above.
+    pub method: Method,
 }
 
 impl Default for SimOptions {
@@ -72,6 +76,7 @@ impl Default for SimOptions {
             record_steps: true,
             divergence_bound: None,
             cancel: None,
+            method: Method::Auto,
         }
     }
 }

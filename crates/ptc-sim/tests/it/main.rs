@@ -14,6 +14,7 @@ mod bhat_bernstein;
 mod cancel;
 mod firmware_controller;
 mod implicit;
+mod methods;
 mod ode_accuracy;
 mod ode_dop853;
 mod ode_errors;

@@ -11,6 +11,7 @@ use ptc_sim::closed_loop::{
     simulate, simulate_sampled, SampledOptions, SimError, SimOptions, Trajectory,
 };
 use ptc_sim::disturbance::BuiltinDisturbance;
+use ptc_sim::ode::Method;
 
 fn all_finite<const N: usize>(what: &str, tr: &Trajectory<N>) {
     assert!(!tr.is_empty(), "{what}: nothing recorded");
@@ -32,23 +33,28 @@ fn all_finite<const N: usize>(what: &str, tr: &Trajectory<N>) {
     }
 }
 
+/// Phase 1 ends at Tc either at the stop itself or, where the step size
+/// collapses just before it (Dormand–Prince 5(4) on every initial state;
+/// DOP853, the default at these tolerances, on some: from x0 = 50·1 its
+/// steps reach the stop), with a note and the state carried over.
 #[test]
 fn linear_ends_phase_one_cleanly_at_the_collapse() {
     let ctrl = examples::linear::<f64>().unwrap();
-    for x0 in LINEAR_X0 {
-        let r = simulate(
-            &ctrl,
-            &BuiltinDisturbance::Zero,
-            SVector::from(x0),
-            &SimOptions::new(0.0, 12.0),
-        )
-        .expect("the collapse before Tc is not an error");
-        let note = r
-            .notes
-            .iter()
-            .find(|n| n.contains("collapsed"))
-            .unwrap_or_else(|| panic!("no collapse note: {:?}", r.notes));
-        eprintln!("linear {x0:?}: {note}");
+    for (x0, method) in LINEAR_X0
+        .into_iter()
+        .flat_map(|x0| [(x0, Method::Dopri5), (x0, Method::Auto)])
+    {
+        let opts = SimOptions {
+            method,
+            ..SimOptions::new(0.0, 12.0)
+        };
+        let r = simulate(&ctrl, &BuiltinDisturbance::Zero, SVector::from(x0), &opts)
+            .expect("the collapse before Tc is not an error");
+        let note = r.notes.iter().find(|n| n.contains("collapsed"));
+        eprintln!("linear {x0:?} {method}: {note:?}");
+        if method == Method::Dopri5 {
+            assert!(note.is_some(), "no collapse note: {:?}", r.notes);
+        }
         // Phase 1 ended at Tc = 10 and the run went on to the end under w_L.
         assert!(r.steps.t.contains(&10.0));
         assert_eq!(*r.steps.t.last().unwrap(), 12.0);
