@@ -1,6 +1,7 @@
 //! [`SimSettings`]: the `[sim]` table, the integration settings of a run.
 
 use ptc_sim::closed_loop::{SimOptions, DEFAULT_ATOL, DEFAULT_RTOL};
+use ptc_sim::ode::Method;
 use serde::Deserialize;
 
 /// The `[sim]` table.
@@ -30,6 +31,9 @@ pub struct SimSettings {
     pub h_max: Option<f64>,
     /// Largest number of steps.
     pub max_steps: Option<usize>,
+    /// The integrator's Runge–Kutta pair: `"auto"` (default), `"dopri5"`
+    /// or `"dop853"` ([`Method`]).
+    pub method: Option<String>,
 }
 
 fn ten() -> f64 {
@@ -57,6 +61,7 @@ impl Default for SimSettings {
             grid_dt: None,
             h_max: None,
             max_steps: None,
+            method: None,
         }
     }
 }
@@ -76,6 +81,11 @@ impl SimSettings {
         }
         if let Some(m) = self.max_steps {
             o.max_steps = m;
+        }
+        if let Some(name) = &self.method {
+            o.method = name
+                .parse::<Method>()
+                .map_err(|e| format!("sim: method = {name:?}: {e}"))?;
         }
         o.validate().map_err(|e| format!("sim: {e}"))?;
         Ok(o)

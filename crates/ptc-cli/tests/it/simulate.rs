@@ -200,3 +200,43 @@ fn an_output_name_with_a_directory_part_is_rejected() {
     assert_eq!(listing(&d), ["e.toml"], "nothing written beside --out");
     assert!(!out.exists());
 }
+
+/// `[sim] method` selects the integrator pair: both settle Ex:Linear at the
+/// same time (to 1e-10 relative), with different work; an unknown name is a
+/// one-line error naming the key.
+#[test]
+fn the_sim_method_key_selects_the_pair() {
+    let d = tmp("method");
+    let base = std::fs::read_to_string(repo_root().join("examples/config/linear.toml")).unwrap();
+    let mut runs = Vec::new();
+    for m in ["dopri5", "dop853", "auto"] {
+        let p = write_cfg(
+            &d,
+            &format!("{m}.toml"),
+            &base.replace("[sim]\n", &format!("[sim]\nmethod = \"{m}\"\n")),
+        );
+        let o = ptc(&["simulate", &p, "--out", d.to_str().unwrap()]);
+        assert!(o.status.success(), "{m}: {}", String::from_utf8_lossy(&o.stderr));
+        let j: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(d.join(format!("{m}.json"))).unwrap())
+                .unwrap();
+        let t6 = j["t_settle"]["1e-6"].as_f64().unwrap();
+        let evals = j["stats"]["rhs_evals"].as_u64().unwrap();
+        runs.push((t6, evals));
+    }
+    let [(t5, n5), (t8, n8), (ta, na)] = runs[..] else {
+        panic!("{runs:?}")
+    };
+    assert!((t5 - t8).abs() < 1e-10 * t5, "{t5} vs {t8}");
+    assert!(n8 < n5, "{n8} vs {n5}");
+    // rtol = 1e-10: auto is DOP853.
+    assert_eq!((ta, na), (t8, n8));
+    let p = write_cfg(
+        &d,
+        "bad.toml",
+        &base.replace("[sim]\n", "[sim]\nmethod = \"rk4\"\n"),
+    );
+    assert_one_line_error(&["simulate", &p, "--out", d.to_str().unwrap()]);
+    let o = ptc(&["simulate", &p, "--out", d.to_str().unwrap()]);
+    assert!(String::from_utf8_lossy(&o.stderr).contains("method"));
+}
