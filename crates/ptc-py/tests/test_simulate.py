@@ -127,6 +127,31 @@ def test_result_shapes_and_fields() -> None:
     assert "SimulationResult" in repr(r)
 
 
+def test_method_selects_the_integrator_pair() -> None:
+    # Both pairs settle Ex:Linear at the same time; DOP853 with fewer
+    # evaluations at rtol 1e-10, where "auto" (the default) is DOP853.
+    runs = {
+        m: ptc.simulate(examples.linear(), LINEAR_X0[0], 12.0, method=m)
+        for m in ("dopri5", "dop853", "auto")
+    }
+    t5, t8 = runs["dopri5"].settling[1e-6], runs["dop853"].settling[1e-6]
+    assert t5 is not None and t8 is not None
+    assert abs(t5 - t8) <= 1e-10 * t5
+    assert runs["dop853"].stats["rhs_evals"] < runs["dopri5"].stats["rhs_evals"]
+    assert runs["auto"].settling == runs["dop853"].settling
+    assert runs["auto"].stats == runs["dop853"].stats
+    default = ptc.simulate(examples.linear(), LINEAR_X0[0], 12.0)
+    assert default.stats == runs["auto"].stats
+    # Looser than 1e-7: "auto" is Dormand-Prince 5(4).
+    loose = {
+        m: ptc.simulate(examples.linear(), LINEAR_X0[0], 12.0, rtol=1e-6, atol=1e-8, method=m)
+        for m in ("dopri5", "auto")
+    }
+    assert loose["auto"].stats == loose["dopri5"].stats
+    with pytest.raises(ValueError, match="method"):
+        ptc.simulate(examples.linear(), LINEAR_X0[0], 12.0, method="rk4")
+
+
 def test_settle_eps_is_configurable() -> None:
     r = ptc.simulate(examples.linear(), LINEAR_X0[0], 11.0, settle_eps=(1e-2, 1e-4, 1e-8))
     assert set(r.settling) == {1e-2, 1e-4, 1e-8}

@@ -478,6 +478,7 @@ def _simulate(
     settle_eps: Sequence[float],
     divergence_bound: float | None,
     discretization: str,
+    method: str,
 ) -> dict[str, Any]:
     """One closed-loop run as a dict (use :func:`ptc.simulate`, which has the
     defaults and passes every argument).
@@ -494,6 +495,9 @@ def _simulate(
     fields of :class:`ptc.Divergence` (``reason`` one of ``"beyond_bound"``,
     ``"non_finite_state"``, ``"control_overflow"``, ``"state_overflow"``; ``component`` 0-based or
     ``None``; ``x`` an array; ``message``), and ``None`` otherwise.
+
+    ``method``: ``"auto"``, ``"dopri5"`` or ``"dop853"`` (``ValueError``
+    naming ``method`` otherwise).
     """
 
 def _sweep(

@@ -343,13 +343,17 @@ def simulate(
     settle_eps: float | Sequence[float] = (1e-3, 1e-6),
     divergence_bound: float | None = None,
     discretization: str = "explicit",
+    method: str = "auto",
 ) -> SimulationResult:
     """Simulates the closed loop from ``x0`` (shape ``(n,)``, finite) over
     ``[t_start, t_end]``.
 
     * ``mode="continuous"``: the ideal (Filippov) simulator, adaptive
       Dormand-Prince with tolerances ``rtol``/``atol``, switch times hit
-      exactly, sliding handled with the equivalent control.
+      exactly, sliding handled with the equivalent control. ``method``:
+      the Runge-Kutta pair, ``"auto"`` (the default: DOP853 when
+      ``rtol < 1e-7``, so at the default tolerances, else Dormand-Prince
+      5(4)), ``"dopri5"`` or ``"dop853"`` (``ValueError`` otherwise).
       ``origin_cutoff``: once ``||x||_2 <= origin_cutoff`` (and the law can
       hold the origin) the state is set to 0 and held there.
     * ``mode="sampled"``: what firmware does; requires ``h`` (the control
@@ -396,7 +400,7 @@ def simulate(
     # Every argument, in the order of the parameters (`_simulate` has no defaults).
     data = _ptc._simulate(
         controller, x0, float(t_end), disturbance, mode, h, rtol, atol, t_start, origin_cutoff,
-        grid_dt, noise, u_sat, eps, divergence_bound, discretization
+        grid_dt, noise, u_sat, eps, divergence_bound, discretization, method
     )
     return SimulationResult(data, _tc_of(controller))
 

@@ -3,6 +3,7 @@
 use crate::errors::value_err;
 use ptc_sim::closed_loop::{Discretization, SampledOptions, SimOptions};
 use ptc_sim::dynamic::SimMode;
+use ptc_sim::ode::Method;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
@@ -24,6 +25,13 @@ pub fn run_options(
         settle_eps,
         ..SimOptions::default()
     }
+}
+
+/// The integrator pair named `name` (`"auto"`, `"dopri5"`, `"dop853"`);
+/// a `ValueError` naming `method` otherwise.
+pub fn method_of(name: &str) -> PyResult<Method> {
+    name.parse::<Method>()
+        .map_err(|e| value_err("method", format!("{e}, got {name:?}")))
 }
 
 /// The simulator of `mode` (`"continuous"` or `"sampled"`) with the

@@ -7,7 +7,7 @@ use crate::errors::{sim_err, value_err};
 use crate::pending;
 use crate::sim::disturbances::disturbance_of;
 use crate::sim::interruption::interruptible;
-use crate::sim::options::{run_options, sim_mode};
+use crate::sim::options::{method_of, run_options, sim_mode};
 use crate::sim::sim_disturbance::SimDisturbance;
 use ptc_sim::closed_loop::{Divergence, SimOptions};
 use ptc_sim::dynamic::TrajectoryOutput;
@@ -49,7 +49,7 @@ fn state_arg(obj: &Bound<'_, PyAny>, name: &str, n: usize) -> PyResult<Vec<f64>>
 /// written there only).
 #[pyfunction]
 #[pyo3(signature = (controller, x0, t_end, disturbance, mode, h, rtol, atol, t_start,
-    origin_cutoff, grid_dt, noise, u_sat, settle_eps, divergence_bound, discretization))]
+    origin_cutoff, grid_dt, noise, u_sat, settle_eps, divergence_bound, discretization, method))]
 #[allow(clippy::too_many_arguments)]
 fn _simulate<'py>(
     py: Python<'py>,
@@ -69,7 +69,9 @@ fn _simulate<'py>(
     settle_eps: Vec<f64>,
     divergence_bound: Option<f64>,
     discretization: &str,
+    method: &str,
 ) -> PyResult<Bound<'py, PyDict>> {
+    let method = method_of(method)?;
     let (ctrl, py_law) = controller_of(controller)?;
     let x0 = state_arg(x0, "x0", ctrl.n())?;
     let dist = disturbance_of(disturbance)?;
@@ -77,6 +79,7 @@ fn _simulate<'py>(
         t_start,
         grid_dt,
         divergence_bound,
+        method,
         ..run_options(t_end, rtol, atol, origin_cutoff, settle_eps)
     };
     let sampling = sim_mode(mode, h, noise, u_sat, divergence_bound, discretization)?;
