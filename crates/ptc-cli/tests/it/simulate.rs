@@ -216,7 +216,11 @@ fn the_sim_method_key_selects_the_pair() {
             &base.replace("[sim]\n", &format!("[sim]\nmethod = \"{m}\"\n")),
         );
         let o = ptc(&["simulate", &p, "--out", d.to_str().unwrap()]);
-        assert!(o.status.success(), "{m}: {}", String::from_utf8_lossy(&o.stderr));
+        assert!(
+            o.status.success(),
+            "{m}: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
         let j: serde_json::Value =
             serde_json::from_str(&std::fs::read_to_string(d.join(format!("{m}.json"))).unwrap())
                 .unwrap();

@@ -352,7 +352,7 @@ def simulate(
       Dormand-Prince with tolerances ``rtol``/``atol``, switch times hit
       exactly, sliding handled with the equivalent control. ``method``:
       the Runge-Kutta pair, ``"auto"`` (the default: DOP853 when
-      ``rtol < 1e-7``, so at the default tolerances, else Dormand-Prince
+      ``rtol < 5e-9``, so at the default tolerances, else Dormand-Prince
       5(4)), ``"dopri5"`` or ``"dop853"`` (``ValueError`` otherwise).
       ``origin_cutoff``: once ``||x||_2 <= origin_cutoff`` (and the law can
       hold the origin) the state is set to 0 and held there.

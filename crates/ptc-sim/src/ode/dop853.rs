@@ -223,7 +223,37 @@ pub(crate) struct Trial<const N: usize> {
     pub(crate) bsum: SVector<f64, N>,
     /// `k₆ … k₁₂`.
     pub(crate) k6_12: [SVector<f64, N>; 7],
+    /// The argument of the 12th stage (`k₁₂ = f(t_new, y₁₂)`).
+    pub(crate) y12: SVector<f64, N>,
 }
+
+/// Hairer's stiffness estimate of an accepted step,
+/// `h·λ ≈ |h|·‖k₁₃ − k₁₂‖ / ‖y_new − y₁₂‖` (both stages are at `t_new`, so
+/// this is `h` times a Rayleigh-quotient estimate of the dominant
+/// eigenvalue of `∂f/∂y`); `None` if `y_new = y₁₂`. DOP853's stability
+/// region reaches about `|hλ| = 6.1` on the negative real axis: a step that
+/// keeps sitting there is limited by stability, not accuracy.
+pub(crate) fn stiffness_ratio<const N: usize>(
+    h: f64,
+    trial: &Trial<N>,
+    k13: &SVector<f64, N>,
+) -> Option<f64> {
+    let [.., k12] = &trial.k6_12;
+    let num = (k13 - k12).norm_squared();
+    let den = (trial.y_new - trial.y12).norm_squared();
+    (den > 0.0).then(|| h.abs() * (num / den).sqrt())
+}
+
+/// `|hλ|` above which a DOP853 step counts as stability-limited (Hairer's
+/// `dop853.f`: 6.1).
+pub(crate) const STIFF_H_LAMBDA: f64 = 6.1;
+
+/// Consecutive-ish stiff steps after which the problem counts as stiff
+/// (Hairer: 15 stiff steps with fewer than 6 non-stiff ones between them).
+pub(crate) const STIFF_STEPS: u32 = 15;
+
+/// Non-stiff steps in a row that clear the stiff count (Hairer: 6).
+pub(crate) const NON_STIFF_STEPS: u32 = 6;
 
 /// One DOP853 trial step of size `h` from `(t, y)` with `k1 = f(t, y)`; the
 /// 12th stage is evaluated at exactly `t_new`. Costs 11 evaluations.
@@ -270,9 +300,8 @@ pub(crate) fn trial_step<const N: usize, S: OdeSystem<N> + ?Sized>(
             + k10 * A1110)
             * h),
     );
-    let k12 = sys.rhs(
-        t_new,
-        &(y + (k1 * A121
+    let y12 = y
+        + (k1 * A121
             + k4 * A124
             + k5 * A125
             + k6 * A126
@@ -281,14 +310,15 @@ pub(crate) fn trial_step<const N: usize, S: OdeSystem<N> + ?Sized>(
             + k9 * A129
             + k10 * A1210
             + k11 * A1211)
-            * h),
-    );
+            * h;
+    let k12 = sys.rhs(t_new, &y12);
     stats.rhs_evals = stats.rhs_evals.saturating_add(11);
     let bsum = k1 * B1 + k6 * B6 + k7 * B7 + k8 * B8 + k9 * B9 + k10 * B10 + k11 * B11 + k12 * B12;
     Trial {
         y_new: y + bsum * h,
         bsum,
         k6_12: [k6, k7, k8, k9, k10, k11, k12],
+        y12,
     }
 }
 

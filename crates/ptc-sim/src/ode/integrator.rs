@@ -61,8 +61,14 @@ enum StepData<const N: usize> {
 #[derive(Clone, Debug)]
 pub struct Dopri5<const N: usize> {
     options: Options<N>,
-    /// The resolved pair (never [`Method::Auto`]).
+    /// The pair stepping now (never [`Method::Auto`]).
     method: Method,
+    /// The pair each (re)start begins with (`options.method` resolved).
+    start_method: Method,
+    /// Hairer's stiffness counters of DOP853 under [`Method::Auto`]:
+    /// stiff steps, and non-stiff steps in a row.
+    stiff_steps: u32,
+    non_stiff_steps: u32,
     atol: SVector<f64, N>,
     rtol: SVector<f64, N>,
     t: f64,
@@ -107,6 +113,9 @@ impl<const N: usize> Dopri5<N> {
         );
         Ok(Self {
             method,
+            start_method: method,
+            stiff_steps: 0,
+            non_stiff_steps: 0,
             atol: options.atol.to_vector(),
             rtol: options.rtol.to_vector(),
             options,
@@ -263,6 +272,9 @@ impl<const N: usize> Dopri5<N> {
             self.f_valid = true;
         }
         if self.need_h {
+            if self.method != self.start_method {
+                self.switch_to(self.start_method);
+            }
             self.step_size.reset();
             self.h = match (self.options.fixed_step, self.options.h0) {
                 (Some(h), _) => h,
@@ -286,6 +298,46 @@ impl<const N: usize> Dopri5<N> {
             self.first_start = false;
         }
         Ok(())
+    }
+
+    /// Steps with `method` from the next step on: the controller takes the
+    /// pair's exponents (its history is dropped), the step size is kept.
+    fn switch_to(&mut self, method: Method) {
+        self.method = method;
+        self.step_size = StepSizeController::new(
+            self.options.safety,
+            self.options.fac_min,
+            self.options.fac_max,
+            self.options.beta,
+            self.options.predictive,
+            error_order(method),
+        );
+        self.stiff_steps = 0;
+        self.non_stiff_steps = 0;
+    }
+
+    /// Under [`Method::Auto`], Hairer's stiffness test on a DOP853 step
+    /// whose error passed: `|hλ| > 6.1` counts as stiff, 6 non-stiff steps
+    /// in a row clear the count, and 15 stiff steps make the integrator
+    /// switch to Dormand–Prince 5(4) (its cost at the stability limit is
+    /// lower: 6 evaluations for `|hλ| ≈ 3.3` against 12 for `6.1`, and its
+    /// rejected steps are cheaper) until the next restart.
+    fn watch_stiffness(&mut self, h: f64, trial: &dop853::Trial<N>, k13: &SVector<f64, N>) {
+        if self.options.method != Method::Auto {
+            return;
+        }
+        match dop853::stiffness_ratio(h, trial, k13) {
+            Some(hl) if hl > dop853::STIFF_H_LAMBDA => {
+                self.non_stiff_steps = 0;
+                self.stiff_steps = self.stiff_steps.saturating_add(1);
+            }
+            _ => {
+                self.non_stiff_steps = self.non_stiff_steps.saturating_add(1);
+                if self.non_stiff_steps >= dop853::NON_STIFF_STEPS {
+                    self.stiff_steps = 0;
+                }
+            }
+        }
     }
 
     /// One trial step of size `h` ending at `t_new` with the resolved pair.
@@ -318,6 +370,8 @@ impl<const N: usize> Dopri5<N> {
                     if !all_finite(&f_new) {
                         finite = false;
                         err = f64::INFINITY;
+                    } else if !fixed {
+                        self.watch_stiffness(h, &trial, &f_new);
                     }
                 }
                 Attempt {
@@ -591,6 +645,10 @@ impl<const N: usize> Dopri5<N> {
                 observer(&view)
             };
             self.dense = Some(dense);
+            if self.stiff_steps >= dop853::STIFF_STEPS && self.method == Method::Dop853 {
+                self.switch_to(Method::Dopri5);
+                self.stats.stiff_switches = self.stats.stiff_switches.saturating_add(1);
+            }
 
             if let Some(term) = terminal {
                 return Ok(Outcome::TerminalEvent(term));

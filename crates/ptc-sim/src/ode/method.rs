@@ -15,7 +15,9 @@ use core::str::FromStr;
 ///   tolerances on smooth stretches: its error falls as `h⁸`.
 /// * [`Method::Auto`]: [`Method::Dop853`] if the relative tolerance is below
 ///   [`AUTO_DOP853_BELOW`], [`Method::Dopri5`] otherwise
-///   ([`resolve`](Self::resolve)).
+///   ([`resolve`](Self::resolve)); starting with DOP853 it switches to
+///   Dormand–Prince 5(4) when Hairer's stiffness test fires (15 steps at the
+///   stability limit, `|hλ| > 6.1`), until the next restart.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum Method {
     /// Pick by tolerance (see [`resolve`](Self::resolve)).
@@ -32,10 +34,15 @@ pub enum Method {
 /// tolerance is below this value.
 ///
 /// Work per unit time of the two pairs scales as `evals/step · rtol^(-1/q)`
-/// with `q = 5` (Dopri5) and `q = 8` (DOP853); with 6 against 12 evaluations
-/// per step the two lines cross near `rtol ≈ 1e-7` on smooth problems (as
-/// Hairer, Nørsett and Wanner's work–precision diagrams show, §II.10).
-pub const AUTO_DOP853_BELOW: f64 = 1e-7;
+/// with `q = 5` (Dopri5) and `q = 8` (DOP853), 6 against 12 evaluations per
+/// step; where the lines cross depends on how smooth the problem is. On the
+/// paper's closed loops (evaluations summed over each example's initial
+/// states, atol = rtol/100) DOP853 is ahead on Ex:Linear at every rtol from
+/// 1e-6 down, level or ahead on all three examples at 1e-9 and 1e-10, and
+/// behind at 1e-8 on Ex:Polyakov (the sign law limits its steps) and on
+/// Ex:Basin1 with a converged-state cut-off at 1e-9 (the sweep's
+/// settings): the threshold lies between 1e-9 and 1e-8.
+pub const AUTO_DOP853_BELOW: f64 = 5e-9;
 
 impl Method {
     /// The concrete pair for a run whose smallest relative tolerance is
@@ -102,6 +109,8 @@ mod tests {
     #[test]
     fn auto_resolves_by_tolerance() {
         assert_eq!(Method::Auto.resolve(1e-10), Method::Dop853);
+        assert_eq!(Method::Auto.resolve(1e-9), Method::Dop853);
+        assert_eq!(Method::Auto.resolve(1e-8), Method::Dopri5);
         assert_eq!(Method::Auto.resolve(1e-7), Method::Dopri5);
         assert_eq!(Method::Auto.resolve(1e-6), Method::Dopri5);
         assert_eq!(Method::Dopri5.resolve(1e-12), Method::Dopri5);

@@ -30,6 +30,10 @@ pub struct Stats {
     /// themselves (DOP853's three extra stages per interpolant built; 0 for
     /// Dormand–Prince 5(4)).
     pub dense_evals: usize,
+    /// Switches from DOP853 to Dormand–Prince 5(4) on detected stiffness
+    /// ([`Method::Auto`](super::Method::Auto) only; each restart begins with
+    /// DOP853 again).
+    pub stiff_switches: usize,
     /// Number of evaluations of event functions `g(t, y)`.
     pub event_evals: usize,
 }

@@ -116,3 +116,34 @@ fn polyakov_under_both_pairs() {
         check("polyakov autonomous", &aut, &sine(), x0, 12.0, None, 1e-9);
     }
 }
+
+/// Ex:Basin1 run past convergence without the cut-off, where the law is
+/// stiff near the origin: `Method::Auto` starts with DOP853, detects the
+/// stiffness and switches to Dormand–Prince 5(4), costing fewer
+/// evaluations than either pair alone, with the same settling times as
+/// DOP853 (the switch comes after them).
+#[test]
+fn basin_past_convergence_switches_on_stiffness() {
+    let ctrl = examples::basin::<f64>().unwrap();
+    let zero = BuiltinDisturbance::Zero;
+    for x0 in BASIN_X0 {
+        let opts = |method| SimOptions {
+            method,
+            ..tight_options(64.0, vec![1e-3, 1e-6], None)
+        };
+        let r = |m| simulate(&ctrl, &zero, SVector::from(x0), &opts(m)).unwrap();
+        let (auto, d8, d5) = (r(Method::Auto), r(Method::Dop853), r(Method::Dopri5));
+        eprintln!(
+            "basin to 64 {x0:?}: auto {} evals ({} switch), dop853 {}, dopri5 {}",
+            auto.stats.ode.rhs_evals,
+            auto.stats.ode.stiff_switches,
+            d8.stats.ode.rhs_evals,
+            d5.stats.ode.rhs_evals
+        );
+        assert!(auto.stats.ode.stiff_switches >= 1);
+        assert_eq!(d8.stats.ode.stiff_switches, 0, "only Auto switches");
+        assert!(auto.stats.ode.rhs_evals < d8.stats.ode.rhs_evals);
+        assert!(auto.stats.ode.rhs_evals < d5.stats.ode.rhs_evals);
+        assert_eq!(auto.settling_time(1e-6), d8.settling_time(1e-6));
+    }
+}
