@@ -26,7 +26,7 @@ py="$venv/bin/python"
 # Test requirements (no network traffic when they are already satisfied).
 "$py" -m pip install --quiet --disable-pip-version-check \
     "maturin>=1.9,<2" "numpy>=1.24" "pytest>=8" "hypothesis>=6.100" "mypy>=1.10" \
-    "matplotlib>=3.7" "pandas>=2.0" \
+    "matplotlib>=3.7" "pandas>=2.0" "control==0.10.2" \
     "dask==2026.8.0" "distributed==2026.8.0" "scipy==1.17.1" "tqdm==4.70.1"
 
 start=$(date +%s)
