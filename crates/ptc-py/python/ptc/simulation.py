@@ -16,7 +16,7 @@ from typing import Any, Literal, SupportsFloat, overload
 import numpy as np
 import numpy.typing as npt
 
-from . import _ptc
+from . import _ptc, plotting
 from ._ptc import AutonomousController, Disturbance, PredefinedTimeController
 
 __all__ = ["Divergence", "Failures", "SimulationResult", "SweepResult", "Trajectory", "simulate", "sweep"]
@@ -108,40 +108,26 @@ class Trajectory:
         hit = np.nonzero(norms <= eps)[0]
         return float(self.t[hit[0]]) if hit.size else None
 
-    def plot(self, title: str | None = None) -> Any:
-        """A matplotlib figure: one row per ``x_i(t)``, then ``u(t)`` on a
-        symlog axis, with a dashed line at ``t0 + Tc``. Needs matplotlib
-        (``pip install matplotlib``, or the ``ptc[plot]`` extra).
+    def plot(
+        self,
+        title: str | None = None,
+        *,
+        kind: Literal["states", "norm", "control"] = "states",
+        ax: Any = None,
+        eps: float = 1e-3,
+        time_unit: str = "s",
+    ) -> Any:
+        """A matplotlib figure of the run (needs matplotlib: ``pip install
+        matplotlib``, or the ``ptc[plot]`` extra).
+
+        ``kind="states"``: one row per ``x_i(t)``, then ``u(t)`` (symlog);
+        ``"norm"``: ``||x||_2`` on a log axis with the settling time at ``eps``
+        marked; ``"control"``: ``u(t)``. A dashed line marks ``t0 + Tc``.
+        ``ax``: the axes to draw on (one, or ``n + 1`` for ``"states"``);
+        ``time_unit`` labels the time axis. Returns the figure without showing
+        it (once in a notebook). See :func:`ptc.plotting.plot`.
         """
-        try:
-            import matplotlib.pyplot as plt
-        except ImportError as e:  # pragma: no cover - depends on the venv
-            raise ImportError(
-                "plot() needs matplotlib, which is not installed: "
-                "pip install matplotlib (or the ptc[plot] extra)"
-            ) from e
-        n = self.n
-        fig, axes = plt.subplots(n + 1, 1, sharex=True, figsize=(7.0, 1.7 * (n + 1)), squeeze=False)
-        rows = [axes[i, 0] for i in range(n + 1)]
-        for i in range(n):
-            rows[i].plot(self.t, self.x[:, i], lw=1.2)
-            rows[i].set_ylabel(f"$x_{i + 1}$")
-        rows[n].plot(self.t, self.u, lw=1.0, color="C3")
-        rows[n].set_yscale("symlog", linthresh=1.0)
-        rows[n].set_ylabel("$u$")
-        rows[n].set_xlabel("$t$")
-        if self.tc is not None:
-            for ax in rows:
-                ax.axvline(self.tc, ls="--", lw=0.8, color="k")
-            rows[0].annotate(
-                "$T_c$", (self.tc, 1.0), xycoords=("data", "axes fraction"), ha="right", va="top"
-            )
-        for ax in rows:
-            ax.grid(True, alpha=0.3)
-        if title is not None:
-            rows[0].set_title(title)
-        fig.tight_layout()
-        return fig
+        return plotting.plot(self, kind=kind, ax=ax, title=title, eps=eps, time_unit=time_unit)
 
     def to_pandas(self) -> Any:
         """A pandas DataFrame with columns ``time`` (python-control's name

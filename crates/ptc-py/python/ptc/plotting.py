@@ -1,0 +1,156 @@
+"""Figures of a run: what :meth:`ptc.Trajectory.plot` draws.
+
+Three kinds:
+
+* ``"states"``: one row per ``x_i(t)``, then ``u(t)`` on a symlog axis;
+* ``"norm"``: ``||x(t)||_2`` on a log axis, with the settling time at ``eps``
+  (a dot and a dotted line) and ``t0 + Tc`` marked;
+* ``"control"``: ``u(t)`` on a symlog axis.
+
+Every kind marks ``t0 + Tc`` with a dashed line and labels it inside the top
+axes (never clipped), and puts ``time_unit`` on the time axis. The figure is
+returned, not shown. In a Jupyter notebook (matplotlib's inline backend) a new
+figure is detached from pyplot, so that the cell shows it once, as its value;
+elsewhere it stays a pyplot figure (``plt.show()`` shows it).
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any, Literal
+
+import numpy as np
+
+if TYPE_CHECKING:
+    from .simulation import Trajectory
+
+__all__ = ["KINDS", "plot"]
+
+_Kind = Literal["states", "norm", "control"]
+KINDS: tuple[str, ...] = ("states", "norm", "control")
+"""The values of ``kind``."""
+
+
+def _pyplot() -> Any:
+    try:
+        import matplotlib.pyplot as plt
+    except ImportError as e:  # pragma: no cover - depends on the venv
+        raise ImportError(
+            "plot() needs matplotlib, which is not installed: "
+            "pip install matplotlib (or the ptc[plot] extra)"
+        ) from e
+    return plt
+
+
+def _detach_in_notebook(plt: Any, fig: Any) -> None:
+    """Close ``fig`` in pyplot under the inline backend: the notebook then
+    displays it once, as the cell's value, instead of twice."""
+    if "inline" in str(plt.get_backend()).lower():
+        plt.close(fig)
+
+
+def _axes_for(plt: Any, ax: Any, rows: int, kind: str) -> tuple[Any, list[Any], bool]:
+    """The figure and ``rows`` axes to draw on, and whether they are new."""
+    if ax is None:
+        fig, grid = plt.subplots(rows, 1, sharex=True, figsize=(7.0, 1.7 * rows + 0.6), squeeze=False)
+        return fig, [grid[i, 0] for i in range(rows)], True
+    axes = list(np.ravel(np.asarray(ax, dtype=object)))
+    if len(axes) != rows:
+        raise ValueError(f"ax: kind={kind!r} draws on {rows} axes, got {len(axes)}")
+    return axes[0].figure, axes, False
+
+
+def _mark_tc(axes: list[Any], tc: float | None) -> None:
+    if tc is None:
+        return
+    for a in axes:
+        a.axvline(tc, ls="--", lw=0.8, color="k")
+    axes[0].text(
+        tc, 0.97, r" $t_0 + T_c$", transform=axes[0].get_xaxis_transform(), ha="left", va="top", fontsize=9
+    )
+
+
+def _control_row(a: Any, t: Any, u: Any) -> None:
+    a.plot(t, u, lw=1.0, color="C3")
+    a.set_yscale("symlog", linthresh=1.0)
+    a.set_ylabel("$u$")
+
+
+def plot(
+    traj: Trajectory,
+    *,
+    kind: _Kind = "states",
+    ax: Any = None,
+    title: str | None = None,
+    eps: float = 1e-3,
+    time_unit: str = "s",
+) -> Any:
+    """Draw ``traj``; see the module's doc for the kinds.
+
+    Parameters
+    ----------
+    traj
+        The run.
+    kind
+        ``"states"`` (default), ``"norm"`` or ``"control"``.
+    ax
+        Axes to draw on: one for ``"norm"`` and ``"control"``, ``n + 1`` (a
+        sequence or an array) for ``"states"``; ``None``: a new figure.
+    title
+        A title over the top axes.
+    eps
+        The settling threshold marked by ``kind="norm"``.
+    time_unit
+        The unit of the time axis (``"s"``); ``""`` for none.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure drawn on (``ax``'s, when given).
+
+    Raises
+    ------
+    ValueError
+        An unknown ``kind``, a wrong number of axes, or an ``eps`` that is not
+        finite and positive.
+    ImportError
+        matplotlib is not installed.
+    """
+    if kind not in KINDS:
+        raise ValueError(f"kind: must be one of {', '.join(map(repr, KINDS))}, got {kind!r}")
+    if not (np.isfinite(eps) and eps > 0.0):
+        raise ValueError(f"eps: must be finite and > 0, got {eps!r}")
+    plt = _pyplot()
+    rows = traj.n + 1 if kind == "states" else 1
+    fig, axes, new = _axes_for(plt, ax, rows, kind)
+    t = traj.t
+    if kind == "states":
+        for i in range(traj.n):
+            axes[i].plot(t, traj.x[:, i], lw=1.2)
+            axes[i].set_ylabel(f"$x_{i + 1}$")
+        _control_row(axes[-1], t, traj.u)
+    elif kind == "control":
+        _control_row(axes[0], t, traj.u)
+    else:
+        norms = np.sqrt(np.sum(traj.x * traj.x, axis=1))
+        shown = np.where(norms > 0.0, norms, np.nan)  # log axis: the exact origin is not drawn
+        a = axes[0]
+        a.plot(t, shown, lw=1.2)
+        a.set_yscale("log")
+        a.set_ylabel(r"$\|x\|_2$")
+        a.axhline(eps, ls=":", lw=0.8, color="C2")
+        settle = traj.settling_time(eps)
+        if settle is not None:
+            a.axvline(settle, ls=":", lw=0.8, color="C2")
+            a.plot([settle], [eps], "o", color="C2", ms=4, label=f"settled ({eps:g}) at {settle:.4g}")
+            a.legend(loc="lower left", fontsize=8)
+    _mark_tc(axes, traj.tc)
+    unit = f" [{time_unit}]" if time_unit else ""
+    axes[-1].set_xlabel(f"$t${unit}")
+    for a in axes:
+        a.grid(True, alpha=0.3)
+    if title is not None:
+        axes[0].set_title(title)
+    if new:
+        fig.tight_layout()
+        _detach_in_notebook(plt, fig)
+    return fig
