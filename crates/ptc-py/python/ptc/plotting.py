@@ -25,7 +25,6 @@ if TYPE_CHECKING:
 
 __all__ = ["KINDS", "plot"]
 
-_Kind = Literal["states", "norm", "control"]
 KINDS: tuple[str, ...] = ("states", "norm", "control")
 """The values of ``kind``."""
 
@@ -78,7 +77,7 @@ def _control_row(a: Any, t: Any, u: Any) -> None:
 def plot(
     traj: Trajectory,
     *,
-    kind: _Kind = "states",
+    kind: Literal["states", "norm", "control"] = "states",
     ax: Any = None,
     title: str | None = None,
     eps: float = 1e-3,
