@@ -386,10 +386,25 @@ def test_to_pandas() -> None:
     r = ptc.simulate(examples.linear(), LINEAR_X0[0], 11.0)
     df = r.to_pandas()
     assert isinstance(df, pd.DataFrame)
-    assert list(df.columns) == ["time", "x1", "x2", "x3", "u", "kappa", "tau", "phase", "mode"]
+    assert list(df.columns) == ["time", "x1", "x2", "x3", "u", "delta", "kappa", "tau", "phase", "mode"]
     assert len(df) == len(r.t)
     np.testing.assert_array_equal(df["x2"].to_numpy(), r.x[:, 1])
     np.testing.assert_array_equal(df["time"].to_numpy(), r.time)
+
+
+def test_delta_is_recorded() -> None:
+    """delta(t) at the recorded times: the disturbance the run applied, for a
+    built-in one and for a Python callable; read-only, on the grid too."""
+    dist = ptc.disturbance.sine(1.0, 5.0)
+    r = ptc.simulate(examples.polyakov(), [1.0, 1.0], 3.0, disturbance=dist, grid_dt=0.1)
+    np.testing.assert_array_equal(r.delta, [dist(t) for t in r.t])
+    np.testing.assert_allclose(r.delta, np.sin(2 * np.pi * r.t / 5.0), rtol=0, atol=1e-15)
+    assert not r.delta.flags.writeable
+    assert r.grid is not None
+    np.testing.assert_array_equal(r.grid.delta, [dist(t) for t in r.grid.t])
+    np.testing.assert_array_equal(r.inputs[1], r.delta)
+    calls = ptc.simulate(examples.polyakov(), [1.0, 1.0], 1.0, disturbance=lambda t: 0.5 * t)
+    np.testing.assert_array_equal(calls.delta, 0.5 * calls.t)
 
 
 def test_time_response_shapes() -> None:
@@ -397,14 +412,15 @@ def test_time_response_shapes() -> None:
     r = ptc.simulate(examples.linear(), LINEAR_X0[0], 11.0, grid_dt=0.5)
     m, n = len(r), r.n
     assert r.time is r.t and r.time.shape == (m,)
-    assert r.states.shape == (n, m) and r.inputs.shape == (1, m)
+    assert r.states.shape == (n, m) and r.inputs.shape == (2, m)
     assert r.outputs.shape == (n + 1, m)
     np.testing.assert_array_equal(r.states, r.x.T)
     np.testing.assert_array_equal(r.inputs[0], r.u)
+    np.testing.assert_array_equal(r.inputs[1], 0.0)  # no disturbance
     np.testing.assert_array_equal(r.outputs[:n], r.x.T)
     np.testing.assert_array_equal(r.outputs[n], r.u)
     # The views share the recorded samples; outputs is a copy.
-    assert np.shares_memory(r.states, r.x) and np.shares_memory(r.inputs, r.u)
+    assert np.shares_memory(r.states, r.x) and not np.shares_memory(r.inputs, r.u)
     assert not np.shares_memory(r.outputs, r.x)
     g = r.grid
     assert g is not None

@@ -33,12 +33,16 @@ class Trajectory:
     ``"after"``) and ``mode`` (``"free"``, ``"sliding"``, ``"at_origin"``,
     ``"sampled"``) (lists of str).
 
+    :attr:`delta` is the matched disturbance ``delta(t)`` at the recorded
+    times (the run's disturbance is a function of ``t`` alone, so this is what
+    the simulator applied there).
+
     The same samples shaped like python-control's ``TimeResponseData`` (and
     scipy's ``solve_ivp`` result), one row per signal, one column per sample:
     :attr:`time` (``t``), :attr:`states` (``x.T``, shape ``(n, len(t))``),
-    :attr:`inputs` (``u``, shape ``(1, len(t))``) and :attr:`outputs`
-    (``x.T`` over ``u``, shape ``(n + 1, len(t))``). ``t``, ``x`` and ``u``
-    stay as the sample-major aliases.
+    :attr:`inputs` (``u`` over ``delta``, shape ``(2, len(t))``) and
+    :attr:`outputs` (``x.T`` over ``u``, shape ``(n + 1, len(t))``). ``t``,
+    ``x`` and ``u`` stay as the sample-major aliases.
     """
 
     t: _Array
@@ -51,7 +55,11 @@ class Trajectory:
     #: ``t0 + Tc`` of a predefined-time controller (``None`` for an autonomous one).
     tc: float | None
 
-    def __init__(self, data: dict[str, Any], tc: float | None = None) -> None:
+    def __init__(
+        self, data: dict[str, Any], tc: float | None = None, disturbance: _Dist = None
+    ) -> None:
+        self._disturbance = disturbance
+        self._delta: _Array | None = None
         self.t = data["t"]
         self.x = data["x"]
         self.u = data["u"]
@@ -81,17 +89,29 @@ class Trajectory:
         return self.x.T
 
     @property
+    def delta(self) -> _Array:
+        """``delta(t)`` at the recorded times, shape ``(len(t),)`` (zeros
+        without a disturbance; computed once, on first use)."""
+        if self._delta is None:
+            d = self._disturbance
+            if d is None:
+                self._delta = np.zeros(len(self.t))
+            else:
+                self._delta = np.fromiter((float(d(float(t))) for t in self.t), dtype=np.float64, count=len(self.t))
+            self._delta.setflags(write=False)
+        return self._delta
+
+    @property
     def inputs(self) -> _Array:
-        """The plant input ``u(t)`` as one row: shape ``(1, len(t))`` (a view
-        of :attr:`u`)."""
-        return self.u.reshape(1, -1)
+        """The closed loop's inputs, one row each: the control ``u(t)`` over
+        the disturbance :attr:`delta`, shape ``(2, len(t))`` (a new array)."""
+        return np.vstack((self.u, self.delta))
 
     @property
     def outputs(self) -> _Array:
         """The outputs of the closed loop, ``y = (x_1, ..., x_n, u)``: the
-        :attr:`states` over the :attr:`inputs`, shape ``(n + 1, len(t))`` (a
-        new array)."""
-        return np.vstack((self.states, self.inputs))
+        :attr:`states` over ``u``, shape ``(n + 1, len(t))`` (a new array)."""
+        return np.vstack((self.states, self.u))
 
     def settling_time(self, eps: float) -> float | None:
         """The first recorded time with ``||x(t)||_2 <= eps`` (``None``: never).
@@ -131,7 +151,7 @@ class Trajectory:
 
     def to_pandas(self) -> Any:
         """A pandas DataFrame with columns ``time`` (python-control's name
-        for :attr:`t`), ``x1`` ... ``xn``, ``u``, ``kappa``, ``tau``,
+        for :attr:`t`), ``x1`` ... ``xn``, ``u``, ``delta``, ``kappa``, ``tau``,
         ``phase``, ``mode``, one row per sample. Needs pandas
         (``pip install pandas``, or the ``ptc[pandas]`` extra)."""
         try:
@@ -144,7 +164,7 @@ class Trajectory:
         cols: dict[str, Any] = {"time": self.t}
         for i in range(self.n):
             cols[f"x{i + 1}"] = self.x[:, i]
-        cols.update(u=self.u, kappa=self.kappa, tau=self.tau, phase=self.phase, mode=self.mode)
+        cols.update(u=self.u, delta=self.delta, kappa=self.kappa, tau=self.tau, phase=self.phase, mode=self.mode)
         return pd.DataFrame(cols)
 
     def __repr__(self) -> str:
@@ -260,15 +280,15 @@ class SimulationResult(Trajectory):
     sim_mode: str
     divergence: Divergence | None
 
-    def __init__(self, data: dict[str, Any], tc: float | None = None) -> None:
-        super().__init__(data["steps"], tc)
+    def __init__(self, data: dict[str, Any], tc: float | None = None, disturbance: _Dist = None) -> None:
+        super().__init__(data["steps"], tc, disturbance)
         self.settling = dict(data["settling"])
         self.max_abs_u = float(data["max_abs_u"])
         self.max_kappa = float(data["max_kappa"])
         self.x_end = data["x_end"]
         self.stats = dict(data["stats"])
         self.notes = list(data["notes"])
-        self.grid = None if data["grid"] is None else Trajectory(data["grid"], tc)
+        self.grid = None if data["grid"] is None else Trajectory(data["grid"], tc, disturbance)
         self.sim_mode = str(data["mode"])
         div = data["divergence"]
         self.divergence = None if div is None else Divergence(**div)
@@ -390,7 +410,7 @@ def simulate(
         controller, x0, float(t_end), disturbance, mode, h, rtol, atol, t_start, origin_cutoff,
         grid_dt, noise, u_sat, eps, divergence_bound, discretization, method
     )
-    return SimulationResult(data, _tc_of(controller))
+    return SimulationResult(data, _tc_of(controller), disturbance)
 
 
 class Failures(Sequence[str]):
