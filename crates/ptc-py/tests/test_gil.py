@@ -82,9 +82,9 @@ def test_chunked_batch_equals_row_by_row() -> None:
 
 
 def test_simulate_releases_the_gil() -> None:
-    # a long forced run (about 1.6e5 steps)
+    # a long forced run (about 1e6 steps: long enough to time with DOP853)
     ctrl, dist = examples.linear(), ptc.disturbance.sine(1.0, 5.0)
-    assert_releases_gil(lambda: ptc.simulate(ctrl, np.ones(3), 2000.0, disturbance=dist))
+    assert_releases_gil(lambda: ptc.simulate(ctrl, np.ones(3), 20000.0, disturbance=dist))
 
 
 def test_sampled_simulate_releases_the_gil() -> None:
