@@ -34,4 +34,5 @@ pub mod dispatch;
 pub mod disturbance;
 pub mod dynamic;
 pub mod ode;
+pub mod plant;
 pub mod sweep;

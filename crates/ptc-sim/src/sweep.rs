@@ -203,6 +203,26 @@ where
 
 /// The options of every run of a sweep for `eps`: `eps` among the settling
 /// thresholds, no step log, no output grid.
+/// A sweep of any run `run(x0, opts)` over `x0s` (e.g. a plant's closed
+/// loop, [`crate::plant`]): `opts` with `eps` among its settling thresholds
+/// and nothing recorded, in parallel as [`sweep`].
+#[allow(clippy::too_many_arguments)]
+pub fn sweep_with<const N: usize, F>(
+    x0s: &[SVector<f64, N>],
+    opts: &SimOptions,
+    eps: f64,
+    ubst: Option<f64>,
+    threads: Option<usize>,
+    progress: Option<&(dyn Fn(usize, usize) + Sync)>,
+    run: F,
+) -> Result<SweepResult<N>, String>
+where
+    F: Fn(SVector<f64, N>, &SimOptions) -> Result<SimResult<N>, SimError> + Sync,
+{
+    let opts = sweep_options(opts, eps)?;
+    sweep_runs(x0s, eps, ubst, threads, progress, |x0| run(x0, &opts))
+}
+
 fn sweep_options(opts: &SimOptions, eps: f64) -> Result<SimOptions, String> {
     let mut opts = opts.clone();
     if !opts.settle_eps.contains(&eps) {

@@ -28,9 +28,9 @@
 //! until a switch time or the origin (the law's reaching term dominates the
 //! disturbance, `ζ >= L`).
 
+use super::chain_dynamics::{ChainDynamics, IntegratorChain};
 use super::events::{EventKind, EventPlan, SegmentEvents};
 use super::options::SimOptions;
-use super::plant::chain;
 use super::recorder::{Recorder, Sample};
 use super::result::{Mode, SimError, SimResult, SimStats};
 use super::root_solver::{side_of, RootSolver};
@@ -62,8 +62,10 @@ fn sample<const N: usize>(t: f64, x: &SVector<f64, N>, u: f64, mode: Mode) -> Sa
 }
 
 /// Shared context of one run.
-struct Run<'a, C: ?Sized, D: ?Sized, const N: usize> {
+struct Run<'a, C: ?Sized, P: ?Sized, D: ?Sized, const N: usize> {
     ctrl: &'a C,
+    /// The closed loop in the controller's coordinates.
+    plant: &'a P,
     dist: &'a D,
     /// `dist.is_zero()`, asked once (`δ` is then not evaluated per RHS call).
     dist_zero: bool,
@@ -102,8 +104,12 @@ struct LastControl<const N: usize> {
     u: f64,
 }
 
-impl<C: SwitchingController<f64, N> + ?Sized, D: Disturbance + ?Sized, const N: usize>
-    Run<'_, C, D, N>
+impl<
+        C: SwitchingController<f64, N> + ?Sized,
+        P: ChainDynamics<N> + ?Sized,
+        D: Disturbance + ?Sized,
+        const N: usize,
+    > Run<'_, C, P, D, N>
 {
     fn sigma(&self, t: f64, x: &SVector<f64, N>) -> Option<f64> {
         self.sigma_evals.set(self.sigma_evals.get() + 1);
@@ -134,7 +140,13 @@ impl<C: SwitchingController<f64, N> + ?Sized, D: Disturbance + ?Sized, const N: 
         } else {
             self.dist.eval(t)
         };
-        chain(x, self.eval_control(t, x, side) + delta)
+        self.plant
+            .rhs(t, x, self.eval_control(t, x, side), delta)
+    }
+
+    /// `π(t)`, the disturbance at the chain's input at `(t, x)`.
+    fn chain_disturbance(&self, t: f64, x: &SVector<f64, N>) -> f64 {
+        self.plant.chain_disturbance(t, x, self.dist.eval(t))
     }
 
     /// The next switch time strictly after `t`.
@@ -211,7 +223,7 @@ impl<C: SwitchingController<f64, N> + ?Sized, D: Disturbance + ?Sized, const N: 
             full,
             self.next_switch(t),
             |ts, x| self.on_surface(ts, x),
-            |ts| self.dist.eval(ts),
+            |ts| self.chain_disturbance(ts, full),
         );
         self.roots.restore(start);
         u
@@ -267,6 +279,26 @@ where
     C: SwitchingController<f64, N> + ?Sized,
     D: Disturbance + ?Sized,
 {
+    simulate_on(ctrl, &IntegratorChain, dist, x0, opts)
+}
+
+/// [`simulate`] with the closed loop `e' = plant.rhs(t, e, u(t, e), δ(t))`
+/// in the controller's coordinates `e` (from `e0`): the recorded states are
+/// `e` and the recorded control is the controller's output (the equivalent
+/// control while sliding, `−π` at the origin). With [`IntegratorChain`] it
+/// is [`simulate`].
+pub fn simulate_on<C, P, D, const N: usize>(
+    ctrl: &C,
+    plant: &P,
+    dist: &D,
+    x0: SVector<f64, N>,
+    opts: &SimOptions,
+) -> Result<SimResult<N>, SimError>
+where
+    C: SwitchingController<f64, N> + ?Sized,
+    P: ChainDynamics<N> + ?Sized,
+    D: Disturbance + ?Sized,
+{
     opts.validate().map_err(SimError::InvalidInput)?;
     if x0.iter().any(|v| !v.is_finite()) {
         return Err(SimError::InvalidInput("x0 must be finite".into()));
@@ -283,6 +315,7 @@ where
     switches.dedup();
     let run = Run {
         ctrl,
+        plant,
         dist,
         dist_zero: dist.is_zero(),
         switches: switches.clone(),
@@ -337,9 +370,11 @@ where
             let samples = 200usize;
             for j in 1..=samples {
                 let tj = t_now + (seg_end - t_now) * j as f64 / samples as f64;
-                rec.point(ctrl, sample(tj, &zero, -dist.eval(tj), mode));
+                rec.point(ctrl, sample(tj, &zero, -run.chain_disturbance(tj, &zero), mode));
             }
-            rec.grid_until(ctrl, seg_end, mode.into(), |tg| (zero, -dist.eval(tg)));
+            rec.grid_until(ctrl, seg_end, mode.into(), |tg| {
+                (zero, -run.chain_disturbance(tg, &zero))
+            });
             t_now = seg_end;
             x_now = zero;
             if t_now >= t_end {
@@ -564,8 +599,8 @@ where
 /// The control applied at `(t, x)` in `mode` (at every recorded point, not
 /// only at the start of a segment): the equivalent control while sliding,
 /// `−δ` at the origin, the law held on `side` otherwise.
-fn applied_control<C, D, const N: usize>(
-    run: &Run<'_, C, D, N>,
+fn applied_control<C, P, D, const N: usize>(
+    run: &Run<'_, C, P, D, N>,
     mode: Mode,
     side: f64,
     t: f64,
@@ -573,11 +608,12 @@ fn applied_control<C, D, const N: usize>(
 ) -> f64
 where
     C: SwitchingController<f64, N> + ?Sized,
+    P: ChainDynamics<N> + ?Sized,
     D: Disturbance + ?Sized,
 {
     match mode {
         Mode::Sliding => run.equivalent_control(t, x),
-        Mode::AtOrigin => -run.dist.eval(t),
+        Mode::AtOrigin => -run.chain_disturbance(t, x),
         _ => run.control(t, x, side),
     }
 }

@@ -10,11 +10,13 @@
 //! slowly, the loop diverges: the run is then stopped and the result says
 //! where, when and why ([`Divergence`]).
 
+use super::chain_dynamics::IntegratorChain;
 use super::divergence::{
     Divergence, DivergenceReason, DEFAULT_DIVERGENCE_RATIO, OVERFLOW_HEADROOM,
 };
+use super::held_plant::HeldPlant;
 use super::options::SimOptions;
-use super::plant::{chain, chain_zoh_step};
+use super::plant::chain_zoh_step;
 use super::recorder::{Recorder, Sample};
 use super::result::{Regime, SimError, SimResult, SimStats};
 use crate::disturbance::{uniform_pm1, Disturbance};
@@ -147,9 +149,19 @@ fn state_diverged<const N: usize>(x: &SVector<f64, N>, bound: f64) -> Option<Div
 /// period `[t, t + dt]` failed: the first component of `x`, or of its
 /// undisturbed zero-order-hold step under the held `u`, that is not finite
 /// or exceeds `f64::MAX / OVERFLOW_HEADROOM`.
-fn state_overflowed<const N: usize>(x: &SVector<f64, N>, u: f64, dt: f64) -> Option<usize> {
+fn state_overflowed<const N: usize>(
+    x: &SVector<f64, N>,
+    u: f64,
+    dt: f64,
+    chain_plant: bool,
+) -> Option<usize> {
     let level = f64::MAX / OVERFLOW_HEADROOM;
-    let next = chain_zoh_step(x, u, dt);
+    // A plant other than the chain is judged on its state alone.
+    let next = if chain_plant {
+        chain_zoh_step(x, u, dt)
+    } else {
+        *x
+    };
     x.iter()
         .zip(next.iter())
         .position(|(a, b)| !(a.abs() <= level && b.abs() <= level))
@@ -220,6 +232,31 @@ where
     C: Controller<f64, N> + ?Sized,
     D: Disturbance + ?Sized,
 {
+    simulate_sampled_on(ctrl, &IntegratorChain, dist, x0, opts, sampling)
+}
+
+/// [`simulate_sampled`] for the plant `plant` ([`HeldPlant`]): the plant's
+/// own state `x` (from `x0`) is stepped between samples with its input `u`
+/// held, the measurement noise is added to `x`, the controller sees
+/// `e = plant.error(t_k, x̃_k)`, and `u_k = plant.input(t_k, x̃_k, w_k)` is
+/// saturated at `u_sat`. The recorded states are `x` and the recorded
+/// control is `u`; the settling times are on `‖e‖₂` of the true state. The
+/// implicit discretization is for the chain plant only (an
+/// [`SimError::InvalidInput`] otherwise). With [`IntegratorChain`] it is
+/// [`simulate_sampled`].
+pub fn simulate_sampled_on<C, P, D, const N: usize>(
+    ctrl: &C,
+    plant: &P,
+    dist: &D,
+    x0: SVector<f64, N>,
+    opts: &SimOptions,
+    sampling: &SampledOptions,
+) -> Result<SimResult<N>, SimError>
+where
+    C: Controller<f64, N> + ?Sized,
+    P: HeldPlant<N> + ?Sized,
+    D: Disturbance + ?Sized,
+{
     opts.validate().map_err(SimError::InvalidInput)?;
     sampling
         .validate(opts.t_end - opts.t_start)
@@ -238,12 +275,21 @@ where
     let h = sampling.h;
     let implicit = match sampling.discretization {
         Discretization::Explicit => None,
+        Discretization::Implicit if !plant.is_chain() => {
+            return Err(SimError::InvalidInput(
+                "implicit discretization: only for the chain of integrators (this plant is not one)"
+                    .into(),
+            ))
+        }
         Discretization::Implicit => Some(
             ImplicitController::new(ByRef(ctrl), h)
                 .map_err(|e| SimError::InvalidInput(format!("implicit discretization: {e}")))?,
         ),
     };
-    let exact = dist.is_zero();
+    let exact = dist.is_zero()
+        && plant
+            .exact_step(opts.t_start, &x0, 0.0, sampling.h)
+            .is_some();
     let mut ode = if exact {
         None
     } else {
@@ -287,7 +333,7 @@ where
         if k.is_multiple_of(CANCEL_CHECK_INTERVAL as u64) && cancelled(opts.cancel.as_ref()) {
             return Err(SimError::Cancelled { t });
         }
-        let norm = x.norm();
+        let norm = plant.error(t, &x).norm();
         rec.settle_within(t, norm);
         if norm < watch.min_norm {
             (watch.min_norm, watch.t_min) = (norm, t);
@@ -299,10 +345,11 @@ where
                 *m += a * uniform_pm1(seed, idx);
             }
         }
-        let d = ctrl.diagnostics(t, &measured);
+        let e = plant.error(t, &measured);
+        let d = ctrl.diagnostics(t, &e);
         let mut u = match &implicit {
-            Some(imp) => imp.control(t, &measured),
-            None => d.u,
+            Some(imp) => imp.control(t, &e),
+            None => plant.input(t, &measured, d.u),
         };
         if let Some(s) = sampling.u_sat {
             if u.abs() > s {
@@ -333,14 +380,16 @@ where
         }
         let t_next = t_next.min(opts.t_end);
         x = match ode.as_mut() {
-            None => chain_zoh_step(&x, u, t_next - t),
+            None => plant
+                .exact_step(t, &x, u, t_next - t)
+                .unwrap_or(x),
             Some(ode) => {
                 ode.invalidate_derivative();
-                let mut rhs = |tt: f64, xx: &SVector<f64, N>| chain(xx, u + dist.eval(tt));
+                let mut rhs = |tt: f64, xx: &SVector<f64, N>| plant.rhs(tt, xx, u, dist.eval(tt));
                 match ode.advance(&mut rhs, t_next, &mut [], |_| Control::Continue) {
                     Ok(Outcome::Finished) => *ode.y(),
                     Err(e @ (OdeError::StepSizeUnderflow { .. } | OdeError::NonFinite { .. })) => {
-                        match state_overflowed(&x, u, t_next - t) {
+                        match state_overflowed(&x, u, t_next - t, plant.is_chain()) {
                             Some(i) => {
                                 let reason = DivergenceReason::StateOverflow(i);
                                 divergence = Some(watch.report(t, reason, &x, u, rec.max_kappa()));

@@ -1,0 +1,45 @@
+//! Plants other than the chain of integrators: tracking, controllable
+//! linear plants, feedback-linearizable plants in normal form, and the
+//! worked examples' native plants.
+//!
+//! A [`Plant`] is its dynamics `x' = F(t, x, u, δ)`, a change of coordinates
+//! `z = Z(t, x)` to the chain and the feedback `u = U(t, x, v)` that makes
+//! `z_i' = z_{i+1}`, `z_n' = v + π` (SPEC-plants; docs/method.md for the
+//! chain itself). A run ([`simulate_plant`], [`simulate_plant_sampled`],
+//! [`sweep_plant`]) puts the plant and a [`Reference`] together as a
+//! [`Tracking`] closed loop: the controller sees `e = Z(t, x) − R(t)`
+//! and drives `v = ρ(t) + w`, so its predefined-time claim holds for `e`.
+//!
+//! * Continuous mode integrates `e` with the plant's dynamics pushed through
+//!   the map ([`Plant::chain_rhs`]), so the Filippov sliding of a sign law,
+//!   which lives on the controller's surface, is the chain's; the outputs are
+//!   mapped back to `x`, `u`, `v` and the error.
+//! * Sampled mode steps the plant itself over each period with `u` held,
+//!   adds the noise to the measured `x` and saturates `u`.
+//!
+//! | plant | type | map, feedback |
+//! |---|---|---|
+//! | the chain | [`Chain`] | `z = x`, `u = v` |
+//! | normal form `(f, g)` | [`NormalFormPlant`] of a [`NormalForm`] | `z = x`, `u = (v − f)/g`, `π = g δ` |
+//! | damped pendulum | [`Pendulum`] | normal form |
+//! | several chains (computed torque) | [`TwoLinkArm`], [`simulate_arm`] | `τ = M(q) v + c(q, q') + g(q)` |
+
+mod chain;
+mod error;
+mod normal_form;
+mod output;
+mod pendulum;
+mod plant_trait;
+mod reference;
+mod run;
+mod tracking;
+
+pub use chain::Chain;
+pub use error::{PlantError, PlantFault, PlantRunError, UserError};
+pub use normal_form::{NormalForm, NormalFormPlant};
+pub use output::{PlantResult, PlantTrajectory};
+pub use pendulum::{standard_gravity, Pendulum};
+pub use plant_trait::Plant;
+pub use reference::{Polynomial, Reference, Regulation, Sine, REFERENCE_LEN};
+pub use run::{simulate_plant, simulate_plant_sampled, sweep_plant};
+pub use tracking::Tracking;
