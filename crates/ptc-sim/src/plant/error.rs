@@ -31,6 +31,10 @@ pub enum PlantError {
         /// What it must be (`"finite and > 0"`, …).
         must: &'static str,
     },
+    /// ptc-core rejected the plant: an uncontrollable or ill-conditioned
+    /// `(A, b)` ([`ptc_core::plant::PlantError::Uncontrollable`]), a
+    /// non-finite entry, a transform that overflows.
+    Core(ptc_core::plant::PlantError),
     /// A reference was given for a linear plant whose first state `x_1` does
     /// not have relative degree `n` (`e_1ᵀ A^k b ≠ 0` for some `k < n − 1`,
     /// or `e_1ᵀ A^(n−1) b = 0`): the reference cannot be put on the chain.
@@ -73,6 +77,7 @@ impl fmt::Display for PlantError {
             PlantError::Parameter { name, value, must } => {
                 write!(f, "plant parameter {name} = {value} must be {must}")
             }
+            PlantError::Core(e) => e.fmt(f),
             PlantError::ReferenceOutput => f.write_str(
                 "reference: the linear plant's x1 does not have relative degree n, so a reference on x1 is not a chain reference",
             ),
@@ -96,6 +101,12 @@ impl fmt::Display for PlantError {
 }
 
 impl std::error::Error for PlantError {}
+
+impl From<ptc_core::plant::PlantError> for PlantError {
+    fn from(e: ptc_core::plant::PlantError) -> Self {
+        PlantError::Core(e)
+    }
+}
 
 /// A plant's failure during a run: a [`PlantError`], or a user plant's own
 /// error.

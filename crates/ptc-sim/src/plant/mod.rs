@@ -20,12 +20,17 @@
 //! | plant | type | map, feedback |
 //! |---|---|---|
 //! | the chain | [`Chain`] | `z = x`, `u = v` |
+//! | linear `(A, b)` | [`Linear`] (ptc-core's `LinearPlant`) | `z = T x`, `u = v − k·z`, `π = δ` |
+//! | DC motor | [`DcMotor`] | linear |
 //! | normal form `(f, g)` | [`NormalFormPlant`] of a [`NormalForm`] | `z = x`, `u = (v − f)/g`, `π = g δ` |
 //! | damped pendulum | [`Pendulum`] | normal form |
 //! | several chains (computed torque) | [`TwoLinkArm`], [`simulate_arm`] | `τ = M(q) v + c(q, q') + g(q)` |
 
 mod chain;
+mod dc_motor;
 mod error;
+mod linear;
+mod multi_chain;
 mod normal_form;
 mod output;
 mod pendulum;
@@ -33,9 +38,13 @@ mod plant_trait;
 mod reference;
 mod run;
 mod tracking;
+mod two_link_arm;
 
 pub use chain::Chain;
+pub use dc_motor::DcMotor;
 pub use error::{PlantError, PlantFault, PlantRunError, UserError};
+pub use linear::Linear;
+pub use multi_chain::{simulate_arm, ArmResult, ArmTrajectory};
 pub use normal_form::{NormalForm, NormalFormPlant};
 pub use output::{PlantResult, PlantTrajectory};
 pub use pendulum::{standard_gravity, Pendulum};
@@ -43,3 +52,4 @@ pub use plant_trait::Plant;
 pub use reference::{Polynomial, Reference, Regulation, Sine, REFERENCE_LEN};
 pub use run::{simulate_plant, simulate_plant_sampled, sweep_plant};
 pub use tracking::Tracking;
+pub use two_link_arm::TwoLinkArm;

@@ -20,6 +20,7 @@ mod ode_events;
 mod ode_order;
 mod ode_stops;
 mod paper_claims;
+mod plants;
 mod rearm;
 mod robustness;
 mod sampled;

@@ -1,0 +1,134 @@
+//! [`Linear`]: a controllable single-input linear plant as a [`Plant`].
+
+use super::error::{PlantError, PlantFault};
+use super::plant_trait::Plant;
+use nalgebra::{SMatrix, SVector};
+use ptc_core::plant::LinearPlant;
+
+/// `x' = A x + b (u + δ)` with ptc-core's change of coordinates
+/// ([`LinearPlant`]): `z = T x`, `u = v − k·z`, `π = δ` (the law's `L`
+/// bounds `|δ|` itself, docs/method.md §9.2).
+///
+/// In continuous mode the closed loop is `z' = T (A x + b (u + δ))` at
+/// `x = T⁻¹ z` (the plant's dynamics pushed through `T`, a fixed matrix
+/// product). A reference is on `x_1`, which must then be a flat output
+/// (`z_1 = x_1/γ`, the first row of `T` is `(1/γ, 0, …, 0)`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Linear<const N: usize> {
+    core: LinearPlant<f64, N>,
+}
+
+impl<const N: usize> Linear<N> {
+    /// The plant `(A, b)`; ptc-core's errors ([`PlantError::Core`]): an
+    /// uncontrollable or ill-conditioned pair, a non-finite entry.
+    pub fn new(a: SMatrix<f64, N, N>, b: SVector<f64, N>) -> Result<Self, PlantError> {
+        Ok(Self {
+            core: LinearPlant::new(a, b)?,
+        })
+    }
+
+    /// The ptc-core plant (its `T`, `T⁻¹`, `k`, condition number).
+    pub fn core(&self) -> &LinearPlant<f64, N> {
+        &self.core
+    }
+
+    /// `z = T x`.
+    #[inline]
+    fn z(&self, x: &SVector<f64, N>) -> SVector<f64, N> {
+        self.core.transform() * x
+    }
+}
+
+impl<const N: usize> Plant<N> for Linear<N> {
+    #[inline]
+    fn dynamics(
+        &self,
+        _t: f64,
+        x: &SVector<f64, N>,
+        u: f64,
+        delta: f64,
+    ) -> Result<SVector<f64, N>, PlantFault> {
+        Ok(self.core.a() * x + self.core.b() * (u + delta))
+    }
+    #[inline]
+    fn to_chain(&self, _t: f64, x: &SVector<f64, N>) -> SVector<f64, N> {
+        self.z(x)
+    }
+    #[inline]
+    fn from_chain(&self, _t: f64, z: &SVector<f64, N>) -> SVector<f64, N> {
+        self.core.inverse_transform() * z
+    }
+    #[inline]
+    fn feedback(&self, _t: f64, x: &SVector<f64, N>, v: f64) -> Result<f64, PlantFault> {
+        Ok(v - self.core.feedback_gain().dot(&self.z(x)))
+    }
+    #[inline]
+    fn chain_input(&self, _t: f64, x: &SVector<f64, N>, u: f64) -> Result<f64, PlantFault> {
+        Ok(u + self.core.feedback_gain().dot(&self.z(x)))
+    }
+    #[inline]
+    fn chain_disturbance(
+        &self,
+        _t: f64,
+        _x: &SVector<f64, N>,
+        delta: f64,
+    ) -> Result<f64, PlantFault> {
+        Ok(delta)
+    }
+    #[inline]
+    fn chain_rhs(
+        &self,
+        _t: f64,
+        z: &SVector<f64, N>,
+        v: f64,
+        delta: f64,
+    ) -> Result<SVector<f64, N>, PlantFault> {
+        let x = self.core.inverse_transform() * z;
+        let u = v - self.core.feedback_gain().dot(z);
+        let xd = self.core.a() * x + self.core.b() * (u + delta);
+        Ok(self.core.transform() * xd)
+    }
+    fn reference_scale(&self) -> Result<f64, PlantError> {
+        let t = self.core.transform();
+        let lead = t.get((0, 0)).copied().unwrap_or(0.0);
+        let rest = (1..N).fold(0.0, |m: f64, j| {
+            m.max(t.get((0, j)).copied().unwrap_or(0.0).abs())
+        });
+        // The first row of T is q^T; x1 is a flat output iff q ∝ e1. The
+        // entries are computed from W⁻¹, so "zero" means rounding level.
+        if lead != 0.0 && lead.is_finite() && rest <= 1e-12 * lead.abs() {
+            Ok(lead)
+        } else {
+            Err(PlantError::ReferenceOutput)
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::{Matrix3, Vector3};
+
+    #[test]
+    fn pushed_through_dynamics_are_the_chain() {
+        // A companion-unlike 3×3 with x1 a flat output (upper Hessenberg chain).
+        let a = Matrix3::new(0.0, 1.0, 0.0, 0.0, -10.0, 1.0, 0.0, -0.02, -2.0);
+        let b = Vector3::new(0.0, 0.0, 2.0);
+        let p = Linear::new(a, b).unwrap();
+        let z = Vector3::new(0.3, -0.2, 0.9);
+        let (v, d) = (1.7, -0.4);
+        let zd = p.chain_rhs(0.0, &z, v, d).unwrap();
+        // The chain: (z2, z3, v + δ); T has entries of order 1, so 1e-14.
+        let expect = Vector3::new(-0.2, 0.9, v + d);
+        assert!((zd - expect).amax() < 1e-13, "{zd} vs {expect}");
+        // z1 = x1 / γ with γ = e1ᵀ A² b = 1·1·2 = 2.
+        assert!((p.reference_scale().unwrap() - 0.5).abs() < 1e-15);
+        // x2 as the first state is not flat: swap x1 and x3.
+        let swap = Matrix3::new(0.0, 0.0, 1.0, 0.0, 1.0, 0.0, 1.0, 0.0, 0.0);
+        let q = Linear::new(swap * a * swap, swap * b).unwrap();
+        assert_eq!(q.reference_scale(), Err(PlantError::ReferenceOutput));
+        // Uncontrollable: b in an invariant subspace.
+        let bad = Linear::new(Matrix3::identity(), b);
+        assert!(matches!(bad, Err(PlantError::Core(_))));
+    }
+}
