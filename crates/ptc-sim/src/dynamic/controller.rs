@@ -3,9 +3,13 @@
 
 use super::mode::SimMode;
 use super::output::RunOutput;
+use super::plant_output::PlantOutput;
+use super::plant_spec::BuiltPlant;
+use super::reference_spec::BuiltReference;
 use super::sweep_output::SweepOutput;
 use crate::closed_loop::{SimError, SimOptions};
 use crate::disturbance::Disturbance;
+use crate::plant::PlantRunError;
 use nalgebra::SVector;
 use ptc_core::{Diagnostics, SwitchingController};
 
@@ -78,6 +82,38 @@ pub trait DynController: Send + Sync {
     #[allow(clippy::too_many_arguments)]
     fn sweep(
         &self,
+        dist: &dyn Disturbance,
+        x0s: &[f64],
+        opts: &SimOptions,
+        mode: &SimMode,
+        eps: f64,
+        ubst: Option<f64>,
+        threads: Option<usize>,
+        progress: Option<ProgressFn<'_>>,
+    ) -> Result<SweepOutput, String>;
+
+    /// One closed-loop run of `plant` from its state `x0` (length
+    /// [`BuiltPlant::state_len`]), tracking `reference`, with the simulator
+    /// `mode` ([`crate::plant`]): the plant's order must be `n`, named
+    /// errors ([`crate::plant::PlantError`]) for every mismatch.
+    #[allow(clippy::too_many_arguments)]
+    fn simulate_plant(
+        &self,
+        plant: &BuiltPlant,
+        reference: &BuiltReference,
+        dist: &dyn Disturbance,
+        x0: &[f64],
+        opts: &SimOptions,
+        mode: &SimMode,
+    ) -> Result<PlantOutput, PlantRunError>;
+
+    /// [`DynController::sweep`] of a single-chain `plant` tracking
+    /// `reference` ([`crate::plant::sweep_plant`]; settling on `‖e‖₂`).
+    #[allow(clippy::too_many_arguments)]
+    fn sweep_plant(
+        &self,
+        plant: &BuiltPlant,
+        reference: &BuiltReference,
         dist: &dyn Disturbance,
         x0s: &[f64],
         opts: &SimOptions,
@@ -210,6 +246,36 @@ where
             )?,
         };
         Ok(SweepOutput::from_result(r))
+    }
+
+    fn simulate_plant(
+        &self,
+        plant: &BuiltPlant,
+        reference: &BuiltReference,
+        dist: &dyn Disturbance,
+        x0: &[f64],
+        opts: &SimOptions,
+        mode: &SimMode,
+    ) -> Result<PlantOutput, PlantRunError> {
+        super::plant_run::simulate_at::<C, N>(&self.ctrl, plant, reference, dist, x0, opts, mode)
+    }
+
+    fn sweep_plant(
+        &self,
+        plant: &BuiltPlant,
+        reference: &BuiltReference,
+        dist: &dyn Disturbance,
+        x0s: &[f64],
+        opts: &SimOptions,
+        mode: &SimMode,
+        eps: f64,
+        ubst: Option<f64>,
+        threads: Option<usize>,
+        progress: Option<ProgressFn<'_>>,
+    ) -> Result<SweepOutput, String> {
+        super::plant_run::sweep_at::<C, N>(
+            &self.ctrl, plant, reference, dist, x0s, opts, mode, eps, ubst, threads, progress,
+        )
     }
 }
 

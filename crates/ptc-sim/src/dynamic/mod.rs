@@ -19,6 +19,10 @@
 //! | continuous or sampled-data (serde: the `[mode]` table) | [`SimMode`], [`ModeSpec`] |
 //! | a run's and a sweep's results | [`RunOutput`] ([`TrajectoryOutput`]), [`SweepOutput`] |
 //! | why a build failed | [`LawError`], [`BuildError`] |
+//! | a plant (serde: the `[plant]` table), validated | [`PlantSpec`], [`BuiltPlant`] |
+//! | a reference (serde: the `[reference]` table), validated; a user one | [`ReferenceSpec`], [`BuiltReference`], [`SliceReference`] |
+//! | a user plant in normal form on slices (Python callables) | [`SliceNormalForm`] |
+//! | a run with a plant: `x`, `u`, `v`, the error | [`PlantOutput`] ([`PlantSamples`]) |
 //! | a box of initial states for a sweep, row-major | [`grid_box`], [`random_box`] |
 //!
 //! Building goes `spec.order(n)` (the order the laws agree on), then
@@ -59,8 +63,13 @@ mod law_source;
 mod mode;
 mod mode_spec;
 mod output;
+mod plant_output;
+mod plant_run;
+mod plant_spec;
+mod reference_spec;
 mod simulate;
 mod slice_law;
+mod slice_plant;
 mod sweep_output;
 
 pub use any_law::AnyLaw;
@@ -76,8 +85,12 @@ pub use law_source::LawSource;
 pub use mode::SimMode;
 pub use mode_spec::ModeSpec;
 pub use output::{RunOutput, TrajectoryOutput};
-pub use simulate::{simulate, sweep};
+pub use plant_output::{PlantOutput, PlantSamples};
+pub use plant_spec::{BuiltPlant, DcMotorTable, PendulumTable, PlantSpec, TwoLinkArmTable};
+pub use reference_spec::{BuiltReference, ReferenceSpec, SliceReference};
+pub use simulate::{simulate, simulate_plant, sweep, sweep_plant};
 pub use slice_law::SliceLaw;
+pub use slice_plant::SliceNormalForm;
 pub use sweep_output::{SweepOutput, MAX_FAILURES};
 
 #[cfg(test)]

@@ -3,9 +3,13 @@
 use super::controller::{DynController, ProgressFn};
 use super::mode::SimMode;
 use super::output::RunOutput;
+use super::plant_output::PlantOutput;
+use super::plant_spec::BuiltPlant;
+use super::reference_spec::BuiltReference;
 use super::sweep_output::SweepOutput;
 use crate::closed_loop::{SimError, SimOptions};
 use crate::disturbance::Disturbance;
+use crate::plant::PlantRunError;
 
 /// One closed-loop run of `ctrl` from `x0` (length `ctrl.n()`) under `dist`,
 /// with the simulator `mode`: the same run, bit for bit, as
@@ -55,4 +59,40 @@ pub fn sweep(
     progress: Option<ProgressFn<'_>>,
 ) -> Result<SweepOutput, String> {
     ctrl.sweep(dist, x0s, opts, mode, eps, ubst, threads, progress)
+}
+
+/// One closed-loop run of `plant` from its state `x0`, tracking `reference`
+/// ([`DynController::simulate_plant`]).
+#[allow(clippy::too_many_arguments)]
+pub fn simulate_plant(
+    ctrl: &dyn DynController,
+    plant: &BuiltPlant,
+    reference: &BuiltReference,
+    dist: &dyn Disturbance,
+    x0: &[f64],
+    opts: &SimOptions,
+    mode: &SimMode,
+) -> Result<PlantOutput, PlantRunError> {
+    ctrl.simulate_plant(plant, reference, dist, x0, opts, mode)
+}
+
+/// The settling times of the plant states `x0s` (row-major) for a
+/// single-chain `plant` tracking `reference` ([`DynController::sweep_plant`]).
+#[allow(clippy::too_many_arguments)]
+pub fn sweep_plant(
+    ctrl: &dyn DynController,
+    plant: &BuiltPlant,
+    reference: &BuiltReference,
+    dist: &dyn Disturbance,
+    x0s: &[f64],
+    opts: &SimOptions,
+    mode: &SimMode,
+    eps: f64,
+    ubst: Option<f64>,
+    threads: Option<usize>,
+    progress: Option<ProgressFn<'_>>,
+) -> Result<SweepOutput, String> {
+    ctrl.sweep_plant(
+        plant, reference, dist, x0s, opts, mode, eps, ubst, threads, progress,
+    )
 }

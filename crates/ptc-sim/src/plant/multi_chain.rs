@@ -14,7 +14,7 @@
 //! (a joint acceleration, rad/s²): `q'' = M⁻¹(τ − c − g) + δ (1, 1)`.
 
 use super::chain::Chain;
-use super::error::{PlantError, PlantRunError};
+use super::error::{PlantError, PlantFault, PlantRunError};
 use super::reference::Reference;
 use super::run::simulate_plant;
 use super::two_link_arm::TwoLinkArm;
@@ -74,33 +74,45 @@ pub struct ArmResult {
     pub notes: Vec<String>,
 }
 
-/// The joint `j`'s part `(q_j, q_j')` of the chain-major state.
-fn joint(x: &Vector4<f64>, j: usize) -> SVector<f64, 2> {
-    if j == 0 {
-        SVector::<f64, 2>::new(x.x, x.y)
-    } else {
-        SVector::<f64, 2>::new(x.z, x.w)
-    }
+/// The joint `j`'s part `(q_j, q_j')` of the chain-major state, as the
+/// state of a chain of order `N = 2`.
+fn joint<const N: usize>(x: &Vector4<f64>, j: usize) -> SVector<f64, N> {
+    SVector::<f64, N>::from_fn(|i, _| {
+        if i < 2 {
+            x.get(2 * j + i).copied().unwrap_or(0.0)
+        } else {
+            0.0
+        }
+    })
+}
+
+/// `(q, q')` of a chain state of order `N = 2`.
+fn pair<const N: usize>(x: &SVector<f64, N>) -> (f64, f64) {
+    (
+        x.get(0).copied().unwrap_or(0.0),
+        x.get(1).copied().unwrap_or(0.0),
+    )
 }
 
 /// `(r, r', r'')` of a reference at `t`, checked finite.
-fn reference3<R: Reference + ?Sized>(r: Option<&R>, t: f64) -> Result<[f64; 3], PlantError> {
+fn reference3<R: Reference + ?Sized>(r: Option<&R>, t: f64) -> Result<[f64; 3], PlantFault> {
     let mut out = [0.0; 3];
     if let Some(r) = r {
-        r.derivatives(t, &mut out);
+        r.derivatives(t, &mut out)?;
     }
     if out.iter().all(|v| v.is_finite()) {
         Ok(out)
     } else {
-        Err(PlantError::NonFiniteReference { t })
+        Err(PlantError::NonFiniteReference { t }.into())
     }
 }
 
 /// The arm from `x0 = (q1, q1', q2, q2')`, joint `j` tracking
 /// `references[j]` (`None`: to 0) under `ctrls[j]` (see the module docs).
 /// `sampling = None` is continuous mode; its output grid is `opts.grid_dt`
-/// (`(t_end − t_start)/1000` if unset).
-pub fn simulate_arm<C, R, D>(
+/// (`(t_end − t_start)/1000` if unset). The controllers are of order
+/// `N = 2` ([`PlantError::DimensionMismatch`] otherwise).
+pub fn simulate_arm<C, R, D, const N: usize>(
     arm: &TwoLinkArm,
     ctrls: [&C; 2],
     references: [Option<&R>; 2],
@@ -110,10 +122,18 @@ pub fn simulate_arm<C, R, D>(
     sampling: Option<&SampledOptions>,
 ) -> Result<ArmResult, PlantRunError>
 where
-    C: SwitchingController<f64, 2> + ?Sized,
+    C: SwitchingController<f64, N> + ?Sized,
     R: Reference,
     D: Disturbance + ?Sized,
 {
+    if N != 2 {
+        return Err(PlantError::DimensionMismatch {
+            what: "controller (order)",
+            have: N,
+            expected: 2,
+        }
+        .into());
+    }
     let arm = arm.validate()?;
     if !x0.iter().all(|v| v.is_finite()) {
         return Err(SimError::InvalidInput("x0 must be finite".into()).into());
@@ -124,7 +144,7 @@ where
     }
 }
 
-fn continuous<C, R, D>(
+fn continuous<C, R, D, const N: usize>(
     arm: &TwoLinkArm,
     ctrls: [&C; 2],
     references: [Option<&R>; 2],
@@ -133,7 +153,7 @@ fn continuous<C, R, D>(
     opts: &SimOptions,
 ) -> Result<ArmResult, PlantRunError>
 where
-    C: SwitchingController<f64, 2> + ?Sized,
+    C: SwitchingController<f64, N> + ?Sized,
     R: Reference,
     D: Disturbance + ?Sized,
 {
@@ -141,7 +161,7 @@ where
     o.grid_dt = Some(opts.grid_dt.unwrap_or((opts.t_end - opts.t_start) / 1000.0));
     let mut runs = Vec::with_capacity(2);
     for (j, (ctrl, reference)) in ctrls.iter().zip(references).enumerate() {
-        runs.push(simulate_plant(*ctrl, &Chain, reference, dist, joint(&x0, j), &o)?);
+        runs.push(simulate_plant(*ctrl, &Chain, reference, dist, joint::<N>(&x0, j), &o)?);
     }
     let (Some(a), Some(b)) = (runs.first(), runs.get(1)) else {
         return Err(SimError::InvalidInput("two chains are needed".into()).into());
@@ -162,12 +182,14 @@ where
         ) else {
             break;
         };
-        let x = Vector4::new(xa.x, xa.y, xb.x, xb.y);
+        let ((qa, dqa), (qb, dqb)) = (pair(xa), pair(xb));
+        let ((ra, dra), (rb, drb)) = (pair(ea), pair(eb));
+        let x = Vector4::new(qa, dqa, qb, dqb);
         let v = Vector2::new(va, vb);
         out.t.push(t);
         out.tau.push(arm.computed_torque(&x, &v));
         out.v.push(v);
-        out.error.push(Vector4::new(ea.x, ea.y, eb.x, eb.y));
+        out.error.push(Vector4::new(ra, dra, rb, drb));
         out.x.push(x);
     }
     let mut notes = Vec::new();
@@ -182,7 +204,7 @@ where
 }
 
 #[allow(clippy::too_many_arguments)]
-fn sampled<C, R, D>(
+fn sampled<C, R, D, const N: usize>(
     arm: &TwoLinkArm,
     ctrls: [&C; 2],
     references: [Option<&R>; 2],
@@ -192,7 +214,7 @@ fn sampled<C, R, D>(
     sampling: &SampledOptions,
 ) -> Result<ArmResult, PlantRunError>
 where
-    C: SwitchingController<f64, 2> + ?Sized,
+    C: SwitchingController<f64, N> + ?Sized,
     R: Reference,
     D: Disturbance + ?Sized,
 {
@@ -249,8 +271,8 @@ where
         let x_ref = Vector4::new(ra[0], ra[1], rb[0], rb[1]);
         let e = measured - x_ref;
         let v = Vector2::new(
-            ra[2] + ctrl_a.control(t, &joint(&e, 0)),
-            rb[2] + ctrl_b.control(t, &joint(&e, 1)),
+            ra[2] + ctrl_a.control(t, &joint::<N>(&e, 0)),
+            rb[2] + ctrl_b.control(t, &joint::<N>(&e, 1)),
         );
         let mut tau = arm.computed_torque(&measured, &v);
         if let Some(s) = sampling.u_sat {

@@ -63,10 +63,15 @@ impl Pendulum {
     }
 }
 
-impl NormalForm<2> for Pendulum {
-    fn f_g(&self, _t: f64, x: &SVector<f64, 2>) -> Result<(f64, f64), PlantFault> {
+/// The pendulum is of order 2; at another order `N` (which the run-time
+/// layer rejects first, [`PlantError::DimensionMismatch`]) `θ` and `θ'` are
+/// the first two states.
+impl<const N: usize> NormalForm<N> for Pendulum {
+    fn f_g(&self, _t: f64, x: &SVector<f64, N>) -> Result<(f64, f64), PlantFault> {
         let ml2 = self.inertia();
-        let f = -(self.gravity / self.length) * x.x.sin() - self.damping * x.y / ml2;
+        let theta = x.get(0).copied().unwrap_or(0.0);
+        let omega = x.get(1).copied().unwrap_or(0.0);
+        let f = -(self.gravity / self.length) * theta.sin() - self.damping * omega / ml2;
         Ok((f, 1.0 / ml2))
     }
 
@@ -84,7 +89,7 @@ mod tests {
     fn normal_form_is_newtons_law() {
         let p = Pendulum::example();
         let x = SVector::<f64, 2>::new(0.3, -1.2);
-        let (f, g) = p.f_g(0.0, &x).unwrap();
+        let (f, g) = NormalForm::<2>::f_g(&p, 0.0, &x).unwrap();
         let tau = 0.7;
         // θ'' from m l² θ'' = τ − b θ' − m g₀ l sin θ, computed directly.
         let m = 1.0;

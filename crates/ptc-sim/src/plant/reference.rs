@@ -1,5 +1,6 @@
 //! References `r(t)` with their derivatives, for tracking.
 
+use super::error::PlantFault;
 use serde::{Deserialize, Serialize};
 
 /// The largest plant order a reference serves (`r, r', …, r^(n)`, so
@@ -8,8 +9,9 @@ pub const REFERENCE_LEN: usize = 17;
 
 /// A reference `r(t)` and its derivatives.
 pub trait Reference: Sync {
-    /// `out[k] = r^(k)(t)` for `k = 0 .. out.len()`.
-    fn derivatives(&self, t: f64, out: &mut [f64]);
+    /// `out[k] = r^(k)(t)` for `k = 0 .. out.len()`; a user reference's
+    /// error stops the run and comes out of it unchanged.
+    fn derivatives(&self, t: f64, out: &mut [f64]) -> Result<(), PlantFault>;
 }
 
 /// No reference: `r ≡ 0` (regulation to the origin).
@@ -17,8 +19,9 @@ pub trait Reference: Sync {
 pub struct Regulation;
 
 impl Reference for Regulation {
-    fn derivatives(&self, _t: f64, out: &mut [f64]) {
+    fn derivatives(&self, _t: f64, out: &mut [f64]) -> Result<(), PlantFault> {
         out.iter_mut().for_each(|o| *o = 0.0);
+        Ok(())
     }
 }
 
@@ -37,7 +40,7 @@ pub struct Sine {
 }
 
 impl Reference for Sine {
-    fn derivatives(&self, t: f64, out: &mut [f64]) {
+    fn derivatives(&self, t: f64, out: &mut [f64]) -> Result<(), PlantFault> {
         let (s, c) = (self.omega * t + self.phase).sin_cos();
         // sin(θ + kπ/2) cycles through s, c, −s, −c.
         let cycle = [s, c, -s, -c];
@@ -46,6 +49,7 @@ impl Reference for Sine {
             *o = scale * cycle.get(k % 4).copied().unwrap_or(0.0);
             scale *= self.omega;
         }
+        Ok(())
     }
 }
 
@@ -62,7 +66,7 @@ pub struct Polynomial {
 }
 
 impl Reference for Polynomial {
-    fn derivatives(&self, t: f64, out: &mut [f64]) {
+    fn derivatives(&self, t: f64, out: &mut [f64]) -> Result<(), PlantFault> {
         let s = t - self.t0;
         for (k, o) in out.iter_mut().enumerate() {
             // Horner over j >= k of c_j j!/(j−k)! s^(j−k).
@@ -73,6 +77,7 @@ impl Reference for Polynomial {
             }
             *o = acc;
         }
+        Ok(())
     }
 }
 
@@ -91,9 +96,9 @@ mod tests {
         let mut a = [0.0; 4];
         let mut p = [0.0; 4];
         let mut m = [0.0; 4];
-        r.derivatives(t, &mut a);
-        r.derivatives(t + h, &mut p);
-        r.derivatives(t - h, &mut m);
+        r.derivatives(t, &mut a).unwrap();
+        r.derivatives(t + h, &mut p).unwrap();
+        r.derivatives(t - h, &mut m).unwrap();
         // Central difference of r^(k) against r^(k+1): error ~ h² ω³ A/6 ≈ 1e-9.
         for k in 0..3 {
             let fd = (p[k] - m[k]) / (2.0 * h);
@@ -110,7 +115,7 @@ mod tests {
             t0: 1.5,
         };
         let mut out = [0.0; 5];
-        r.derivatives(2.0, &mut out);
+        r.derivatives(2.0, &mut out).unwrap();
         let s: f64 = 0.5;
         let expect = [
             1.0 + 2.0 * s + 3.0 * s * s + 4.0 * s * s * s,

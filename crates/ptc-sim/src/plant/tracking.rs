@@ -72,12 +72,15 @@ impl<P: ?Sized, R: Reference + ?Sized> Tracking<'_, P, R> {
         };
         let mut buf = [0.0f64; REFERENCE_LEN];
         if let Some(head) = buf.get_mut(..=N) {
-            reference.derivatives(t, head);
+            if let Err(f) = reference.derivatives(t, head) {
+                self.record(f);
+                head.iter_mut().for_each(|v| *v = f64::NAN);
+            }
         }
         let s = self.scale;
         let lo = SVector::<f64, N>::from_fn(|i, _| s * buf.get(i).copied().unwrap_or(0.0));
         let hi = SVector::<f64, N>::from_fn(|i, _| s * buf.get(i + 1).copied().unwrap_or(0.0));
-        if !(lo.iter().chain(hi.iter()).all(|v| v.is_finite())) {
+        if self.fault.get().is_none() && !(lo.iter().chain(hi.iter()).all(|v| v.is_finite())) {
             self.record(PlantError::NonFiniteReference { t }.into());
         }
         (lo, hi)
