@@ -9,6 +9,8 @@ mod common;
 mod config;
 mod design;
 mod output_files;
+mod plant_figure;
+mod plant_run;
 mod reproduce;
 mod simulate;
 mod sweep;

@@ -80,6 +80,9 @@ pub fn run(config_path: &Path, out: &Path) -> Result<(), String> {
             .unwrap_or_else(|| "run".into())
     });
     check_stem(&stem).map_err(|e| format!("[output] name: {e}"))?;
+    if setup.uses_plant() {
+        return crate::plant_run::run(&cfg, &setup, config_path, out, &stem);
+    }
     let x0 = cfg
         .x0
         .as_ref()

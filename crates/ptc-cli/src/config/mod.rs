@@ -1,7 +1,7 @@
 //! The `ptc simulate` / `ptc sweep` configuration file (TOML), documented in
 //! `docs/config.md`; examples in `examples/config/`.
 //!
-//! The tables `[law]`, `[gain]`, `w_l`, `[mode]` and `[disturbance]` are
+//! The tables `[law]`, `[gain]`, `w_l`, `[mode]`, `[disturbance]`, `[plant]` and `[reference]` are
 //! the run-time layer's own types ([`ptc_sim::dynamic`],
 //! [`ptc_sim::disturbance::BuiltinDisturbance`]), so a law the layer knows
 //! is a law the file can name. Unknown keys are rejected.
@@ -23,3 +23,4 @@ mod sim_settings;
 pub use load::load;
 pub use output_settings::CsvRows;
 pub use run_setup::RunSetup;
+pub use schema::Config;

@@ -4,7 +4,9 @@
 use super::schema::Config;
 use ptc_sim::closed_loop::SimOptions;
 use ptc_sim::disturbance::BuiltinDisturbance;
-use ptc_sim::dynamic::{BuildError, ControllerSpec, DynController, LawError, Part, SimMode};
+use ptc_sim::dynamic::{
+    BuildError, BuiltPlant, BuiltReference, ControllerSpec, DynController, LawError, Part, SimMode,
+};
 use std::sync::Arc;
 
 /// What a run of a configuration needs, validated.
@@ -17,6 +19,10 @@ pub struct RunSetup {
     pub opts: SimOptions,
     /// The simulator of `[mode]`.
     pub mode: SimMode,
+    /// The plant of `[plant]`, checked against `n`.
+    pub plant: BuiltPlant,
+    /// The reference of `[reference]`.
+    pub reference: BuiltReference,
 }
 
 impl RunSetup {
@@ -38,12 +44,28 @@ impl RunSetup {
             .mode
             .to_mode(&mut opts)
             .map_err(|e| format!("mode: {e}"))?;
+        let plant = cfg.plant.build().map_err(|e| format!("plant: {e}"))?;
+        plant
+            .check_order(cfg.n)
+            .map_err(|e| format!("plant: {e} (n = {})", cfg.n))?;
+        let reference = cfg
+            .reference
+            .build()
+            .map_err(|e| format!("reference: {e}"))?;
         Ok(Self {
             ctrl,
             dist: cfg.disturbance,
             opts,
             mode,
+            plant,
+            reference,
         })
+    }
+
+    /// `true` unless the plant is the chain and there is no reference (the
+    /// paper's runs, whose outputs are the chain's).
+    pub fn uses_plant(&self) -> bool {
+        !(matches!(self.plant, BuiltPlant::Chain) && self.reference.is_none())
     }
 }
 

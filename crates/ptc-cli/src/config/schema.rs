@@ -3,7 +3,7 @@
 use super::output_settings::OutputSettings;
 use super::sim_settings::SimSettings;
 use ptc_sim::disturbance::BuiltinDisturbance;
-use ptc_sim::dynamic::{GainSpec, LawSpec, ModeSpec, PostLawSpec};
+use ptc_sim::dynamic::{GainSpec, LawSpec, ModeSpec, PlantSpec, PostLawSpec, ReferenceSpec};
 use serde::Deserialize;
 
 /// The whole file.
@@ -12,9 +12,10 @@ use serde::Deserialize;
 pub struct Config {
     /// Optional title of the figure.
     pub title: Option<String>,
-    /// Plant order, `1..=N_MAX`.
+    /// The controller's order (each chain's), `1..=N_MAX`.
     pub n: usize,
-    /// Initial state (n values); required by `simulate`, ignored by `sweep`.
+    /// Initial state (the plant's: n values, 2n for the two-link arm);
+    /// required by `simulate`, ignored by `sweep`.
     pub x0: Option<Vec<f64>>,
     /// `u = w_L0(x)` without the time-base generator (no `[gain]`, no `w_l`).
     #[serde(default)]
@@ -30,6 +31,12 @@ pub struct Config {
     /// The disturbance `δ(t)`.
     #[serde(default)]
     pub disturbance: BuiltinDisturbance,
+    /// The plant (default: the chain of integrators of order `n`).
+    #[serde(default)]
+    pub plant: PlantSpec,
+    /// The reference to track (default: none, regulation).
+    #[serde(default)]
+    pub reference: ReferenceSpec,
     /// Continuous (ideal, Filippov) or sampled-data.
     #[serde(default)]
     pub mode: ModeSpec,
