@@ -12,6 +12,7 @@ mod output_files;
 mod plant_figure;
 mod plant_run;
 mod reproduce;
+mod reproduce_plants;
 mod simulate;
 mod sweep;
 mod timed_run;

@@ -1,4 +1,5 @@
-//! `ptc reproduce`: the paper's three examples (docs/method.md §6).
+//! `ptc reproduce`: the paper's three examples (docs/method.md §6), then the
+//! worked examples on real plants (`reproduce_plants`).
 
 use crate::common::{fmt_opt, make_dir, run_panels, write_figure, write_file};
 use crate::timed_run::TimedRun;
@@ -305,11 +306,16 @@ pub fn run(out: &Path) -> Result<(), String> {
             if e.claim_holds { "ok" } else { "CLAIM FAILS" }
         );
     }
+    println!("worked examples on plants:");
+    let (plant_files, plant_holds, plant_total) = crate::reproduce_plants::run(out)?;
+    println!("  {plant_holds}/{plant_total} claims hold");
+    files.extend(plant_files);
     println!("figures:");
     for f in &files {
         println!("  {f}");
     }
     println!("table:   {}", out.join("summary.md").display());
     println!("summary: {}", out.join("summary.json").display());
+    println!("plants:  {}", out.join("plants.md").display());
     Ok(())
 }

@@ -132,17 +132,34 @@ pub fn run(a: &SweepArgs) -> Result<(), String> {
     }
     let progress = |_done: usize, _total: usize| bar.inc(1);
     let start = Instant::now();
-    let r = dynamic::sweep(
-        setup.ctrl.as_ref(),
-        &setup.dist,
-        &x0s,
-        opts,
-        &setup.mode,
-        a.eps,
-        ubst,
-        a.threads,
-        Some(&progress),
-    )
+    let r = if setup.uses_plant() {
+        // The plant's states; settling on the chain-coordinate error.
+        dynamic::sweep_plant(
+            setup.ctrl.as_ref(),
+            &setup.plant,
+            &setup.reference,
+            &setup.dist,
+            &x0s,
+            opts,
+            &setup.mode,
+            a.eps,
+            ubst,
+            a.threads,
+            Some(&progress),
+        )
+    } else {
+        dynamic::sweep(
+            setup.ctrl.as_ref(),
+            &setup.dist,
+            &x0s,
+            opts,
+            &setup.mode,
+            a.eps,
+            ubst,
+            a.threads,
+            Some(&progress),
+        )
+    }
     .map_err(|e| format!("sweep failed: {e}"))?;
     bar.finish_and_clear();
     let wall = start.elapsed().as_secs_f64();
