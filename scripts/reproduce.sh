@@ -43,3 +43,4 @@ TARGET_DIR="${CARGO_TARGET_DIR:-target}"
 echo
 echo "figures: $OUT/fig_linear.png, $OUT/fig_basin.png, $OUT/fig_polyakov.png (and .svg)"
 echo "table:   $OUT/summary.md   (machine-readable: $OUT/summary.json)"
+echo "plants:  $OUT/fig_dc_motor_linear.png, fig_dc_motor_basin, fig_pendulum, fig_two_link_arm; $OUT/plants.md"

@@ -24,6 +24,16 @@ pub trait ChainDynamics<const N: usize>: Sync {
     /// `π`, the disturbance `delta` as it reaches the chain's last integrator
     /// at `(t, e)` (`π = δ` for the chain; `π = g(t, x) δ` for a normal form).
     fn chain_disturbance(&self, t: f64, e: &SVector<f64, N>, delta: f64) -> f64;
+
+    /// `false` where the plant's feedback is not defined at `(t, e)` (a
+    /// normal form's `|g| < g_min`, a user model's error): asked along the
+    /// sliding motion, whose field is the chain's and does not evaluate the
+    /// plant; the run then stops there.
+    #[inline]
+    fn admissible(&self, t: f64, e: &SVector<f64, N>) -> bool {
+        let _ = (t, e);
+        true
+    }
 }
 
 /// The chain of integrators itself, `e' = (e_2, …, e_n, w + δ)`: the

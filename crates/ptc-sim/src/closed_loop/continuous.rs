@@ -210,7 +210,11 @@ impl<
     /// The sliding motion's right-hand side in the sliding coordinates
     /// ([`sliding_field`] at the state on the surface).
     fn sliding_rhs(&self, t: f64, v: &SVector<f64, N>) -> SVector<f64, N> {
-        sliding_field(&self.on_surface_of(t, v), v)
+        let full = self.on_surface_of(t, v);
+        if !self.plant.admissible(t, &full) {
+            return SVector::repeat(f64::NAN);
+        }
+        sliding_field(&full, v)
     }
 
     /// The equivalent control along the sliding motion at `full` (on the

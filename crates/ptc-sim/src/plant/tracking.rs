@@ -155,6 +155,17 @@ impl<P: Plant<N> + ?Sized, R: Reference + ?Sized, const N: usize> ChainDynamics<
                 f64::NAN
             })
     }
+
+    fn admissible(&self, t: f64, e: &SVector<f64, N>) -> bool {
+        let x = self.plant_state(t, e);
+        self.plant.feedback(t, &x, 0.0).map_or_else(
+            |f| {
+                self.record(f);
+                false
+            },
+            |u| u.is_finite(),
+        )
+    }
 }
 
 impl<P: Plant<N> + ?Sized, R: Reference + ?Sized, const N: usize> HeldPlant<N>

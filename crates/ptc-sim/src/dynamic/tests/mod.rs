@@ -11,10 +11,12 @@
 //! | file | what |
 //! |---|---|
 //! | `laws` | each built-in law from its spec is the core law; the order rules |
+//! | `plants` | plants and references through the erased controller, their errors |
 //! | `runs` | the erased controller, run and sweep are the generic ones |
 //! | `specs` | the tables the command reads, the order and build errors |
 
 mod laws;
+mod plants;
 mod runs;
 mod specs;
 
