@@ -4,6 +4,11 @@
 //! (initial states per second) for Ex:Basin1 on one thread and on all
 //! threads.
 //!
+//! The plants section runs the same closed loop twice: through a plant's
+//! change of coordinates (the DC motor, a 3rd-order linear plant; the
+//! pendulum, a native normal form) and on the chain from the same chain
+//! state, and gives the ratios of wall time and RHS evaluations.
+//!
 //! `cargo bench -p ptc-benches --bench sim`
 #![allow(
     clippy::unwrap_used,
@@ -16,6 +21,7 @@ use nalgebra::SVector;
 use ptc_core::examples;
 use ptc_sim::closed_loop::{simulate, SimOptions, DEFAULT_ATOL, DEFAULT_RTOL};
 use ptc_sim::disturbance::BuiltinDisturbance;
+use ptc_sim::plant::{simulate_plant, DcMotor, NormalFormPlant, Pendulum, Plant, Polynomial};
 use ptc_sim::sweep::{random_box, sweep};
 use std::time::Instant;
 
@@ -87,6 +93,87 @@ fn rows<C: ptc_core::SwitchingController<f64, N>, const N: usize>(
     }
 }
 
+/// Best-of-`reps` wall time (ms) and RHS evaluations of the closed loop of
+/// `ctrl` through `plant` from its state `x0` (regulation).
+fn time_plant<C, P, const N: usize>(
+    ctrl: &C,
+    plant: &P,
+    dist: &BuiltinDisturbance,
+    x0: SVector<f64, N>,
+    t_end: f64,
+    reps: usize,
+) -> (f64, usize)
+where
+    C: ptc_core::SwitchingController<f64, N>,
+    P: Plant<N>,
+{
+    let mut opts = SimOptions::new(0.0, t_end);
+    opts.record_steps = false;
+    let mut best = (f64::INFINITY, 0);
+    for _ in 0..reps {
+        let start = Instant::now();
+        let r = simulate_plant::<_, _, Polynomial, _, N>(ctrl, plant, None, dist, x0, &opts)
+            .expect("simulate_plant");
+        best = (
+            best.0.min(start.elapsed().as_secs_f64() * 1e3),
+            r.sim.stats.ode.rhs_evals,
+        );
+        std::hint::black_box(&r);
+    }
+    best
+}
+
+/// One row of the plants table: the plant run against the chain run.
+fn plant_row(name: &str, plant: (f64, usize), chain: &Timing) {
+    println!(
+        "| {name} | {:.3} | {} | {:.3} | {} | {:.2} | {:.2} |",
+        plant.0,
+        plant.1,
+        chain.ms,
+        chain.rhs_evals,
+        plant.0 / chain.ms,
+        plant.1 as f64 / chain.rhs_evals as f64
+    );
+}
+
+/// The plants section (see the crate docs).
+fn plants(reps: usize) {
+    println!("\n## Plants: the same closed loop through the plant's coordinates and on the chain (best of {reps})\n");
+    println!(
+        "| run | plant wall ms | plant RHS | chain wall ms | chain RHS | wall ratio | RHS ratio |"
+    );
+    println!("|---|---:|---:|---:|---:|---:|---:|");
+    let zero = BuiltinDisturbance::Zero;
+    // Ex:Linear on the DC motor from x0 = T⁻¹ z0, against the chain from z0.
+    let lin = examples::linear::<f64>().unwrap();
+    let motor = DcMotor::example().plant().unwrap();
+    for z0 in [[1.0, 0.0, 0.0], [50.0, 50.0, 50.0]] {
+        let x0 = motor.to_plant(0.0, &SVector::from(z0));
+        let p = time_plant(&lin, &motor, &zero, x0, 12.0, reps);
+        let c = time_sim(&lin, &zero, z0, 12.0, reps);
+        plant_row(&format!("Ex:Linear, DC motor, z0 = {z0:?}"), p, &c);
+    }
+    // Ex:Polyakov on the pendulum (δ a torque: π = δ/(m l²) = 4 δ) against
+    // the chain under π itself.
+    let pol = examples::polyakov::<f64>().unwrap();
+    let pend = NormalFormPlant::new(Pendulum::example());
+    let torque = BuiltinDisturbance::Sine {
+        amplitude: 0.2,
+        period: 5.0,
+        phase: 0.0,
+    };
+    let at_chain = BuiltinDisturbance::Sine {
+        amplitude: 0.8,
+        period: 5.0,
+        phase: 0.0,
+    };
+    for x0 in [[1.0, 1.0], [3.0, -2.0]] {
+        let p = time_plant(&pol, &pend, &torque, SVector::from(x0), 12.0, reps);
+        let c = time_sim(&pol, &at_chain, x0, 12.0, reps);
+        plant_row(&format!("Ex:Polyakov, pendulum, x0 = {x0:?}"), p, &c);
+    }
+}
+
 /// End of the Ex:Linear rows on `[0, Tc - 1e-3]` (`Tc = 10`).
 const LINEAR_WINDOW_END: f64 = 9.999;
 
@@ -122,6 +209,8 @@ fn main() {
     let pol_auto = examples::polyakov_autonomous::<f64>().unwrap();
     let name = "Ex:Polyakov_autonomous";
     rows(name, &pol_auto, &sine, &examples::POLYAKOV_X0, 15.0, reps);
+
+    plants(reps);
 
     let count = 256;
     let x0s = random_box([-10.0, -10.0, -10.0], [10.0, 10.0, 10.0], count, 1);

@@ -36,13 +36,12 @@ pub fn csv(s: &PlantSamples) -> String {
         let _ = write!(out, ",error{i}");
     }
     out.push('\n');
-    let rows = s
-        .t
-        .iter()
-        .zip(s.x.chunks_exact(s.n.max(1)))
-        .zip(s.u.chunks_exact(s.m.max(1)))
-        .zip(s.v.chunks_exact(s.m.max(1)))
-        .zip(s.error.chunks_exact(s.n.max(1)));
+    let rows =
+        s.t.iter()
+            .zip(s.x.chunks_exact(s.n.max(1)))
+            .zip(s.u.chunks_exact(s.m.max(1)))
+            .zip(s.v.chunks_exact(s.m.max(1)))
+            .zip(s.error.chunks_exact(s.n.max(1)));
     for ((((t, x), u), v), e) in rows {
         let _ = write!(out, "{t:e}");
         for a in x.iter().chain(u).chain(v).chain(e) {

@@ -21,6 +21,24 @@ fn reproduce_writes_figures_and_a_summary_where_every_claim_holds() {
         .unwrap()
         .contains("| linear |"));
 
+    for ex in [
+        "dc_motor_linear",
+        "dc_motor_basin",
+        "pendulum",
+        "two_link_arm",
+    ] {
+        let p = out.join(format!("fig_{ex}.png"));
+        assert!(std::fs::metadata(&p).unwrap().len() > 10_000, "{p:?}");
+    }
+    let plants: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("plants.json")).unwrap()).unwrap();
+    let plant_runs = plants["runs"].as_array().unwrap();
+    assert_eq!(plant_runs.len(), 4);
+    assert!(
+        plant_runs.iter().all(|r| r["claim_holds"] == true),
+        "{plants}"
+    );
+
     let j: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
     let runs = j["runs"].as_array().unwrap();

@@ -140,8 +140,7 @@ impl<
         } else {
             self.dist.eval(t)
         };
-        self.plant
-            .rhs(t, x, self.eval_control(t, x, side), delta)
+        self.plant.rhs(t, x, self.eval_control(t, x, side), delta)
     }
 
     /// `π(t)`, the disturbance at the chain's input at `(t, x)`.
@@ -374,7 +373,10 @@ where
             let samples = 200usize;
             for j in 1..=samples {
                 let tj = t_now + (seg_end - t_now) * j as f64 / samples as f64;
-                rec.point(ctrl, sample(tj, &zero, -run.chain_disturbance(tj, &zero), mode));
+                rec.point(
+                    ctrl,
+                    sample(tj, &zero, -run.chain_disturbance(tj, &zero), mode),
+                );
             }
             rec.grid_until(ctrl, seg_end, mode.into(), |tg| {
                 (zero, -run.chain_disturbance(tg, &zero))

@@ -275,12 +275,10 @@ where
     let h = sampling.h;
     let implicit = match sampling.discretization {
         Discretization::Explicit => None,
-        Discretization::Implicit if !plant.is_chain() => {
-            return Err(SimError::InvalidInput(
-                "implicit discretization: only for the chain of integrators (this plant is not one)"
-                    .into(),
-            ))
-        }
+        Discretization::Implicit if !plant.is_chain() => return Err(SimError::InvalidInput(
+            "implicit discretization: only for the chain of integrators (this plant is not one)"
+                .into(),
+        )),
         Discretization::Implicit => Some(
             ImplicitController::new(ByRef(ctrl), h)
                 .map_err(|e| SimError::InvalidInput(format!("implicit discretization: {e}")))?,
@@ -380,9 +378,7 @@ where
         }
         let t_next = t_next.min(opts.t_end);
         x = match ode.as_mut() {
-            None => plant
-                .exact_step(t, &x, u, t_next - t)
-                .unwrap_or(x),
+            None => plant.exact_step(t, &x, u, t_next - t).unwrap_or(x),
             Some(ode) => {
                 ode.invalidate_derivative();
                 let mut rhs = |tt: f64, xx: &SVector<f64, N>| plant.rhs(tt, xx, u, dist.eval(tt));

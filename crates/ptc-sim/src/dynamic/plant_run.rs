@@ -43,6 +43,7 @@ fn linear<const N: usize>(a: &[f64], b: &[f64]) -> Result<Linear<N>, PlantError>
 }
 
 /// One run of a single-chain plant.
+#[allow(clippy::too_many_arguments)]
 fn one<C, P, D, const N: usize>(
     name: &'static str,
     ctrl: &C,
@@ -120,7 +121,9 @@ where
     }
     let reference = single(reference)?;
     let name = plant.name();
-    with_plant::<N, _>(plant, |p| one(name, ctrl, p, reference, dist, vector::<N>(x0), opts, mode))
+    with_plant::<N, _>(plant, |p| {
+        one(name, ctrl, p, reference, dist, vector::<N>(x0), opts, mode)
+    })
 }
 
 /// [`super::DynController::sweep_plant`] at order `N`.

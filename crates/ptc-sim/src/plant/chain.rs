@@ -25,7 +25,7 @@ impl<const N: usize> Plant<N> for Chain {
         *x
     }
     #[inline]
-    fn from_chain(&self, _t: f64, z: &SVector<f64, N>) -> SVector<f64, N> {
+    fn to_plant(&self, _t: f64, z: &SVector<f64, N>) -> SVector<f64, N> {
         *z
     }
     #[inline]

@@ -60,7 +60,11 @@ impl DcMotor {
         ] {
             let ok = value.is_finite() && if positive { value > 0.0 } else { value >= 0.0 };
             if !ok {
-                let must = if positive { "finite and > 0" } else { "finite and >= 0" };
+                let must = if positive {
+                    "finite and > 0"
+                } else {
+                    "finite and >= 0"
+                };
                 return Err(PlantError::Parameter { name, value, must });
             }
         }
@@ -92,6 +96,7 @@ impl DcMotor {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used, clippy::indexing_slicing)]
 mod tests {
     use super::*;
     use crate::plant::Plant;
@@ -109,7 +114,16 @@ mod tests {
         assert!((xd - Vector3::new(1.5, omega_dot, i_dot)).amax() < 1e-14);
         // θ is flat with γ = K_t/(J L) = 2.
         assert!((p.reference_scale().unwrap() - 0.5).abs() < 1e-15);
-        let bad = DcMotor { inductance: -1.0, ..m };
-        assert!(matches!(bad.plant(), Err(PlantError::Parameter { name: "inductance", .. })));
+        let bad = DcMotor {
+            inductance: -1.0,
+            ..m
+        };
+        assert!(matches!(
+            bad.plant(),
+            Err(PlantError::Parameter {
+                name: "inductance",
+                ..
+            })
+        ));
     }
 }

@@ -55,7 +55,7 @@ impl<const N: usize> Plant<N> for Linear<N> {
         self.z(x)
     }
     #[inline]
-    fn from_chain(&self, _t: f64, z: &SVector<f64, N>) -> SVector<f64, N> {
+    fn to_plant(&self, _t: f64, z: &SVector<f64, N>) -> SVector<f64, N> {
         self.core.inverse_transform() * z
     }
     #[inline]
@@ -105,6 +105,7 @@ impl<const N: usize> Plant<N> for Linear<N> {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used, clippy::indexing_slicing)]
 mod tests {
     use super::*;
     use nalgebra::{Matrix3, Vector3};

@@ -161,7 +161,14 @@ where
     o.grid_dt = Some(opts.grid_dt.unwrap_or((opts.t_end - opts.t_start) / 1000.0));
     let mut runs = Vec::with_capacity(2);
     for (j, (ctrl, reference)) in ctrls.iter().zip(references).enumerate() {
-        runs.push(simulate_plant(*ctrl, &Chain, reference, dist, joint::<N>(&x0, j), &o)?);
+        runs.push(simulate_plant(
+            *ctrl,
+            &Chain,
+            reference,
+            dist,
+            joint::<N>(&x0, j),
+            &o,
+        )?);
     }
     let (Some(a), Some(b)) = (runs.first(), runs.get(1)) else {
         return Err(SimError::InvalidInput("two chains are needed".into()).into());

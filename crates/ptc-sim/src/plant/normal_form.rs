@@ -75,7 +75,7 @@ impl<F: NormalForm<N>, const N: usize> Plant<N> for NormalFormPlant<F> {
     fn to_chain(&self, _t: f64, x: &SVector<f64, N>) -> SVector<f64, N> {
         *x
     }
-    fn from_chain(&self, _t: f64, z: &SVector<f64, N>) -> SVector<f64, N> {
+    fn to_plant(&self, _t: f64, z: &SVector<f64, N>) -> SVector<f64, N> {
         *z
     }
     fn feedback(&self, t: f64, x: &SVector<f64, N>, v: f64) -> Result<f64, PlantFault> {

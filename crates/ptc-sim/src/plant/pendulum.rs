@@ -50,7 +50,11 @@ impl Pendulum {
         ] {
             let ok = value.is_finite() && if positive { value > 0.0 } else { value >= 0.0 };
             if !ok {
-                let must = if positive { "finite and > 0" } else { "finite and >= 0" };
+                let must = if positive {
+                    "finite and > 0"
+                } else {
+                    "finite and >= 0"
+                };
                 return Err(PlantError::Parameter { name, value, must });
             }
         }
@@ -82,6 +86,7 @@ impl<const N: usize> NormalForm<N> for Pendulum {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used, clippy::indexing_slicing)]
 mod tests {
     use super::*;
 
@@ -97,6 +102,11 @@ mod tests {
         let direct = (tau - 0.1 * -1.2 - m * 9.80665 * l * 0.3f64.sin()) / (m * l * l);
         assert!((f + g * tau - direct).abs() < 1e-13);
         assert!(Pendulum { mass: 0.0, ..p }.validate().is_err());
-        assert!(Pendulum { damping: f64::NAN, ..p }.validate().is_err());
+        assert!(Pendulum {
+            damping: f64::NAN,
+            ..p
+        }
+        .validate()
+        .is_err());
     }
 }

@@ -26,7 +26,7 @@ pub trait Plant<const N: usize>: Sync {
     fn to_chain(&self, t: f64, x: &SVector<f64, N>) -> SVector<f64, N>;
 
     /// `x = Z⁻¹(t, z)`, the plant state of the chain coordinates.
-    fn from_chain(&self, t: f64, z: &SVector<f64, N>) -> SVector<f64, N>;
+    fn to_plant(&self, t: f64, z: &SVector<f64, N>) -> SVector<f64, N>;
 
     /// `u = U(t, x, v)`: the plant input that makes the chain's input `v`.
     fn feedback(&self, t: f64, x: &SVector<f64, N>, v: f64) -> Result<f64, PlantFault>;

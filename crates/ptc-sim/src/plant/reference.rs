@@ -82,6 +82,7 @@ impl Reference for Polynomial {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used, clippy::indexing_slicing)]
 mod tests {
     use super::*;
 
@@ -102,7 +103,11 @@ mod tests {
         // Central difference of r^(k) against r^(k+1): error ~ h² ω³ A/6 ≈ 1e-9.
         for k in 0..3 {
             let fd = (p[k] - m[k]) / (2.0 * h);
-            assert!((fd - a[k + 1]).abs() < 1e-7, "k = {k}: {fd} vs {}", a[k + 1]);
+            assert!(
+                (fd - a[k + 1]).abs() < 1e-7,
+                "k = {k}: {fd} vs {}",
+                a[k + 1]
+            );
         }
         assert!((a[0] - 2.0 * (3.0 * 0.7f64 + 0.4).sin()).abs() < 1e-15);
     }

@@ -64,7 +64,8 @@ impl<'a, P: ?Sized, R: ?Sized> Tracking<'a, P, R> {
 
 impl<P: ?Sized, R: Reference + ?Sized> Tracking<'_, P, R> {
     /// `(R(t), R'(t))` in chain coordinates: `s r^(0..n)` and `s r^(1..=n)`.
-    pub fn reference_at<const N: usize>(&self, t: f64) -> (SVector<f64, N>, SVector<f64, N>) where
+    pub fn reference_at<const N: usize>(&self, t: f64) -> (SVector<f64, N>, SVector<f64, N>)
+    where
         P: Plant<N>,
     {
         let Some(reference) = self.reference else {
@@ -87,23 +88,26 @@ impl<P: ?Sized, R: Reference + ?Sized> Tracking<'_, P, R> {
     }
 
     /// `x` from the controller's coordinates `e` at `t`.
-    pub fn plant_state<const N: usize>(&self, t: f64, e: &SVector<f64, N>) -> SVector<f64, N> where
+    pub fn plant_state<const N: usize>(&self, t: f64, e: &SVector<f64, N>) -> SVector<f64, N>
+    where
         P: Plant<N>,
     {
         let (r, _) = self.reference_at(t);
-        self.plant.from_chain(t, &(e + r))
+        self.plant.to_plant(t, &(e + r))
     }
 
     /// The plant state the reference stands for, `Z⁻¹(t, R(t))`.
-    pub fn reference_state<const N: usize>(&self, t: f64) -> SVector<f64, N> where
+    pub fn reference_state<const N: usize>(&self, t: f64) -> SVector<f64, N>
+    where
         P: Plant<N>,
     {
         let (r, _) = self.reference_at(t);
-        self.plant.from_chain(t, &r)
+        self.plant.to_plant(t, &r)
     }
 
     /// `v = ρ(t) + w`, the chain input for the controller output `w`.
-    pub fn chain_input<const N: usize>(&self, t: f64, w: f64) -> f64 where
+    pub fn chain_input<const N: usize>(&self, t: f64, w: f64) -> f64
+    where
         P: Plant<N>,
     {
         let (_, rd) = self.reference_at(t);
@@ -111,7 +115,8 @@ impl<P: ?Sized, R: Reference + ?Sized> Tracking<'_, P, R> {
     }
 
     /// The plant input for the chain input `v` at `x`; NaN after a fault.
-    pub fn plant_input<const N: usize>(&self, t: f64, x: &SVector<f64, N>, v: f64) -> f64 where
+    pub fn plant_input<const N: usize>(&self, t: f64, x: &SVector<f64, N>, v: f64) -> f64
+    where
         P: Plant<N>,
     {
         self.plant.feedback(t, x, v).unwrap_or_else(|e| {
@@ -121,7 +126,8 @@ impl<P: ?Sized, R: Reference + ?Sized> Tracking<'_, P, R> {
     }
 
     /// The chain input `v` the plant input `u` makes at `x`; NaN after a fault.
-    pub fn chain_input_of<const N: usize>(&self, t: f64, x: &SVector<f64, N>, u: f64) -> f64 where
+    pub fn chain_input_of<const N: usize>(&self, t: f64, x: &SVector<f64, N>, u: f64) -> f64
+    where
         P: Plant<N>,
     {
         self.plant.chain_input(t, x, u).unwrap_or_else(|e| {

@@ -68,7 +68,11 @@ impl TwoLinkArm {
         ] {
             let ok = value.is_finite() && if positive { value > 0.0 } else { value >= 0.0 };
             if !ok {
-                let must = if positive { "finite and > 0" } else { "finite and >= 0" };
+                let must = if positive {
+                    "finite and > 0"
+                } else {
+                    "finite and >= 0"
+                };
                 return Err(PlantError::Parameter { name, value, must });
             }
         }
@@ -130,6 +134,7 @@ impl TwoLinkArm {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used, clippy::indexing_slicing)]
 mod tests {
     use super::*;
 
@@ -174,7 +179,10 @@ mod tests {
         };
         assert!(matches!(
             arm.validate(),
-            Err(PlantError::Parameter { name: "masses[1]", .. })
+            Err(PlantError::Parameter {
+                name: "masses[1]",
+                ..
+            })
         ));
     }
 }

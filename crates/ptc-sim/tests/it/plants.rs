@@ -41,11 +41,25 @@ fn dc_motor_reaches_the_set_point_before_tc() {
     for (name, r) in [
         (
             "linear",
-            simulate_plant(&examples::linear::<f64>().unwrap(), &motor, Some(&target), &BuiltinDisturbance::Zero, x0, &opts(12.0)),
+            simulate_plant(
+                &examples::linear::<f64>().unwrap(),
+                &motor,
+                Some(&target),
+                &BuiltinDisturbance::Zero,
+                x0,
+                &opts(12.0),
+            ),
         ),
         (
             "basin",
-            simulate_plant(&basin_tc10(), &motor, Some(&target), &BuiltinDisturbance::Zero, x0, &opts(12.0)),
+            simulate_plant(
+                &basin_tc10(),
+                &motor,
+                Some(&target),
+                &BuiltinDisturbance::Zero,
+                x0,
+                &opts(12.0),
+            ),
         ),
     ] {
         let r = r.unwrap();
@@ -68,7 +82,10 @@ fn dc_motor_reaches_the_set_point_before_tc() {
         // (central differences of θ against ω, O(dt²) ≈ 1e-4 · |θ'''|).
         for k in 1..grid.len() - 1 {
             let dth = (grid.x[k + 1].x - grid.x[k - 1].x) / 0.02;
-            assert!((dth - grid.x[k].y).abs() < 2e-3 * (1.0 + grid.x[k].y.abs()), "k = {k}");
+            assert!(
+                (dth - grid.x[k].y).abs() < 2e-3 * (1.0 + grid.x[k].y.abs()),
+                "k = {k}"
+            );
         }
     }
 }
@@ -87,7 +104,15 @@ fn pendulum_settles_against_a_disturbance_torque_with_sliding() {
         t0: 0.0,
     };
     let ctrl = examples::polyakov::<f64>().unwrap();
-    let r = simulate_plant(&ctrl, &pend, Some(&target), &dist, Vector2::zeros(), &opts(15.0)).unwrap();
+    let r = simulate_plant(
+        &ctrl,
+        &pend,
+        Some(&target),
+        &dist,
+        Vector2::zeros(),
+        &opts(15.0),
+    )
+    .unwrap();
     assert!(
         r.sim.notes.iter().any(|n| n.contains("sliding")),
         "{:?}",
@@ -129,10 +154,22 @@ fn two_link_arm_tracks_before_tc_in_both_modes() {
         phase: 0.5,
     };
     let x0 = Vector4::new(-0.5, 0.0, 1.0, 0.0);
-    let r = simulate_arm(&arm, [&ctrl, &ctrl], [Some(&r1), Some(&r2)], &BuiltinDisturbance::Zero, x0, &opts(4.0), None).unwrap();
+    let r = simulate_arm(
+        &arm,
+        [&ctrl, &ctrl],
+        [Some(&r1), Some(&r2)],
+        &BuiltinDisturbance::Zero,
+        x0,
+        &opts(4.0),
+        None,
+    )
+    .unwrap();
     let tr = &r.trajectory;
     let settled = tr.settled_after(1e-6).unwrap();
-    println!("arm continuous: settled at {settled}, max|tau| = {:?}", tr.max_abs_tau());
+    println!(
+        "arm continuous: settled at {settled}, max|tau| = {:?}",
+        tr.max_abs_tau()
+    );
     // A linear w_L0 with η = 1 arrives at Tc itself (and within 1e-3 well before).
     assert!(settled <= 2.0 + 1e-9);
     assert!(tr.settled_after(1e-3).unwrap() < 1.98);
@@ -152,7 +189,10 @@ fn two_link_arm_tracks_before_tc_in_both_modes() {
     )
     .unwrap();
     let err_end = s.trajectory.error.last().unwrap().amax();
-    println!("arm sampled: |e(4)| = {err_end:e}, max|tau| = {:?}", s.trajectory.max_abs_tau());
+    println!(
+        "arm sampled: |e(4)| = {err_end:e}, max|tau| = {:?}",
+        s.trajectory.max_abs_tau()
+    );
     assert!(err_end < 1e-3);
 }
 
@@ -174,7 +214,15 @@ fn the_chain_through_the_plant_path_is_the_chain() {
         ..SimOptions::new(0.0, 12.0)
     };
     let a = simulate(&ctrl, &BuiltinDisturbance::Zero, x0, &o).unwrap();
-    let b = simulate_plant::<_, _, Polynomial, _, 3>(&ctrl, &Chain, None, &BuiltinDisturbance::Zero, x0, &o).unwrap();
+    let b = simulate_plant::<_, _, Polynomial, _, 3>(
+        &ctrl,
+        &Chain,
+        None,
+        &BuiltinDisturbance::Zero,
+        x0,
+        &o,
+    )
+    .unwrap();
     assert_eq!(a.steps.x, b.steps.x);
     assert_eq!(a.steps.u, b.steps.u);
     assert_eq!(a.settling, b.sim.settling);
@@ -189,12 +237,24 @@ fn sampled_motor_with_noise_and_saturation() {
     };
     let ctrl = examples::linear::<f64>().unwrap();
     let run = |s: &SampledOptions| {
-        simulate_plant_sampled(&ctrl, &motor, Some(&target), &BuiltinDisturbance::Zero, Vector3::zeros(), &SimOptions::new(0.0, 12.0), s).unwrap()
+        simulate_plant_sampled(
+            &ctrl,
+            &motor,
+            Some(&target),
+            &BuiltinDisturbance::Zero,
+            Vector3::zeros(),
+            &SimOptions::new(0.0, 12.0),
+            s,
+        )
+        .unwrap()
     };
     // Noise-free, h = 1 ms: at the set-point by Tc (the sampled floor ~1e-4).
     let clean = run(&SampledOptions::new(1e-3));
     let err = clean.steps.error.last().unwrap().amax();
-    println!("sampled motor: |x - x_r| at 12 = {err:e}, max|u| = {}", clean.max_abs_u);
+    println!(
+        "sampled motor: |x - x_r| at 12 = {err:e}, max|u| = {}",
+        clean.max_abs_u
+    );
     assert!(err < 1e-3);
     // The noise reaches u through κⁿ near Tc: the saturation at the plant's
     // input clips it, and the loop stays bounded.
@@ -218,17 +278,33 @@ fn bad_input_gets_named_errors() {
         t0: 0.0,
     };
     let ctrl = examples::linear::<f64>().unwrap();
-    let r = simulate_plant(&ctrl, &p, Some(&target), &BuiltinDisturbance::Zero, Vector3::zeros(), &opts(1.0));
-    assert!(matches!(r, Err(PlantRunError::Plant(PlantError::ReferenceOutput))));
+    let r = simulate_plant(
+        &ctrl,
+        &p,
+        Some(&target),
+        &BuiltinDisturbance::Zero,
+        Vector3::zeros(),
+        &opts(1.0),
+    );
+    assert!(matches!(
+        r,
+        Err(PlantRunError::Plant(PlantError::ReferenceOutput))
+    ));
     // A non-finite reference.
     let inf = Polynomial {
         coeffs: vec![f64::INFINITY],
         t0: 0.0,
     };
-    let r = simulate_plant(&ctrl, &Chain, Some(&inf), &BuiltinDisturbance::Zero, Vector3::zeros(), &opts(1.0));
+    let r = simulate_plant(
+        &ctrl,
+        &Chain,
+        Some(&inf),
+        &BuiltinDisturbance::Zero,
+        Vector3::zeros(),
+        &opts(1.0),
+    );
     assert!(matches!(
         r,
         Err(PlantRunError::Plant(PlantError::NonFiniteReference { .. }))
     ));
 }
-

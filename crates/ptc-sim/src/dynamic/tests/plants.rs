@@ -55,7 +55,16 @@ fn the_erased_pendulum_run_is_the_generic_one() {
     .unwrap();
     let dist = BuiltinDisturbance::Constant { value: 0.1 };
     let opts = SimOptions::new(0.0, 11.0);
-    let got = simulate_plant(ctrl.as_ref(), &p, &reference, &dist, &[0.0, 0.0], &opts, &SimMode::Continuous).unwrap();
+    let got = simulate_plant(
+        ctrl.as_ref(),
+        &p,
+        &reference,
+        &dist,
+        &[0.0, 0.0],
+        &opts,
+        &SimMode::Continuous,
+    )
+    .unwrap();
     let want = plant::simulate_plant(
         &examples::polyakov::<f64>().unwrap(),
         &plant::NormalFormPlant::new(plant::Pendulum::example()),
@@ -85,27 +94,42 @@ fn dimension_mismatches_are_named() {
     let r = simulate_plant(ctrl.as_ref(), &motor, &none, &z, &[0.0; 3], &o, &c);
     assert!(matches!(
         r,
-        Err(PlantRunError::Plant(PlantError::DimensionMismatch { what: "plant", have: 3, expected: 2 }))
+        Err(PlantRunError::Plant(PlantError::DimensionMismatch {
+            what: "plant",
+            have: 3,
+            expected: 2
+        }))
     ));
     // x0 of the wrong length.
     let pend = plant("kind = \"pendulum\"").build().unwrap();
     let r = simulate_plant(ctrl.as_ref(), &pend, &none, &z, &[0.0; 3], &o, &c);
     assert!(matches!(
         r,
-        Err(PlantRunError::Plant(PlantError::DimensionMismatch { what: "x0", have: 3, expected: 2 }))
+        Err(PlantRunError::Plant(PlantError::DimensionMismatch {
+            what: "x0",
+            have: 3,
+            expected: 2
+        }))
     ));
     // The arm needs 4 values, and a per-chain reference of 2.
     let arm = plant("kind = \"two_link_arm\"").build().unwrap();
     let r = simulate_plant(ctrl.as_ref(), &arm, &none, &z, &[0.0; 2], &o, &c);
     assert!(matches!(
         r,
-        Err(PlantRunError::Plant(PlantError::DimensionMismatch { what: "x0", have: 2, expected: 4 }))
+        Err(PlantRunError::Plant(PlantError::DimensionMismatch {
+            what: "x0",
+            have: 2,
+            expected: 4
+        }))
     ));
     let three = BuiltReference::PerChain(vec![BuiltReference::None; 3]);
     let r = simulate_plant(ctrl.as_ref(), &arm, &three, &z, &[0.0; 4], &o, &c);
     assert!(matches!(
         r,
-        Err(PlantRunError::Plant(PlantError::DimensionMismatch { what: "reference (chains)", .. }))
+        Err(PlantRunError::Plant(PlantError::DimensionMismatch {
+            what: "reference (chains)",
+            ..
+        }))
     ));
     // a not square, b of another size.
     for text in [
@@ -158,7 +182,11 @@ impl SliceNormalForm for User {
         Ok(-x.first().copied().unwrap_or(0.0).sin())
     }
     fn g(&self, t: f64, _x: &[f64]) -> Result<f64, UserError> {
-        Ok(if self.fail { 1.0 } else { 1.0 / (1.0 + 10.0 * t) })
+        Ok(if self.fail {
+            1.0
+        } else {
+            1.0 / (1.0 + 10.0 * t)
+        })
     }
     fn g_min(&self) -> f64 {
         0.1
