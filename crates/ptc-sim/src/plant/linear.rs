@@ -10,21 +10,26 @@ use ptc_core::plant::LinearPlant;
 /// bounds `|δ|` itself, docs/method.md §9.2).
 ///
 /// In continuous mode the closed loop is `z' = T (A x + b (u + δ))` at
-/// `x = T⁻¹ z` (the plant's dynamics pushed through `T`, a fixed matrix
-/// product). A reference is on `x_1`, which must then be a flat output
+/// `x = T⁻¹ z`, evaluated as `z' = (T A T⁻¹) z + (T b)(u + δ)` with the two
+/// fixed products computed once (the plant's dynamics pushed through `T`). A reference is on `x_1`, which must then be a flat output
 /// (`z_1 = x_1/γ`, the first row of `T` is `(1/γ, 0, …, 0)`).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Linear<const N: usize> {
     core: LinearPlant<f64, N>,
+    /// `T A T⁻¹` (the companion matrix, up to rounding).
+    tat: SMatrix<f64, N, N>,
+    /// `T b` (`e_n`, up to rounding).
+    tb: SVector<f64, N>,
 }
 
 impl<const N: usize> Linear<N> {
     /// The plant `(A, b)`; ptc-core's errors ([`PlantError::Core`]): an
     /// uncontrollable or ill-conditioned pair, a non-finite entry.
     pub fn new(a: SMatrix<f64, N, N>, b: SVector<f64, N>) -> Result<Self, PlantError> {
-        Ok(Self {
-            core: LinearPlant::new(a, b)?,
-        })
+        let core = LinearPlant::new(a, b)?;
+        let tat = core.transform() * core.a() * core.inverse_transform();
+        let tb = core.transform() * core.b();
+        Ok(Self { core, tat, tb })
     }
 
     /// The ptc-core plant (its `T`, `T⁻¹`, `k`, condition number).
@@ -83,10 +88,8 @@ impl<const N: usize> Plant<N> for Linear<N> {
         v: f64,
         delta: f64,
     ) -> Result<SVector<f64, N>, PlantFault> {
-        let x = self.core.inverse_transform() * z;
         let u = v - self.core.feedback_gain().dot(z);
-        let xd = self.core.a() * x + self.core.b() * (u + delta);
-        Ok(self.core.transform() * xd)
+        Ok(self.tat * z + self.tb * (u + delta))
     }
     fn reference_scale(&self) -> Result<f64, PlantError> {
         let t = self.core.transform();
