@@ -321,17 +321,34 @@ pub fn run(a: &SweepArgs) -> Result<(), String> {
         for (s, dist) in dists.iter().enumerate() {
             for (c, chunk) in x0s.chunks(STREAM_CHUNK * n).enumerate() {
                 let first = s * per_scenario + c * STREAM_CHUNK;
-                let part = dynamic::sweep(
-                    setup.ctrl.as_ref(),
-                    dist,
-                    chunk,
-                    &opts,
-                    &setup.mode,
-                    a.eps,
-                    ubst,
-                    a.threads,
-                    Some(&progress),
-                )
+                let part = if setup.uses_plant() {
+                    // The plant's states; settling on the chain-coordinate error.
+                    dynamic::sweep_plant(
+                        setup.ctrl.as_ref(),
+                        &setup.plant,
+                        &setup.reference,
+                        dist,
+                        chunk,
+                        &opts,
+                        &setup.mode,
+                        a.eps,
+                        ubst,
+                        a.threads,
+                        Some(&progress),
+                    )
+                } else {
+                    dynamic::sweep(
+                        setup.ctrl.as_ref(),
+                        dist,
+                        chunk,
+                        &opts,
+                        &setup.mode,
+                        a.eps,
+                        ubst,
+                        a.threads,
+                        Some(&progress),
+                    )
+                }
                 .map_err(|e| format!("sweep failed: {e}"))?;
                 if first == 0 {
                     thresholds = part.runs.settle_eps.clone();
