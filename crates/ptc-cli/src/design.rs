@@ -6,22 +6,37 @@
 //! alpha, `eta = 1 - exp(-alpha T_f)`, is printed beside it, since the gain
 //! needs the pair (alpha, eta) that belong together.
 //!
+//! With `--sample-period H` (and `--example`) it runs the sampling-aware
+//! design of ptc_core::design::sampled instead (docs/method.md §7.9): the
+//! gain cap `K` that keeps the explicit zero-order-hold loop stable, and the
+//! time by which `‖x‖∞ <= ball`.
+//!
 //! Every number may be negative or `-inf` on the command line (the values
 //! allow a leading hyphen); ptc_core::design rejects the invalid ones with an
 //! error naming the parameter.
 
-use clap::Args;
+use clap::{Args, ValueEnum};
 use ptc_core::design;
+use ptc_core::design::sampled::{SampledDesign, SampledSpec};
+use ptc_core::examples;
 
 /// Arguments of `ptc design`.
 #[derive(Debug, Args)]
 pub struct DesignArgs {
     /// The predefined time Tc (s).
-    #[arg(long, allow_hyphen_values = true)]
-    pub tc: f64,
+    #[arg(
+        long,
+        allow_hyphen_values = true,
+        required_unless_present = "sample_period"
+    )]
+    pub tc: Option<f64>,
     /// T_f: the settling-time bound of the z-system (in tau); `inf` allowed.
-    #[arg(long = "t-f", allow_hyphen_values = true)]
-    pub t_f: f64,
+    #[arg(
+        long = "t-f",
+        allow_hyphen_values = true,
+        required_unless_present = "sample_period"
+    )]
+    pub t_f: Option<f64>,
     /// The gain's alpha.
     #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
     pub alpha: f64,
@@ -34,25 +49,143 @@ pub struct DesignArgs {
     /// T_hat <= T_f: the measured supremum of the z-system's settling time (in tau).
     #[arg(long = "t-hat", allow_hyphen_values = true)]
     pub t_hat: Option<f64>,
+    /// The sample period h (s): design the gain cap for the explicit
+    /// zero-order-hold loop of `--example` instead.
+    #[arg(
+        long = "sample-period",
+        allow_hyphen_values = true,
+        requires = "example"
+    )]
+    pub sample_period: Option<f64>,
+    /// The paper example whose sampled loop is designed.
+    #[arg(long, value_enum)]
+    pub example: Option<Example>,
+    /// Safety factor 0 < c < 1 on the critical period (K = c Delta*/h).
+    #[arg(long, default_value_t = 0.5, allow_hyphen_values = true)]
+    pub safety: f64,
+    /// Measurement-noise bound a on each state component.
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    pub noise: f64,
+    /// The residual ball |x|_inf <= ball of the guarantee.
+    #[arg(long, default_value_t = 1e-3, allow_hyphen_values = true)]
+    pub ball: f64,
+    /// A bound R on |x(t_K)|_inf when the gain reaches its cap (the probe radius).
+    #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
+    pub radius: f64,
+    /// The disturbance bound L (|delta| <= L); default: the example's own.
+    #[arg(long, allow_hyphen_values = true)]
+    pub disturbance: Option<f64>,
     /// Print JSON instead of text.
     #[arg(long)]
     pub json: bool,
+}
+
+/// The paper examples `ptc design --sample-period` designs for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Example {
+    /// Ex:Linear.
+    Linear,
+    /// Ex:Basin1.
+    Basin,
+    /// Ex:Polyakov (disturbance bound L = 1 by default).
+    Polyakov,
 }
 
 fn e(err: ptc_core::Error) -> String {
     err.to_string()
 }
 
+/// `ptc design --sample-period H --example E ...`.
+fn run_sampled(a: &DesignArgs, h: f64, example: Example) -> Result<(), String> {
+    let spec = SampledSpec {
+        safety: a.safety,
+        noise: a.noise,
+        ball: a.ball,
+        radius: a.radius,
+        disturbance: a.disturbance.unwrap_or(match example {
+            Example::Polyakov => examples::POLYAKOV_L,
+            Example::Linear | Example::Basin => 0.0,
+        }),
+        ..SampledSpec::new(h)
+    };
+    let d: SampledDesign = match example {
+        Example::Linear => design::sampled::design(&examples::linear::<f64>().map_err(e)?, &spec),
+        Example::Basin => design::sampled::design(&examples::basin::<f64>().map_err(e)?, &spec),
+        Example::Polyakov => {
+            design::sampled::design(&examples::polyakov::<f64>().map_err(e)?, &spec)
+        }
+    }
+    .map_err(e)?;
+    if a.json {
+        let v = serde_json::json!({
+            "example": format!("{example:?}").to_lowercase(),
+            "h": h,
+            "safety": spec.safety,
+            "noise": spec.noise,
+            "ball": spec.ball,
+            "radius": spec.radius,
+            "disturbance": spec.disturbance,
+            "delta_star": if d.delta_star.is_finite() { serde_json::json!(d.delta_star) } else { serde_json::Value::Null },
+            "kappa_cap": d.kappa_cap,
+            "delta": d.delta,
+            "capped": d.capped,
+            "t_cap": d.t_cap,
+            "samples_to_ball": d.samples_to_ball,
+            "time_to_ball": d.time_to_ball,
+            "within_window": d.within_window,
+            "proved": d.proved,
+        });
+        let s = serde_json::to_string_pretty(&v).map_err(|x| x.to_string())?;
+        println!("{s}");
+    } else {
+        println!("h               = {h}");
+        println!(
+            "Delta*          = {:.6e}   (critical period of the base loop)",
+            d.delta_star
+        );
+        println!(
+            "kappa cap K     = {:.6e}   (K = {} Delta*/h; TimeBaseGenerator kappa_max)",
+            d.kappa_cap, spec.safety
+        );
+        println!("Delta = K h     = {:.6e}", d.delta);
+        println!("capped          = {}", d.capped);
+        println!("t_K             = {:.6}   (kappa reaches K)", d.t_cap);
+        println!(
+            "time to ball    = {:.6}   (|x|_inf <= {} from |x(t_K)|_inf <= {}; {} samples after t_K)",
+            d.time_to_ball, spec.ball, spec.radius, d.samples_to_ball
+        );
+        println!("within window   = {}", d.within_window);
+        println!(
+            "guarantee       = {}",
+            if d.proved {
+                "proved (linear law: Schur-Cohn and a certified contraction)"
+            } else {
+                "measured (nonlinear law: probe states of the base loop)"
+            }
+        );
+    }
+    Ok(())
+}
+
 /// `ptc design ...`.
 pub fn run(a: &DesignArgs) -> Result<(), String> {
-    let eta = design::eta(a.alpha, a.t_f).map_err(e)?;
-    let bound = design::gain_bound(a.tc, a.alpha, a.t_f).map_err(e)?;
+    if let Some(h) = a.sample_period {
+        let example = a
+            .example
+            .ok_or_else(|| "--sample-period needs --example".to_string())?;
+        return run_sampled(a, h, example);
+    }
+    let (Some(tc), Some(t_f)) = (a.tc, a.t_f) else {
+        return Err("--tc and --t-f are required".into());
+    };
+    let eta = design::eta(a.alpha, t_f).map_err(e)?;
+    let bound = design::gain_bound(tc, a.alpha, t_f).map_err(e)?;
     let mut obj = serde_json::Map::new();
-    obj.insert("tc".into(), a.tc.into());
+    obj.insert("tc".into(), tc.into());
     obj.insert(
         "t_f".into(),
-        if a.t_f.is_finite() {
-            a.t_f.into()
+        if t_f.is_finite() {
+            t_f.into()
         } else {
             serde_json::Value::Null
         },
@@ -61,8 +194,8 @@ pub fn run(a: &DesignArgs) -> Result<(), String> {
     obj.insert("eta".into(), eta.into());
     obj.insert("gain_bound".into(), bound.into());
     let mut lines = vec![
-        format!("Tc          = {}", a.tc),
-        format!("T_f         = {}", a.t_f),
+        format!("Tc          = {}", tc),
+        format!("T_f         = {}", t_f),
         format!("alpha       = {}", a.alpha),
         format!("eta         = {eta:.17e}   (1 - exp(-alpha T_f))"),
         format!(
@@ -73,8 +206,8 @@ pub fn run(a: &DesignArgs) -> Result<(), String> {
         ),
     ];
     if let Some(t_hat) = a.t_hat {
-        let ubst = design::least_ubst(a.tc, a.alpha, a.t_f, t_hat).map_err(e)?;
-        let slack = design::slack(a.tc, a.alpha, a.t_f, t_hat).map_err(e)?;
+        let ubst = design::least_ubst(tc, a.alpha, t_f, t_hat).map_err(e)?;
+        let slack = design::slack(tc, a.alpha, t_f, t_hat).map_err(e)?;
         obj.insert("t_hat".into(), t_hat.into());
         obj.insert("least_ubst".into(), ubst.into());
         obj.insert("slack".into(), slack.into());
@@ -83,8 +216,8 @@ pub fn run(a: &DesignArgs) -> Result<(), String> {
         lines.push(format!("slack       = {slack:.17e}   (Tc - least UBST)"));
     }
     if let Some(b) = a.gain_budget {
-        let al = design::alpha_for_gain_budget(a.tc, a.t_f, b).map_err(e)?;
-        let eta_al = design::eta(al, a.t_f).map_err(e)?;
+        let al = design::alpha_for_gain_budget(tc, t_f, b).map_err(e)?;
+        let eta_al = design::eta(al, t_f).map_err(e)?;
         obj.insert("alpha_for_gain_budget".into(), al.into());
         obj.insert("eta_for_gain_budget".into(), eta_al.into());
         lines.push(format!("alpha for gain budget {b} = {al:.17e}"));
@@ -93,8 +226,8 @@ pub fn run(a: &DesignArgs) -> Result<(), String> {
         ));
     }
     if let (Some(target), Some(t_hat)) = (a.slack_target, a.t_hat) {
-        let al = design::alpha_for_slack(a.tc, a.t_f, t_hat, target).map_err(e)?;
-        let eta_al = design::eta(al, a.t_f).map_err(e)?;
+        let al = design::alpha_for_slack(tc, t_f, t_hat, target).map_err(e)?;
+        let eta_al = design::eta(al, t_f).map_err(e)?;
         obj.insert("alpha_for_slack".into(), al.into());
         obj.insert("eta_for_slack".into(), eta_al.into());
         lines.push(format!("alpha for slack {target} = {al:.17e}"));

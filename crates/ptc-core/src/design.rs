@@ -14,6 +14,8 @@
 
 use crate::error::{check_positive, Error};
 
+pub mod sampled;
+
 /// `η = 1 − exp(−α T_f)` (computed as `−expm1(−α T_f)`); `1` for
 /// `T_f = ∞`.
 ///

@@ -13,6 +13,7 @@ mod common;
 mod bhat_bernstein;
 mod closed_loop_linear;
 mod design;
+mod design_sampled;
 mod discrete;
 mod exact_q;
 mod fallback;

@@ -38,9 +38,12 @@ __all__ = [
     "aux_coefficients",
     "design_alpha_for_gain_budget",
     "design_alpha_for_slack",
+    "design_critical_period_linear",
     "design_eta",
     "design_gain_bound",
+    "design_kappa_cap",
     "design_least_ubst",
+    "design_sampled",
     "design_slack",
     "q_inverse",
     "q_matrix",
@@ -513,3 +516,22 @@ def _sweep(
 ) -> dict[str, Any]:
     """A sweep as a dict (use :func:`ptc.sweep`, which has the defaults and
     passes every argument)."""
+
+def design_critical_period_linear(g: list[float] | tuple[float, ...]) -> float:
+    """See :func:`ptc.design.critical_period_linear`."""
+
+def design_kappa_cap(delta_star: float, h: float, safety: float) -> float:
+    """See :func:`ptc.design.kappa_cap`."""
+
+def design_sampled(
+    example: str,
+    h: float,
+    safety: float,
+    noise: float,
+    ball: float,
+    radius: float,
+    disturbance: float,
+    horizon: float,
+    max_samples: int,
+) -> dict[str, float | int | bool]:
+    """See :func:`ptc.design.sampled`."""

@@ -1,9 +1,14 @@
 //! The design helpers `design_*` (re-exported by `ptc.design` under
 //! ptc-core's names).
 
-use crate::errors::core_err;
+use crate::errors::{core_err, unsupported};
+use nalgebra::SVector;
 use ptc_core::design;
+use ptc_core::design::sampled::{SampledDesign, SampledSpec};
+use ptc_core::examples;
+use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
+use pyo3::types::PyDict;
 
 /// `eta = 1 - exp(-alpha t_f)`.
 #[pyfunction]
@@ -47,6 +52,86 @@ fn design_alpha_for_slack(tc: f64, t_f: f64, t_hat: f64, target: f64) -> PyResul
     design::alpha_for_slack(tc, t_f, t_hat, target).map_err(core_err)
 }
 
+/// `Δ* = sup{Δ: ρ(Φ(Δ) + Γ(Δ) gᵀ) < 1 on (0, Δ]}` of the linear base loop
+/// `υ = g · y` (`∞`: stable on the whole grid).
+#[pyfunction]
+#[pyo3(signature = (g))]
+fn design_critical_period_linear(g: Vec<f64>) -> PyResult<f64> {
+    macro_rules! go {
+        ($($n:literal),*) => {
+            match g.len() {
+                $($n => design::sampled::critical_period_linear(&SVector::<f64, $n>::from_iterator(g.iter().copied())).map_err(core_err),)*
+                n => Err(unsupported(n)),
+            }
+        };
+    }
+    go!(1, 2, 3, 4, 5, 6, 7, 8)
+}
+
+/// `K = safety · Δ* / h`.
+#[pyfunction]
+#[pyo3(signature = (delta_star, h, safety))]
+fn design_kappa_cap(delta_star: f64, h: f64, safety: f64) -> PyResult<f64> {
+    design::sampled::kappa_cap(delta_star, h, safety).map_err(core_err)
+}
+
+fn design_dict<'py>(py: Python<'py>, d: &SampledDesign) -> PyResult<Bound<'py, PyDict>> {
+    let out = PyDict::new(py);
+    out.set_item("delta_star", d.delta_star)?;
+    out.set_item("kappa_cap", d.kappa_cap)?;
+    out.set_item("delta", d.delta)?;
+    out.set_item("capped", d.capped)?;
+    out.set_item("t_cap", d.t_cap)?;
+    out.set_item("samples_to_ball", d.samples_to_ball)?;
+    out.set_item("time_to_ball", d.time_to_ball)?;
+    out.set_item("within_window", d.within_window)?;
+    out.set_item("proved", d.proved)?;
+    Ok(out)
+}
+
+/// The sampling-aware design of a paper example's explicit loop
+/// (`ptc_core::design::sampled::design`), as a dict.
+#[pyfunction]
+#[pyo3(signature = (example, h, safety, noise, ball, radius, disturbance, horizon, max_samples))]
+#[allow(clippy::too_many_arguments)]
+fn design_sampled<'py>(
+    py: Python<'py>,
+    example: &str,
+    h: f64,
+    safety: f64,
+    noise: f64,
+    ball: f64,
+    radius: f64,
+    disturbance: f64,
+    horizon: f64,
+    max_samples: u32,
+) -> PyResult<Bound<'py, PyDict>> {
+    let spec = SampledSpec {
+        h,
+        safety,
+        noise,
+        ball,
+        radius,
+        disturbance,
+        horizon,
+        max_samples,
+    };
+    let d = match example {
+        "linear" => Ok(examples::linear::<f64>().and_then(|c| design::sampled::design(&c, &spec))),
+        "basin" => Ok(examples::basin::<f64>().and_then(|c| design::sampled::design(&c, &spec))),
+        "polyakov" => {
+            Ok(examples::polyakov::<f64>().and_then(|c| design::sampled::design(&c, &spec)))
+        }
+        _ => Err(()),
+    };
+    match d {
+        Ok(r) => design_dict(py, &r.map_err(core_err)?),
+        Err(()) => Err(PyValueError::new_err(format!(
+            "unknown example {example:?}: expected \"linear\", \"basin\" or \"polyakov\""
+        ))),
+    }
+}
+
 /// Adds the design functions to `m`.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(design_eta, m)?)?;
@@ -55,5 +140,8 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(design_slack, m)?)?;
     m.add_function(wrap_pyfunction!(design_alpha_for_gain_budget, m)?)?;
     m.add_function(wrap_pyfunction!(design_alpha_for_slack, m)?)?;
+    m.add_function(wrap_pyfunction!(design_critical_period_linear, m)?)?;
+    m.add_function(wrap_pyfunction!(design_kappa_cap, m)?)?;
+    m.add_function(wrap_pyfunction!(design_sampled, m)?)?;
     Ok(())
 }

@@ -23,5 +23,6 @@ mod paper_claims;
 mod rearm;
 mod robustness;
 mod sampled;
+mod sampled_design;
 mod surface_solve;
 mod sweep;

@@ -1,0 +1,225 @@
+//! The sampling-aware design (docs/method.md §7.9) against independently
+//! computed values: closed forms of the sampled loop's spectral radius
+//! (`n = 1, 2`), polynomials built from known roots, explicit matrix powers,
+//! and the paper examples.
+
+use nalgebra::{SMatrix, SVector};
+use proptest::prelude::*;
+use ptc_core::design::sampled::{
+    char_poly, contraction, critical_period_linear, design, is_schur, kappa_cap,
+    linear_loop_is_stable, loop_matrix, zoh_step, SampledSpec,
+};
+use ptc_core::{examples, Error};
+
+/// `ρ` of `z² − tr z + det` in closed form.
+fn rho2(tr: f64, det: f64) -> f64 {
+    let disc = tr * tr - 4.0 * det;
+    if disc >= 0.0 {
+        let s = disc.sqrt();
+        ((tr + s) / 2.0).abs().max(((tr - s) / 2.0).abs())
+    } else {
+        det.sqrt()
+    }
+}
+
+/// Double integrator with PD, `υ = −k1 y1 − k2 y2`: `M(Δ)` has
+/// `tr = 2 − k2 Δ − k1 Δ²/2`, `det = 1 − k2 Δ + k1 Δ²/2` (by hand from
+/// `Φ = [[1, Δ], [0, 1]]`, `Γ = (Δ²/2, Δ)`).
+fn pd_tr_det(k1: f64, k2: f64, d: f64) -> (f64, f64) {
+    (
+        2.0 - k2 * d - k1 * d * d / 2.0,
+        1.0 - k2 * d + k1 * d * d / 2.0,
+    )
+}
+
+/// Jury's conditions on that pair give `Δ* = min(2 k2/k1, 2/k2, r)`, `r` the
+/// smaller root of `k1 Δ²/2 − k2 Δ + 2` when real (`det > −1` fails past it).
+fn pd_delta_star(k1: f64, k2: f64) -> f64 {
+    let mut d = (2.0 * k2 / k1).min(2.0 / k2);
+    let disc = k2 * k2 - 4.0 * k1;
+    if disc >= 0.0 {
+        d = d.min((k2 - disc.sqrt()) / k1);
+    }
+    d
+}
+
+#[test]
+fn zoh_step_matches_the_matrix_exponential_series() {
+    // n = 3, Δ = 0.3: Φ y + Γ v written out.
+    let y = SVector::from([1.0, -2.0, 0.5]);
+    let (v, d) = (4.0, 0.3);
+    let want = [
+        1.0 - 2.0 * d + 0.5 * d * d / 2.0 + v * d * d * d / 6.0,
+        -2.0 + 0.5 * d + v * d * d / 2.0,
+        0.5 + v * d,
+    ];
+    let got = zoh_step(&y, v, d);
+    for i in 0..3 {
+        assert!((got[i] - want[i]).abs() < 1e-15, "{got:?}");
+    }
+}
+
+#[test]
+fn pd_loop_matrix_trace_and_determinant() {
+    let (k1, k2, d) = (3.0, 2.5, 0.4);
+    let m = loop_matrix(&SVector::from([-k1, -k2]), d);
+    let (tr, det) = pd_tr_det(k1, k2, d);
+    assert!((m.trace() - tr).abs() < 1e-14);
+    assert!((m.determinant() - det).abs() < 1e-14);
+    let p = char_poly(&m);
+    assert!(
+        (p[0] + tr).abs() < 1e-14 && (p[1] - det).abs() < 1e-14,
+        "{p:?}"
+    );
+}
+
+#[test]
+fn first_order_critical_period_is_two_over_k() {
+    for k in [0.01, 1.0, 7.0, 1e4] {
+        let d = critical_period_linear(&SVector::from([-k])).unwrap();
+        assert!((d - 2.0 / k).abs() <= 1e-10 * (2.0 / k), "k = {k}: {d}");
+    }
+}
+
+#[test]
+fn pd_critical_period_matches_jury_closed_form() {
+    // Complex and real frozen roots; k2² < 4 k1 and k2² >= 4 k1.
+    for (k1, k2) in [
+        (1.0, 3.0),
+        (4.0, 1.0),
+        (2.0, 2.0),
+        (100.0, 20.0),
+        (0.5, 5.0),
+    ] {
+        let d = critical_period_linear(&SVector::from([-k1, -k2])).unwrap();
+        let want = pd_delta_star(k1, k2);
+        assert!(
+            (d - want).abs() <= 1e-9 * want,
+            "({k1}, {k2}): {d} vs {want}"
+        );
+    }
+}
+
+#[test]
+fn ex_linear_frozen_loop_critical_period_by_matrix_powers() {
+    // Ex:Linear's frozen loop μ³ + 18μ² + 114.75μ + 257.25 (method §2.4):
+    // g = (−257.25, −114.75, −18). Independent check: ‖M^2000‖ decays just
+    // below Δ* and grows just above it.
+    let g = SVector::from([-257.25, -114.75, -18.0]);
+    let d = critical_period_linear(&g).unwrap();
+    let pow = |delta: f64| {
+        let m = loop_matrix(&g, delta);
+        let mut p = SMatrix::<f64, 3, 3>::identity();
+        for _ in 0..2000 {
+            p = m * p;
+        }
+        p.norm()
+    };
+    assert!(pow(0.99 * d) < 1e-2, "{}", pow(0.99 * d));
+    assert!(pow(1.01 * d) > 1e2, "{}", pow(1.01 * d));
+}
+
+#[test]
+fn unstable_or_invalid_gains_are_rejected() {
+    assert!(matches!(
+        critical_period_linear(&SVector::from([1.0, -1.0])),
+        Err(Error::NotHurwitz { name: "g" })
+    ));
+    assert!(matches!(
+        critical_period_linear(&SVector::from([f64::NAN, -1.0])),
+        Err(Error::NonFinite { name: "g" })
+    ));
+    assert!(matches!(
+        kappa_cap(0.5, 1e-3, 1.0),
+        Err(Error::OutOfRange { name: "safety", .. })
+    ));
+    assert!(matches!(
+        kappa_cap(0.5, 0.0, 0.5),
+        Err(Error::NotPositive { name: "h" })
+    ));
+    let ctrl = examples::linear::<f64>().unwrap();
+    let mut spec = SampledSpec::new(1e-3);
+    spec.ball = -1.0;
+    assert!(matches!(
+        design(&ctrl, &spec),
+        Err(Error::NotPositive { name: "ball" })
+    ));
+}
+
+#[test]
+fn contraction_bounds_every_power() {
+    let m = loop_matrix(&SVector::from([-257.25, -114.75, -18.0]), 0.05);
+    let c = contraction(&m).unwrap();
+    let norm_inf = |a: &SMatrix<f64, 3, 3>| {
+        (0..3)
+            .map(|i| (0..3).map(|j| a[(i, j)].abs()).sum::<f64>())
+            .fold(0.0, f64::max)
+    };
+    let mut p = SMatrix::<f64, 3, 3>::identity();
+    for j in 0..(5 * c.samples_to_halve) {
+        let bound = c.transient * 0.5f64.powi((j / c.samples_to_halve) as i32);
+        assert!(norm_inf(&p) <= bound * (1.0 + 1e-12), "j = {j}");
+        p = m * p;
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(128))]
+
+    /// Schur–Cohn agrees with the roots of a cubic built from them.
+    #[test]
+    fn schur_matches_known_roots(r in 0.05f64..1.6, re in -1.5f64..1.5, im in 0.0f64..1.5) {
+        // (z − r)(z² − 2 re z + re² + im²)
+        let (a, b) = (-2.0 * re, re * re + im * im);
+        let p = [a - r, b - r * a, -r * b];
+        let rho = r.max(b.sqrt());
+        prop_assume!((rho - 1.0).abs() > 1e-6);
+        prop_assert_eq!(is_schur(&p), rho < 1.0);
+    }
+
+    /// The PD loop's Schur test agrees with the closed-form ρ at any Δ.
+    #[test]
+    fn pd_schur_matches_closed_form_rho(k1 in 0.1f64..50.0, k2 in 0.1f64..20.0, d in 1e-3f64..3.0) {
+        let (tr, det) = pd_tr_det(k1, k2, d);
+        let rho = rho2(tr, det);
+        prop_assume!((rho - 1.0).abs() > 1e-9);
+        prop_assert_eq!(linear_loop_is_stable(&SVector::from([-k1, -k2]), d), rho < 1.0);
+    }
+
+    /// Below Δ* the PD loop is stable on a grid, just above it it is not.
+    #[test]
+    fn pd_critical_period_is_the_supremum(k1 in 0.1f64..50.0, k2 in 0.1f64..20.0) {
+        let g = SVector::from([-k1, -k2]);
+        let d = critical_period_linear(&g).unwrap();
+        for j in 1..=20 {
+            prop_assert!(linear_loop_is_stable(&g, d * j as f64 / 20.5));
+        }
+        prop_assert!(!linear_loop_is_stable(&g, d * (1.0 + 1e-6)));
+    }
+}
+
+#[test]
+fn paper_examples_designs() {
+    // One period here (the probe searches are slow unoptimised); the
+    // sampled runs at 1e-3 and 1e-4 are in ptc-sim's sampled_design tests.
+    for h in [1e-3] {
+        let mut spec = SampledSpec::new(h);
+        spec.ball = 1e-2;
+        // Ex:Linear: proved; Δ* of g = Q⁻ᵀ(f + ā) is the frozen loop's.
+        let d = design(&examples::linear::<f64>().unwrap(), &spec).unwrap();
+        let g = SVector::from([-257.25, -114.75, -18.0]);
+        let ds = critical_period_linear(&g).unwrap();
+        assert!(d.proved && d.capped);
+        assert!((d.delta_star - ds).abs() <= 1e-9 * ds, "{d:?} vs {ds}");
+        assert!((d.kappa_cap - 0.5 * ds / h).abs() <= 1e-9 * d.kappa_cap);
+        assert!((d.t_cap - (10.0 - 1.0 / d.kappa_cap)).abs() < 1e-9);
+        // Ex:Basin1: measured; the cap binds well below the bound 5.03e4.
+        let d = design(&examples::basin::<f64>().unwrap(), &spec).unwrap();
+        assert!(!d.proved && d.capped && d.within_window, "{d:?}");
+        assert!(d.kappa_cap * h <= 0.5 * d.delta_star * (1.0 + 1e-12));
+        // Ex:Polyakov with its disturbance bound.
+        spec.disturbance = 1.0;
+        let d = design(&examples::polyakov::<f64>().unwrap(), &spec).unwrap();
+        assert!(!d.proved && d.capped, "{d:?}");
+    }
+}
