@@ -223,3 +223,18 @@ fn paper_examples_designs() {
         assert!(!d.proved && d.capped, "{d:?}");
     }
 }
+
+#[test]
+fn noise_lowers_the_linear_cap_to_its_ball() {
+    let ctrl = examples::linear::<f64>().unwrap();
+    let mut spec = SampledSpec::new(1e-4);
+    spec.ball = 1e-2;
+    let quiet = design(&ctrl, &spec).unwrap();
+    spec.noise = 1e-6;
+    let noisy = design(&ctrl, &spec).unwrap();
+    assert!(noisy.kappa_cap < quiet.kappa_cap, "{noisy:?} {quiet:?}");
+    // At the returned cap the certified noise ball is within ball/2.
+    let g = SVector::from([-257.25, -114.75, -18.0]);
+    let r = ptc_core::design::sampled::linear_noise_ball(&g, noisy.delta, 1e-6).unwrap();
+    assert!(noisy.kappa_cap.powi(2) * r <= 0.5 * spec.ball * (1.0 + 1e-9));
+}
