@@ -11,6 +11,9 @@
 //! `κ_max(α)` increases from `T_f/Tc` (as `α → 0`) to `∞`; `s(α)` decreases
 //! from `Tc (1 − T̂/T_f)` to `0`. The designer trades one against the other
 //! (Remark 3). These run in `f64`: they are design-time computations.
+//!
+//! [`sampled`] chooses the gain cap for a sampled (zero-order-hold) loop
+//! with period `h` (docs/method.md §7.9).
 
 use crate::error::{check_positive, Error};
 

@@ -116,7 +116,7 @@ pub fn is_schur<const N: usize>(p: &[f64; N]) -> bool {
     let mut m = N;
     while m >= 1 {
         let a0 = a.first().copied().unwrap_or(0.0);
-        if !(libm::fabs(a0) < libm::fabs(lead)) {
+        if a0.is_nan() || libm::fabs(a0) >= libm::fabs(lead) {
             return false;
         }
         let mut next = [0.0; N];
@@ -318,7 +318,7 @@ pub struct ProbeOutcome {
 /// The probe directions: `±e_i`, `±(1, 1, …)`, `±(1, −1, 1, …)`; index
 /// `0 <= d < 2n + 4`.
 fn probe_direction<const N: usize>(d: usize) -> SVector<f64, N> {
-    let sign = if d % 2 == 0 { 1.0 } else { -1.0 };
+    let sign = if d & 1 == 0 { 1.0 } else { -1.0 };
     let k = d / 2;
     let mut v = SVector::<f64, N>::zeros();
     for (i, vi) in v.iter_mut().enumerate() {
@@ -328,7 +328,7 @@ fn probe_direction<const N: usize>(d: usize) -> SVector<f64, N> {
             } else {
                 0.0
             }
-        } else if k == N || i % 2 == 0 {
+        } else if k == N || i & 1 == 0 {
             sign
         } else {
             -sign
@@ -383,7 +383,7 @@ pub fn probe_loop<const N: usize>(
                 if nrm > ball {
                     last_out = k + 1;
                 }
-                let nu = if k % 2 == 0 { noise } else { -noise };
+                let nu = if k & 1 == 0 { noise } else { -noise };
                 let v = upsilon(&(y + alt * nu)) + disturbance;
                 let v = if v.is_finite() { v } else { f64::MAX };
                 y = zoh_step(&y, v, delta);
@@ -776,7 +776,7 @@ fn linear_samples_to_ball<const N: usize>(
         0.0
     };
     let room = ball / up - r_noise;
-    if !(room > 0.0) {
+    if room.is_nan() || room <= 0.0 {
         return Err(Error::Infeasible {
             name: "ball",
             reason: "the noise ball at the cap is larger than the ball",

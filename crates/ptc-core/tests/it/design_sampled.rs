@@ -202,7 +202,8 @@ proptest! {
 fn paper_examples_designs() {
     // One period here (the probe searches are slow unoptimised); the
     // sampled runs at 1e-3 and 1e-4 are in ptc-sim's sampled_design tests.
-    for h in [1e-3] {
+    {
+        let h = 1e-3;
         let mut spec = SampledSpec::new(h);
         spec.ball = 1e-2;
         // Ex:Linear: proved; Δ* of g = Q⁻ᵀ(f + ā) is the frozen loop's.
