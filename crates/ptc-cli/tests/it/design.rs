@@ -86,3 +86,38 @@ fn design_prints_the_eta_of_the_alpha_it_found() {
         "{s}"
     );
 }
+
+#[test]
+fn sample_period_prints_the_sampled_design_of_ptc_core() {
+    let o = ptc(&[
+        "design",
+        "--sample-period",
+        "1e-3",
+        "--example",
+        "linear",
+        "--ball",
+        "1e-2",
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let j: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    use ptc_core::design::sampled::{design, SampledSpec};
+    let spec = SampledSpec {
+        ball: 1e-2,
+        ..SampledSpec::new(1e-3)
+    };
+    let d = design(&ptc_core::examples::linear::<f64>().unwrap(), &spec).unwrap();
+    assert_eq!(j["kappa_cap"].as_f64().unwrap(), d.kappa_cap);
+    assert_eq!(j["delta_star"].as_f64().unwrap(), d.delta_star);
+    assert_eq!(j["time_to_ball"].as_f64().unwrap(), d.time_to_ball);
+    assert_eq!(j["proved"].as_bool().unwrap(), true);
+}
+
+#[test]
+fn sample_period_needs_an_example_and_rejects_bad_values() {
+    let o = ptc(&["design", "--sample-period", "1e-3"]);
+    assert!(!o.status.success());
+    let o = ptc(&["design", "--sample-period", "-1", "--example", "linear"]);
+    assert!(!o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("`h`"));
+}
