@@ -552,8 +552,8 @@ pub struct SampledDesign {
 ///
 /// * Linear `w_L0`: `υ = g · y` with `g = Q⁻ᵀ(f + ā)`; `Δ*` from
 ///   [`critical_period_linear`]; then `K = c Δ*/h`, lowered (by bisection)
-///   until the noise ball `K^(n−1) · 2 m C ‖Γ(Kh)‖∞ ‖g‖₁ a` is at most
-///   `ball/2`; the guarantee: `‖y_j‖∞ <= C 2^(−⌊j/m⌋) R + 2 m C ‖Γ‖∞ ‖g‖₁ a`
+///   until the noise ball `K^(n−1) r_ν` ([`linear_noise_ball`]) is at most
+///   `ball/2`; the guarantee: `‖y_j‖∞ <= C 2^(−⌊j/m⌋) R + r_ν`
 ///   ([`Contraction`] of `M(Kh)`), `‖x‖∞ <= K^(n−1) ‖y‖∞`.
 /// * Nonlinear `w_L0`: `υ(y) = w_L0(Q⁻¹ y, K) + ā · Q⁻¹ y` (the law is
 ///   evaluated at the gain `K`, as the controller does once capped); with
@@ -742,17 +742,27 @@ fn bisect_down(lo: f64, hi: f64, ok: impl Fn(f64) -> bool) -> f64 {
 }
 
 /// The noise ball in `y` of the linear base loop at period `delta`:
-/// `2 m C ‖Γ(Δ)‖∞ ‖g‖₁ a` (the noise on `y_i` is `a/K^(i−1) <= a`).
+/// `Σ_j ‖M^j Γ(Δ)‖∞ ‖g‖₁ a` (the noise on `y_i` is `a/K^(i−1) <= a` and
+/// enters as `Γ gᵀ ν`), summed explicitly over `J = 8m` samples and the
+/// tail bounded by the [`Contraction`]: `‖Γ‖∞ 2 m C 2^(−8)`.
 pub fn linear_noise_ball<const N: usize>(
     g: &SVector<f64, N>,
     delta: f64,
     noise: f64,
 ) -> Result<f64, Error> {
-    let c = contraction(&loop_matrix(g, delta))?;
-    let gamma = zoh_step(&SVector::<f64, N>::zeros(), 1.0, delta);
-    let gamma_inf = gamma.iter().map(|v| libm::fabs(*v)).fold(0.0, f64::max);
-    let g1: f64 = g.iter().map(|v| libm::fabs(*v)).sum();
-    Ok(2.0 * c.samples_to_halve as f64 * c.transient * gamma_inf * g1 * noise)
+    let m = loop_matrix(g, delta);
+    let c = contraction(&m)?;
+    let amax = |v: &SVector<f64, N>| v.iter().map(|x| libm::fabs(*x)).fold(0.0, f64::max);
+    let mut v = zoh_step(&SVector::<f64, N>::zeros(), 1.0, delta);
+    let gamma_inf = amax(&v);
+    let mut sum = 0.0;
+    for _ in 0..(8 * c.samples_to_halve) {
+        sum += amax(&v);
+        v = m * v;
+    }
+    let tail = gamma_inf * 2.0 * c.samples_to_halve as f64 * c.transient / 256.0;
+    let g1: f64 = g.iter().map(|x| libm::fabs(*x)).sum();
+    Ok((sum + tail) * g1 * noise)
 }
 
 /// Samples of the linear base loop at gain `k` within which
