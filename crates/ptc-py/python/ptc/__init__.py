@@ -19,7 +19,8 @@ Contents:
   :class:`AutonomousController`, with ``.control(t, x)`` and
   ``.diagnostics(t, x)``;
 * :mod:`ptc.examples`: the paper's configurations; :mod:`ptc.design`: the
-  design helpers (``eta``, the gain bound, the slack, choosing ``alpha``);
+  design helpers (``eta``, the gain bound, the slack, choosing ``alpha``,
+  and ``sampled``: the gain cap for a sampled loop with period ``h``);
 * :func:`simulate` (one closed-loop run, continuous or sampled, giving a
   :class:`SimulationResult` with ``.plot()`` and ``.to_pandas()``, the
   samples also shaped like python-control's ``TimeResponseData``
