@@ -110,7 +110,7 @@ fn sample_period_prints_the_sampled_design_of_ptc_core() {
     assert_eq!(j["kappa_cap"].as_f64().unwrap(), d.kappa_cap);
     assert_eq!(j["delta_star"].as_f64().unwrap(), d.delta_star);
     assert_eq!(j["time_to_ball"].as_f64().unwrap(), d.time_to_ball);
-    assert_eq!(j["proved"].as_bool().unwrap(), true);
+    assert!(j["proved"].as_bool().unwrap());
 }
 
 #[test]
