@@ -26,5 +26,6 @@ mod plants;
 mod rearm;
 mod robustness;
 mod sampled;
+mod sampled_design;
 mod surface_solve;
 mod sweep;
