@@ -67,6 +67,7 @@ pub mod gain;
 pub mod laws;
 pub mod order;
 pub mod pending;
+pub mod plant;
 pub mod py_fn_law;
 pub mod sim;
 pub mod vectors;
@@ -83,6 +84,7 @@ fn _ptc(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<controller::predefined::PyPredefinedTimeController>()?;
     m.add_class::<controller::autonomous::PyAutonomousController>()?;
     functions::register(m)?;
+    plant::register(m)?;
     sim::register(m)?;
     Ok(())
 }

@@ -51,18 +51,18 @@ def test_capped_gain() -> None:
 
 @pytest.mark.parametrize("bad", [0.5, math.inf, math.nan, -1.0])
 def test_capped_rejects_bad_cap(bad: float) -> None:
-    with pytest.raises(ValueError, match="^kappa_max: must be finite and >= 1"):
+    with pytest.raises(ValueError, match="^argument `kappa_max`: must be finite and >= 1"):
         pcc.capped(ptc.examples.linear(), bad)
 
 
 def test_type_errors_name_the_argument() -> None:
-    with pytest.raises(TypeError, match="^ctrl: "):
+    with pytest.raises(TypeError, match="^argument `ctrl`: "):
         pcc.nlsys("not a controller")  # type: ignore[arg-type]
-    with pytest.raises(TypeError, match="^disturbance: "):
+    with pytest.raises(TypeError, match="^argument `disturbance`: "):
         pcc.nlsys(ptc.examples.linear(), disturbance="sine")  # type: ignore[arg-type]
-    with pytest.raises(ValueError, match="^disturbance: must be finite"):
+    with pytest.raises(ValueError, match="^argument `disturbance`: must be finite"):
         pcc.nlsys(ptc.examples.linear(), disturbance=math.nan)
-    with pytest.raises(ValueError, match="^eps: "):
+    with pytest.raises(ValueError, match="^argument `eps`: "):
         pcc.settling_time(None, 0.0)
 
 
@@ -105,7 +105,7 @@ def test_controller_io_in_an_interconnection() -> None:
 
 
 def test_switching_law_warns() -> None:
-    with pytest.warns(RuntimeWarning, match="^ctrl: the Aldana-Lopez law is discontinuous"):
+    with pytest.warns(RuntimeWarning, match="^argument `ctrl`: the Aldana-Lopez law is discontinuous"):
         pcc.nlsys(ptc.examples.polyakov())
     with warnings.catch_warnings():
         warnings.simplefilter("error")

@@ -69,16 +69,16 @@ def test_given_axes_are_used(run: ptc.SimulationResult) -> None:
     fig2, grid = plt.subplots(4, 1)
     assert run.plot(ax=grid) is fig2
     assert all(len(a.get_lines()) >= 2 for a in grid)
-    with pytest.raises(ValueError, match=r"^ax: kind='states' draws on 4 axes, got 1"):
+    with pytest.raises(ValueError, match=r"^argument `ax`: kind='states' draws on 4 axes, got 1"):
         run.plot(ax=ax)
     plt.close(fig)
     plt.close(fig2)
 
 
 def test_bad_arguments(run: ptc.SimulationResult) -> None:
-    with pytest.raises(ValueError, match="^kind: must be one of"):
+    with pytest.raises(ValueError, match="^argument `kind`: must be one of"):
         run.plot(kind="phase")  # type: ignore[arg-type]
-    with pytest.raises(ValueError, match="^eps: must be finite and > 0"):
+    with pytest.raises(ValueError, match="^argument `eps`: must be finite and > 0"):
         run.plot(kind="norm", eps=0.0)
 
 

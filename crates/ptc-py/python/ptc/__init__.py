@@ -31,6 +31,11 @@ Contents:
   :mod:`ptc.parallel`); :func:`worst_case` (a global search for the
   slowest-settling initial state and disturbance); :mod:`ptc.disturbance`:
   the built-in disturbances and their seeded families.
+* :mod:`ptc.plants` (linear ``(A, B)``, normal form, the worked examples'
+  DC motor, pendulum and two-link arm) and :mod:`ptc.references` (what a
+  tracking run follows): ``simulate(..., plant=, reference=)`` gives a
+  :class:`PlantSimulationResult`; :mod:`ptc.control` (import it
+  explicitly; needs python-control): the loop as a python-control I/O system.
 
 The plant order ``n`` is chosen at run time, from 1 to :data:`N_MAX` (8).
 Every object is picklable and has a repr that rebuilds it.
@@ -38,7 +43,7 @@ Every object is picklable and has a repr that rebuilds it.
 
 from __future__ import annotations
 
-from . import design, disturbance, examples, laws, parallel
+from . import design, disturbance, examples, laws, parallel, plants, references
 from ._ptc import (
     N_MAX,
     AldanaLopezLaw,
@@ -55,6 +60,7 @@ from ._ptc import (
     q_matrix,
 )
 from .laws import *  # noqa: F403  (every law class of ptc.laws, listed in laws.__all__)
+from .plant_result import PlantSimulationResult
 from .simulation import Divergence, Failures, SimulationResult, SweepResult, Trajectory, simulate, sweep
 from .worst_case import WorstCase, worst_case
 
@@ -67,6 +73,7 @@ __all__ = [
     "Divergence",
     "Failures",
     "LinearLaw",
+    "PlantSimulationResult",
     "PredefinedTimeController",
     "PythonLaw",
     "SimulationResult",
@@ -81,8 +88,10 @@ __all__ = [
     "examples",
     "laws",
     "parallel",
+    "plants",
     "q_inverse",
     "q_matrix",
+    "references",
     "simulate",
     "sweep",
     "worst_case",

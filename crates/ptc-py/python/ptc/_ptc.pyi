@@ -29,14 +29,17 @@ __all__ = [
     "BuiltinLaw",
     "Disturbance",
     "LinearLaw",
+    "Plant",
     "PredefinedTimeController",
     "PythonLaw",
+    "Reference",
     "TimeBaseGenerator",
     "__version__",
     "_family_members",
     "_has_python_law",
     "_run_cases",
     "_simulate",
+    "_simulate_plant",
     "_sweep",
     "aux_coefficients",
     "design_alpha_for_gain_budget",
@@ -469,6 +472,96 @@ class Disturbance:
     def __eq__(self, value: object, /) -> bool: ...
     def __hash__(self) -> int: ...
     def __reduce__(self) -> tuple[type[Disturbance], tuple[str, list[float], int]]: ...
+
+@final
+class Plant:
+    """A plant the simulators run; build one with :mod:`ptc.plants`."""
+
+    @staticmethod
+    def chain() -> Plant:
+        """The chain of integrators ``x_n' = u + delta`` (what ``plant=None`` runs)."""
+    @staticmethod
+    def linear(a: Sequence[Sequence[float]], b: Sequence[float]) -> Plant:
+        """``x' = A x + b (u + delta)``; ``a`` is ``n`` rows of ``n`` values, ``b`` has ``n``."""
+    @staticmethod
+    def dc_motor(
+        resistance: float | None = None,
+        inductance: float | None = None,
+        inertia: float | None = None,
+        friction: float | None = None,
+        torque_constant: float | None = None,
+        back_emf_constant: float | None = None,
+    ) -> Plant:
+        """The DC motor of the worked example; ``None`` takes the example's value."""
+    @staticmethod
+    def pendulum(
+        mass: float | None = None,
+        length: float | None = None,
+        damping: float | None = None,
+        gravity: float | None = None,
+    ) -> Plant:
+        """The damped pendulum of the worked example; ``None`` takes the example's value."""
+    @staticmethod
+    def two_link_arm(
+        masses: tuple[float, float] | None = None,
+        lengths: tuple[float, float] | None = None,
+        centers: tuple[float, float] | None = None,
+        inertias: tuple[float, float] | None = None,
+        gravity: float | None = None,
+    ) -> Plant:
+        """The two-link planar arm of the worked example; ``None`` takes the
+        example's value."""
+    @staticmethod
+    def normal_form(f: Callable[..., Any], g: Callable[..., Any], g_min: float, n: int) -> Plant:
+        """``x_i' = x_{i+1}``, ``x_n' = f(t, x) + g(t, x)(u + delta)`` with Python
+        callables ``f`` and ``g`` of order ``n`` and the declared ``g_min > 0``."""
+    @property
+    def kind(self) -> str:
+        """The plant's kind: ``"chain"``, ``"linear"``, ``"dc_motor"``, ``"pendulum"``,
+        ``"two_link_arm"`` or ``"normal_form"``."""
+    @property
+    def n(self) -> int | None:
+        """The order of each chain (``None`` for the chain plant: any)."""
+    @property
+    def chains(self) -> int:
+        """The number of chains (inputs)."""
+
+@final
+class Reference:
+    """A reference ``r(t)`` with its derivatives: what :mod:`ptc.references` builds."""
+
+    @staticmethod
+    def sine(amplitude: float, omega: float, phase: float = 0.0) -> Reference:
+        """``r = amplitude sin(omega t + phase)``."""
+    @staticmethod
+    def polynomial(coeffs: Sequence[float], t0: float = 0.0) -> Reference:
+        """``r = sum_j coeffs[j] (t - t0)^j``."""
+    @staticmethod
+    def callable(func: Callable[[float], Any]) -> Reference:
+        """A Python callable ``r(t) -> [r, r', ..., r^(n)]``."""
+    @staticmethod
+    def per_chain(chains: Sequence[Reference]) -> Reference:
+        """One reference per chain of a plant with several."""
+
+def _simulate_plant(
+    controller: PredefinedTimeController | AutonomousController,
+    plant: Plant,
+    reference: Reference | None,
+    x0: Sequence[float],
+    t_end: float,
+    disturbance: Disturbance | Callable[[float], SupportsFloat] | None,
+    mode: str,
+    h: float | None,
+    rtol: float,
+    atol: float,
+    t_start: float,
+    grid_dt: float | None,
+    noise: tuple[float, int] | None,
+    u_sat: float | None,
+    divergence_bound: float | None,
+    discretization: str,
+    method: str,
+) -> dict[str, Any]: ...
 
 def _simulate(
     controller: PredefinedTimeController | AutonomousController,

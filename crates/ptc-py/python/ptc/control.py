@@ -94,11 +94,11 @@ def capped(
     """
     if not isinstance(ctrl, (PredefinedTimeController, AutonomousController)):
         raise TypeError(
-            f"ctrl: expected a PredefinedTimeController or AutonomousController, got {type(ctrl).__name__}"
+            f"argument `ctrl`: expected a PredefinedTimeController or AutonomousController, got {type(ctrl).__name__}"
         )
     k = float(kappa_max)
     if not math.isfinite(k) or k < 1.0:
-        raise ValueError(f"kappa_max: must be finite and >= 1, got {kappa_max!r}")
+        raise ValueError(f"argument `kappa_max`: must be finite and >= 1, got {kappa_max!r}")
     if isinstance(ctrl, AutonomousController):
         return ctrl
     g = ctrl.gain
@@ -111,7 +111,7 @@ def capped(
 def _warn_if_switching(ctrl: _Controller) -> None:
     if _switching(ctrl):
         warnings.warn(
-            "ctrl: the Aldana-Lopez law is discontinuous (sign terms): solve_ivp chatters on its "
+            "argument `ctrl`: the Aldana-Lopez law is discontinuous (sign terms): solve_ivp chatters on its "
             "sliding surface and stalls (RK45) or leaves it (Radau); ptc.simulate follows the "
             "Filippov sliding motion exactly",
             RuntimeWarning,
@@ -131,12 +131,12 @@ def _disturbance_fn(
     if isinstance(disturbance, (int, float)):
         value = float(disturbance)
         if not math.isfinite(value):
-            raise ValueError(f"disturbance: must be finite, got {disturbance!r}")
+            raise ValueError(f"argument `disturbance`: must be finite, got {disturbance!r}")
         return lambda _t: value
     if callable(disturbance):
         return disturbance
     raise TypeError(
-        "disturbance: expected a ptc.disturbance object, a callable delta(t) or a number, "
+        "argument `disturbance`: expected a ptc.disturbance object, a callable delta(t) or a number, "
         f"got {type(disturbance).__name__}"
     )
 
@@ -190,7 +190,7 @@ def nlsys(
     True
     """
     if plant is not None:
-        raise TypeError(f"plant: only None (the chain of integrators) is supported, got {type(plant).__name__}")
+        raise TypeError(f"argument `plant`: only None (the chain of integrators) is supported, got {type(plant).__name__}")
     c = capped(ctrl, kappa_max)
     _warn_if_switching(c)
     n = c.n
@@ -270,7 +270,7 @@ def settling_time(response: Any, eps: float, n: int | None = None) -> float | No
     """
     e = float(eps)
     if not math.isfinite(e) or e <= 0.0:
-        raise ValueError(f"eps: must be finite and > 0, got {eps!r}")
+        raise ValueError(f"argument `eps`: must be finite and > 0, got {eps!r}")
     outputs = np.asarray(response.outputs, dtype=np.float64)
     if outputs.ndim == 1:
         outputs = outputs[np.newaxis, :]

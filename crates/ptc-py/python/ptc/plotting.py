@@ -21,6 +21,7 @@ from typing import TYPE_CHECKING, Any, Literal
 import numpy as np
 
 if TYPE_CHECKING:
+    from .plant_result import PlantSimulationResult
     from .simulation import Trajectory
 
 __all__ = ["KINDS", "plot"]
@@ -54,7 +55,7 @@ def _axes_for(plt: Any, ax: Any, rows: int, kind: str) -> tuple[Any, list[Any], 
         return fig, [grid[i, 0] for i in range(rows)], True
     axes = list(np.ravel(np.asarray(ax, dtype=object)))
     if len(axes) != rows:
-        raise ValueError(f"ax: kind={kind!r} draws on {rows} axes, got {len(axes)}")
+        raise ValueError(f"argument `ax`: kind={kind!r} draws on {rows} axes, got {len(axes)}")
     return axes[0].figure, axes, False
 
 
@@ -75,7 +76,7 @@ def _control_row(a: Any, t: Any, u: Any) -> None:
 
 
 def plot(
-    traj: Trajectory,
+    traj: Trajectory | PlantSimulationResult,
     *,
     kind: Literal["states", "norm", "control"] = "states",
     ax: Any = None,
@@ -115,9 +116,9 @@ def plot(
         matplotlib is not installed.
     """
     if kind not in KINDS:
-        raise ValueError(f"kind: must be one of {', '.join(map(repr, KINDS))}, got {kind!r}")
+        raise ValueError(f"argument `kind`: must be one of {', '.join(map(repr, KINDS))}, got {kind!r}")
     if not (np.isfinite(eps) and eps > 0.0):
-        raise ValueError(f"eps: must be finite and > 0, got {eps!r}")
+        raise ValueError(f"argument `eps`: must be finite and > 0, got {eps!r}")
     plt = _pyplot()
     rows = traj.n + 1 if kind == "states" else 1
     fig, axes, new = _axes_for(plt, ax, rows, kind)
@@ -130,12 +131,13 @@ def plot(
     elif kind == "control":
         _control_row(axes[0], t, traj.u)
     else:
-        norms = np.sqrt(np.sum(traj.x * traj.x, axis=1))
+        err = getattr(traj, "error", traj.x)  # a tracking run: the error
+        norms = np.sqrt(np.sum(err * err, axis=1))
         shown = np.where(norms > 0.0, norms, np.nan)  # log axis: the exact origin is not drawn
         a = axes[0]
         a.plot(t, shown, lw=1.2)
         a.set_yscale("log")
-        a.set_ylabel(r"$\|x\|_2$")
+        a.set_ylabel(r"$\|e\|_2$" if hasattr(traj, "error") else r"$\|x\|_2$")
         a.axhline(eps, ls=":", lw=0.8, color="C2")
         settle = traj.settling_time(eps)
         if settle is not None:

@@ -17,7 +17,10 @@ import numpy as np
 import numpy.typing as npt
 
 from . import _ptc, plotting
-from ._ptc import AutonomousController, Disturbance, PredefinedTimeController
+from ._ptc import AutonomousController, Disturbance, Plant, PredefinedTimeController, Reference
+from .plant_result import PlantSimulationResult
+from .plants import PlantModel
+from .references import as_reference
 
 __all__ = ["Divergence", "Failures", "SimulationResult", "SweepResult", "Trajectory", "simulate", "sweep"]
 
@@ -352,9 +355,21 @@ def simulate(
     divergence_bound: float | None = None,
     discretization: str = "explicit",
     method: str = "auto",
-) -> SimulationResult:
+    plant: PlantModel | None = None,
+    reference: Reference | Callable[[float], Any] | None = None,
+) -> Any:
     """Simulates the closed loop from ``x0`` (shape ``(n,)``, finite) over
     ``[t_start, t_end]``.
+
+    With ``plant`` (a :mod:`ptc.plants` model) and/or ``reference`` (a
+    :mod:`ptc.references` object or a callable ``r(t) -> [r, r', ...,
+    r^(n)]``), the controller drives the plant (``x0`` is then the plant's
+    state, of length ``plant.state_len``) through its change of coordinates,
+    tracking the reference, and the result is a
+    :class:`~ptc.PlantSimulationResult` (``.x``, ``.u``, ``.v``, ``.error``;
+    ``settling_time`` on the error). ``origin_cutoff`` and ``settle_eps`` do
+    not apply then (``ValueError`` for a cut-off). Without them, the plant is
+    the chain of integrators and the result a :class:`SimulationResult`:
 
     * ``mode="continuous"``: the ideal (Filippov) simulator, adaptive
       Dormand-Prince with tolerances ``rtol``/``atol``, switch times hit
@@ -404,6 +419,11 @@ def simulate(
     e.g. ``divergence_bound``), ``RuntimeError`` when the integration fails
     (a diverged sampled run is a result, not an error).
     """
+    if plant is not None or reference is not None:
+        return _simulate_plant(
+            controller, x0, t_end, disturbance, mode, h, rtol, atol, t_start, origin_cutoff,
+            grid_dt, noise, u_sat, divergence_bound, discretization, method, plant, reference
+        )
     eps = [float(settle_eps)] if isinstance(settle_eps, (int, float)) else [float(e) for e in settle_eps]
     # Every argument, in the order of the parameters (`_simulate` has no defaults).
     data = _ptc._simulate(
@@ -480,6 +500,42 @@ class Failures(Sequence[str]):
 
     def __repr__(self) -> str:
         return f"Failures({len(self)}: {self.counts()})"
+
+
+def _simulate_plant(
+    controller: _Controller,
+    x0: npt.ArrayLike,
+    t_end: float,
+    disturbance: _Dist,
+    mode: str,
+    h: float | None,
+    rtol: float,
+    atol: float,
+    t_start: float,
+    origin_cutoff: float | None,
+    grid_dt: float | None,
+    noise: tuple[float, int] | None,
+    u_sat: float | None,
+    divergence_bound: float | None,
+    discretization: str,
+    method: str,
+    plant: PlantModel | None,
+    reference: Reference | Callable[[float], Any] | None,
+) -> PlantSimulationResult:
+    if plant is not None and not isinstance(plant, PlantModel):
+        raise TypeError(f"argument `plant`: expected a ptc.plants model or None, got {type(plant).__name__}")
+    if origin_cutoff is not None:
+        raise ValueError("argument `origin_cutoff`: does not apply to a run with a plant or a reference")
+    native = Plant.chain() if plant is None else plant._native
+    x = np.asarray(x0, dtype=np.float64)
+    want = controller.n if plant is None else plant.state_len
+    if x.shape != (want,):
+        raise ValueError(f"argument `x0`: expected the plant's state of shape ({want},), got {x.shape}")
+    data = _ptc._simulate_plant(
+        controller, native, as_reference(reference), x.tolist(), float(t_end), disturbance, mode, h,
+        rtol, atol, t_start, grid_dt, noise, u_sat, divergence_bound, discretization, method
+    )
+    return PlantSimulationResult(data, _tc_of(controller))
 
 
 class SweepResult:

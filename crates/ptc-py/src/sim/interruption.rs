@@ -29,9 +29,25 @@ pub const SIGNAL_POLL: Duration = Duration::from_millis(50);
 /// returns at once (the worker wakes the caller). Called from another
 /// Python thread, `check_signals` does nothing and the run goes to its end,
 /// as Python's own code would.
-pub fn interruptible<F>(py: Python<'_>, mut opts: SimOptions, run: F) -> PyResult<RunOutput>
+pub fn interruptible<F>(py: Python<'_>, opts: SimOptions, run: F) -> PyResult<RunOutput>
 where
     F: FnOnce(&SimOptions) -> Result<RunOutput, SimError> + Send,
+{
+    interruptible_with(py, opts, run, sim_err)
+}
+
+/// [`interruptible`] for any run: its error `E` becomes a Python exception
+/// by `to_py`.
+pub fn interruptible_with<T, E, F>(
+    py: Python<'_>,
+    mut opts: SimOptions,
+    run: F,
+    to_py: impl FnOnce(E) -> PyErr,
+) -> PyResult<T>
+where
+    T: Send,
+    E: Send,
+    F: FnOnce(&SimOptions) -> Result<T, E> + Send,
 {
     let cancel = CancelToken::new();
     opts.cancel = Some(cancel.clone());
@@ -60,7 +76,7 @@ where
         Ok(py.detach(|| worker.join()))
     })?;
     match joined {
-        Ok(r) => r.map_err(sim_err),
+        Ok(r) => r.map_err(to_py),
         Err(_) => Err(PyRuntimeError::new_err("the simulation thread panicked")),
     }
 }

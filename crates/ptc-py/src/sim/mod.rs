@@ -17,6 +17,7 @@ pub mod interruption;
 pub mod options;
 pub mod sim_disturbance;
 pub mod simulate;
+pub mod simulate_plant;
 pub mod sweep;
 
 use pyo3::prelude::*;
@@ -25,5 +26,6 @@ use pyo3::prelude::*;
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     disturbances::register(m)?;
     simulate::register(m)?;
+    simulate_plant::register(m)?;
     sweep::register(m)
 }

@@ -1,0 +1,203 @@
+//! `ptc._ptc.Plant`: a plant the simulators run, validated at construction.
+
+use super::user_calls::PyNormalForm;
+use crate::errors::{type_err, value_err};
+use crate::order::with_n;
+use nalgebra::{SMatrix, SVector};
+use ptc_sim::dynamic::{BuiltPlant, DcMotorTable, PendulumTable, PlantSpec, TwoLinkArmTable};
+use ptc_sim::plant::{Linear, PlantError};
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use std::sync::Arc;
+
+/// A plant rejected at construction as `ValueError`, naming the argument.
+pub fn plant_err(e: PlantError) -> PyErr {
+    match e {
+        PlantError::DimensionMismatch {
+            what,
+            have,
+            expected,
+        } => value_err(what, format!("has {have} values but {expected} are needed")),
+        PlantError::Parameter { name, value, must } => {
+            value_err(name, format!("= {value} must be {must}"))
+        }
+        PlantError::Core(c) => PyValueError::new_err(c.to_string()),
+        other => PyValueError::new_err(other.to_string()),
+    }
+}
+
+/// A plant: what `ptc.plants` builds (see there for each kind).
+#[pyclass(frozen, module = "ptc._ptc", name = "Plant")]
+pub struct PyPlant {
+    /// The validated plant.
+    pub built: BuiltPlant,
+}
+
+/// `(A, b)` as the `n`-row matrix and vector they must be, controllable
+/// (ptc-core's Brunovsky transform exists and is well conditioned).
+fn linear_checked(a: Vec<Vec<f64>>, b: Vec<f64>) -> PyResult<BuiltPlant> {
+    let built = PlantSpec::Linear {
+        a: a.clone(),
+        b: b.clone(),
+    }
+    .build()
+    .map_err(plant_err)?;
+    let n = a.len();
+    let flat: Vec<f64> = a.iter().flatten().copied().collect();
+    with_n!(n, N => {
+        let am = SMatrix::<f64, N, N>::from_fn(|i, j| flat.get(i * N + j).copied().unwrap_or(f64::NAN));
+        let bv = SVector::<f64, N>::from_fn(|i, _| b.get(i).copied().unwrap_or(f64::NAN));
+        Linear::<N>::new(am, bv).map(|_| ()).map_err(plant_err)
+    })?;
+    Ok(built)
+}
+
+#[pymethods]
+impl PyPlant {
+    /// The chain of integrators `x_n' = u + delta` (what `plant=None` runs).
+    #[staticmethod]
+    fn chain() -> Self {
+        Self {
+            built: BuiltPlant::Chain,
+        }
+    }
+
+    /// `x' = A x + b (u + delta)`; `a` is `n` rows of `n` values, `b` has `n`.
+    #[staticmethod]
+    fn linear(a: Vec<Vec<f64>>, b: Vec<f64>) -> PyResult<Self> {
+        Ok(Self {
+            built: linear_checked(a, b)?,
+        })
+    }
+
+    /// The DC motor of the worked example; `None` takes the example's value.
+    #[staticmethod]
+    #[pyo3(signature = (resistance=None, inductance=None, inertia=None, friction=None,
+        torque_constant=None, back_emf_constant=None))]
+    fn dc_motor(
+        resistance: Option<f64>,
+        inductance: Option<f64>,
+        inertia: Option<f64>,
+        friction: Option<f64>,
+        torque_constant: Option<f64>,
+        back_emf_constant: Option<f64>,
+    ) -> PyResult<Self> {
+        let d = DcMotorTable::default();
+        let t = DcMotorTable {
+            resistance: resistance.unwrap_or(d.resistance),
+            inductance: inductance.unwrap_or(d.inductance),
+            inertia: inertia.unwrap_or(d.inertia),
+            friction: friction.unwrap_or(d.friction),
+            torque_constant: torque_constant.unwrap_or(d.torque_constant),
+            back_emf_constant: back_emf_constant.unwrap_or(d.back_emf_constant),
+        };
+        let built = PlantSpec::DcMotor(t).build().map_err(plant_err)?;
+        if let BuiltPlant::DcMotor(m) = &built {
+            let (a, b) = m.matrices();
+            let rows: Vec<Vec<f64>> = a.row_iter().map(|r| r.iter().copied().collect()).collect();
+            linear_checked(rows, b.iter().copied().collect())?;
+        }
+        Ok(Self { built })
+    }
+
+    /// The damped pendulum of the worked example; `None` takes the example's value.
+    #[staticmethod]
+    #[pyo3(signature = (mass=None, length=None, damping=None, gravity=None))]
+    fn pendulum(
+        mass: Option<f64>,
+        length: Option<f64>,
+        damping: Option<f64>,
+        gravity: Option<f64>,
+    ) -> PyResult<Self> {
+        let d = PendulumTable::default();
+        let t = PendulumTable {
+            mass: mass.unwrap_or(d.mass),
+            length: length.unwrap_or(d.length),
+            damping: damping.unwrap_or(d.damping),
+            gravity: gravity.unwrap_or(d.gravity),
+        };
+        Ok(Self {
+            built: PlantSpec::Pendulum(t).build().map_err(plant_err)?,
+        })
+    }
+
+    /// The two-link planar arm of the worked example; `None` takes the
+    /// example's value.
+    #[staticmethod]
+    #[pyo3(signature = (masses=None, lengths=None, centers=None, inertias=None, gravity=None))]
+    fn two_link_arm(
+        masses: Option<[f64; 2]>,
+        lengths: Option<[f64; 2]>,
+        centers: Option<[f64; 2]>,
+        inertias: Option<[f64; 2]>,
+        gravity: Option<f64>,
+    ) -> PyResult<Self> {
+        let d = TwoLinkArmTable::default();
+        let t = TwoLinkArmTable {
+            masses: masses.unwrap_or(d.masses),
+            lengths: lengths.unwrap_or(d.lengths),
+            centers: centers.unwrap_or(d.centers),
+            inertias: inertias.unwrap_or(d.inertias),
+            gravity: gravity.unwrap_or(d.gravity),
+        };
+        Ok(Self {
+            built: PlantSpec::TwoLinkArm(t).build().map_err(plant_err)?,
+        })
+    }
+
+    /// `x_i' = x_{i+1}`, `x_n' = f(t, x) + g(t, x)(u + delta)` with Python
+    /// callables `f` and `g` of order `n` and the declared `g_min > 0`.
+    #[staticmethod]
+    fn normal_form(
+        f: &Bound<'_, PyAny>,
+        g: &Bound<'_, PyAny>,
+        g_min: f64,
+        n: usize,
+    ) -> PyResult<Self> {
+        for (name, func) in [("f", f), ("g", g)] {
+            if !func.is_callable() {
+                return Err(type_err(name, "must be a callable (t, x) -> float"));
+            }
+        }
+        if !(g_min.is_finite() && g_min > 0.0) {
+            return Err(value_err(
+                "g_min",
+                format!("= {g_min} must be finite and > 0"),
+            ));
+        }
+        if !(1..=crate::order::N_MAX).contains(&n) {
+            return Err(crate::errors::unsupported(n));
+        }
+        Ok(Self {
+            built: BuiltPlant::NormalForm(Arc::new(PyNormalForm {
+                f: f.clone().unbind(),
+                g: g.clone().unbind(),
+                g_min,
+                n,
+            })),
+        })
+    }
+
+    /// The plant's kind: `"chain"`, `"linear"`, `"dc_motor"`, `"pendulum"`,
+    /// `"two_link_arm"` or `"normal_form"`.
+    #[getter]
+    fn kind(&self) -> &'static str {
+        self.built.name()
+    }
+
+    /// The order of each chain (`None` for the chain plant: any).
+    #[getter]
+    fn n(&self) -> Option<usize> {
+        self.built.chain_order()
+    }
+
+    /// The number of chains (inputs).
+    #[getter]
+    fn chains(&self) -> usize {
+        self.built.chains()
+    }
+
+    fn __repr__(&self) -> String {
+        format!("<ptc._ptc.Plant {}>", self.built.name())
+    }
+}

@@ -1,0 +1,175 @@
+"""ptc.plants and ptc.references: runs with a plant and tracking, their
+results, and bad input."""
+
+from __future__ import annotations
+
+import math
+import pickle
+
+import numpy as np
+import pytest
+
+import ptc
+from ptc import plants, references
+
+PI4 = math.pi / 4
+
+
+def _pendulum_f(t: float, x: np.ndarray) -> float:
+    m, l, b, g0 = 1.0, 0.5, 0.1, 9.80665
+    return float((-m * g0 * l * math.sin(x[0]) - b * x[1]) / (m * l * l))
+
+
+def _pendulum_g(t: float, x: np.ndarray) -> float:
+    return 1.0 / (1.0 * 0.5 * 0.5)
+
+
+def test_dc_motor_reaches_the_set_point_before_tc() -> None:
+    ctrl = ptc.examples.linear()  # Tc = 10, order 3
+    r = ptc.simulate(ctrl, [0.0, 0.0, 0.0], 12.0, plant=plants.dc_motor(), reference=references.polynomial([1.0]))
+    assert isinstance(r, ptc.PlantSimulationResult)
+    assert r.x.shape == (len(r.t), 3) and r.u.shape == (len(r.t), 1) and r.v.shape == (len(r.t), 1)
+    settle = r.settling_time(1e-6)
+    assert settle is not None and settle < 10.0
+    assert abs(r.x_end[0] - 1.0) < 1e-9
+    assert r.max_abs_u == pytest.approx(np.max(np.abs(r.u)))
+    assert r.states.shape == (3, len(r.t)) and r.outputs.shape == (4, len(r.t))
+
+
+def test_linear_plant_equals_the_chain_when_it_is_the_chain() -> None:
+    """(A, B) of the chain itself: z = x (up to the transform's rounding), so
+    the run matches plant=None."""
+    ctrl = ptc.examples.linear()
+    chain = plants.Linear(np.diag([1.0, 1.0], 1), [0.0, 0.0, 1.0])
+    r = ptc.simulate(ctrl, [1.0, 2.0, 3.0], 11.0, plant=chain)
+    ref = ptc.simulate(ctrl, [1.0, 2.0, 3.0], 11.0)
+    np.testing.assert_allclose(r.x_end, ref.x_end, atol=1e-12)
+
+
+def test_pendulum_native_and_python_normal_form_agree() -> None:
+    """The native pendulum and the same model as Python callables give the
+    same run, with the sign law's sliding handled; the angle reaches pi/4
+    before Tc = 10 against the disturbance torque and stays there."""
+    ctrl = ptc.examples.polyakov()
+    dist = ptc.disturbance.sine(0.2, 5.0)
+    ref = references.polynomial([PI4])
+    native = ptc.simulate(ctrl, [0.0, 0.0], 15.0, plant=plants.pendulum(), reference=ref, disturbance=dist)
+    python = ptc.simulate(
+        ctrl, [0.0, 0.0], 15.0, plant=plants.NormalForm(_pendulum_f, _pendulum_g, 1.0, 2), reference=ref,
+        disturbance=dist,
+    )
+    settle = native.settling_time(1e-6)
+    assert settle is not None and settle < 10.0
+    np.testing.assert_allclose(python.x, native.x, rtol=0, atol=1e-12)
+    assert abs(native.x_end[0] - PI4) < 1e-9
+
+
+def test_two_link_arm_tracks_both_joints() -> None:
+    ctrl = ptc.PredefinedTimeController(
+        ptc.TimeBaseGenerator(2.0, 1.0, 1.0), ptc.LinearLaw([9.0, 18.0]), ptc.LinearLaw([4.0, 4.0])
+    )
+    ref = references.per_chain([references.sine(0.5, 1.0), references.sine(0.3, 2.0, 0.5)])
+    r = ptc.simulate(ctrl, [-0.5, 0.0, 1.0, 0.0], 4.0, plant=plants.two_link_arm(), reference=ref)
+    assert r.u.shape == (len(r.t), 2) and r.error.shape == (len(r.t), 4)
+    settle = r.settling_time(1e-6)
+    assert settle is not None and settle <= 2.0
+    t = r.t[-1]
+    np.testing.assert_allclose(r.x_end[[0, 2]], [0.5 * math.sin(t), 0.3 * math.sin(2 * t + 0.5)], atol=1e-8)
+
+
+def test_callable_reference_on_the_chain() -> None:
+    ctrl = ptc.examples.polyakov()
+    r = ptc.simulate(ctrl, [0.0, 0.0], 15.0, reference=lambda t: [math.sin(t), math.cos(t), -math.sin(t)])
+    settle = r.settling_time(1e-6)
+    assert settle is not None and settle < 10.0
+    assert r.plant == "chain"
+
+
+def test_sampled_mode_with_a_plant() -> None:
+    ctrl = ptc.examples.linear()
+    r = ptc.simulate(
+        ctrl, [0.0, 0.0, 0.0], 12.0, plant=plants.dc_motor(), reference=references.polynomial([1.0]),
+        mode="sampled", h=1e-3,
+    )
+    assert r.sim_mode == "sampled"
+    assert abs(r.x_end[0] - 1.0) < 1e-3
+
+
+def test_plants_pickle_and_compare() -> None:
+    for p in (plants.dc_motor(), plants.pendulum(mass=2.0), plants.two_link_arm(), plants.Linear([[0.0]], [1.0])):
+        q = pickle.loads(pickle.dumps(p))
+        assert q == p and repr(q) == repr(p)
+    assert plants.pendulum(mass=2.0) != plants.pendulum()
+    assert repr(plants.pendulum(mass=2.0)) == "ptc.plants.pendulum(mass=2.0)"
+
+
+@pytest.mark.parametrize(
+    ("build", "exc", "match"),
+    [
+        (lambda: plants.Linear([[1.0, 0.0], [0.0, 1.0]], [1.0, 1.0]), ValueError, "uncontrollable"),
+        (lambda: plants.Linear([[1.0, 0.0]], [1.0]), ValueError, "^argument `A`: must be a square"),
+        (lambda: plants.Linear([[1.0]], [1.0, 2.0]), ValueError, r"^argument `B`: must have shape \(1,\)"),
+        (lambda: plants.Linear([[math.nan]], [1.0]), ValueError, "finite"),
+        (lambda: plants.NormalForm(_pendulum_f, 3.0, 1.0, 2), TypeError, "^argument `g`: must be a callable"),
+        (lambda: plants.NormalForm(_pendulum_f, _pendulum_g, 0.0, 2), ValueError, "^argument `g_min`"),
+        (lambda: plants.pendulum(mass=-1.0), ValueError, "mass"),
+        (lambda: plants.pendulum(mass=math.inf), ValueError, "^argument `mass`: must be finite"),
+        (lambda: plants.two_link_arm(masses=(1.0,)), ValueError, "^argument `masses`: must be two finite values"),
+        (lambda: references.polynomial([]), ValueError, "^argument `coeffs`: needs at least one"),
+        (lambda: references.sine(1.0, math.nan), ValueError, "^argument `omega`: must be finite"),
+    ],
+)
+def test_bad_construction(build: object, exc: type[Exception], match: str) -> None:
+    with pytest.raises(exc, match=match):
+        build()  # type: ignore[operator]
+
+
+def test_bad_runs() -> None:
+    ctrl = ptc.examples.polyakov()
+    with pytest.raises(ValueError, match=r"^argument `x0`: expected the plant's state of shape \(4,\)"):
+        ptc.simulate(ctrl, [0.0, 0.0], 1.0, plant=plants.two_link_arm())
+    with pytest.raises(ValueError, match="plant"):
+        ptc.simulate(ptc.examples.linear(), [0.0, 0.0], 1.0, plant=plants.pendulum())
+    with pytest.raises(TypeError, match="^argument `plant`: expected a ptc.plants model"):
+        ptc.simulate(ctrl, [0.0, 0.0], 1.0, plant="pendulum")  # type: ignore[arg-type]
+    with pytest.raises(TypeError, match="^argument `reference`: expected"):
+        ptc.simulate(ctrl, [0.0, 0.0], 1.0, reference=3.0)  # type: ignore[arg-type]
+    with pytest.raises(ValueError, match="^argument `origin_cutoff`: does not apply"):
+        ptc.simulate(ctrl, [0.0, 0.0], 1.0, plant=plants.pendulum(), origin_cutoff=1e-9)
+    with pytest.raises(ValueError, match="r\\(t\\) must return"):
+        ptc.simulate(ctrl, [0.0, 0.0], 1.0, reference=lambda t: [1.0])
+    with pytest.raises(ValueError, match="returned NaN"):
+        ptc.simulate(ctrl, [0.0, 0.0], 1.0, reference=lambda t: [math.nan, 0.0, 0.0])
+    # g crosses g_min: the run stops, naming when
+    with pytest.raises(RuntimeError, match="fell below g_min"):
+        ptc.simulate(
+            ctrl, [0.0, 0.0], 1.0, plant=plants.NormalForm(_pendulum_f, lambda t, x: 1.0 - t, 0.5, 2)
+        )
+
+
+def test_callable_exception_comes_through_unchanged() -> None:
+    class Boom(Exception):
+        pass
+
+    def f(t: float, x: np.ndarray) -> float:
+        if t > 0.5:
+            raise Boom("at t > 0.5")
+        return 0.0
+
+    with pytest.raises(Boom, match="at t > 0.5"):
+        ptc.simulate(ptc.examples.polyakov(), [1.0, 1.0], 2.0, plant=plants.NormalForm(f, _pendulum_g, 1.0, 2))
+
+
+def test_plot_and_pandas_of_a_plant_run() -> None:
+    pd = pytest.importorskip("pandas")
+    mpl = pytest.importorskip("matplotlib")
+    mpl.use("Agg")
+    import matplotlib.pyplot as plt
+
+    r = ptc.simulate(ptc.examples.linear(), [0.0, 0.0, 0.0], 12.0, plant=plants.dc_motor(),
+                     reference=references.polynomial([1.0]))
+    df = r.to_pandas()
+    assert isinstance(df, pd.DataFrame)
+    assert list(df.columns) == ["time", "x1", "x2", "x3", "u1", "v1", "e1", "e2", "e3"]
+    for kind in ("states", "norm", "control"):
+        plt.close(r.plot(kind=kind))  # type: ignore[arg-type]
