@@ -173,3 +173,22 @@ def test_plot_and_pandas_of_a_plant_run() -> None:
     assert list(df.columns) == ["time", "x1", "x2", "x3", "u1", "v1", "e1", "e2", "e3"]
     for kind in ("states", "norm", "control"):
         plt.close(r.plot(kind=kind))  # type: ignore[arg-type]
+
+
+def test_sweep_with_a_plant() -> None:
+    """Every row is the plant's state: a sweep of the DC motor to 1 rad
+    settles each run before Tc, and its settling times are the single runs'
+    (on the chain-coordinate error)."""
+    ctrl = ptc.examples.linear()
+    x0s = np.array([[0.0, 0.0, 0.0], [0.5, -1.0, 0.2], [-1.0, 2.0, 0.0]])
+    ref = references.polynomial([1.0])
+    s = ptc.sweep(ctrl, x0s, 12.0, eps=1e-3, plant=plants.dc_motor(), reference=ref, ubst=10.0)
+    assert s.n_failed == 0 and s.unsettled == 0
+    assert s.max_settle is not None and s.max_settle < 10.0
+    assert s.slack is not None and s.slack > 0.0
+    with pytest.raises(ValueError, match="^argument `client`: a sweep with a plant"):
+        ptc.sweep(ctrl, x0s, 12.0, plant=plants.dc_motor(), client=object())
+    with pytest.raises(ValueError, match="^argument `plant`: a sweep with a plant or a reference runs native"):
+        ptc.sweep(ptc.examples.polyakov(), [[0.0, 0.0]], 1.0, plant=plants.NormalForm(_pendulum_f, _pendulum_g, 1.0, 2))
+    with pytest.raises(TypeError, match="^argument `plant`: expected"):
+        ptc.sweep(ctrl, x0s, 12.0, plant="dc_motor")  # type: ignore[arg-type]

@@ -621,6 +621,8 @@ def _sweep(
     u_sat: float | None,
     divergence_bound: float | None,
     progress: Callable[[int, int], object] | None,
+    plant: Plant | None = None,
+    reference: Reference | None = None,
 ) -> dict[str, Any]:
     """A sweep as a dict (use :func:`ptc.sweep`, which has the defaults and
     passes every argument). ``progress(done, total)`` is called with the GIL

@@ -699,11 +699,20 @@ def sweep(
     client: Any = None,
     processes: int | None = None,
     chunk_size: int | None = None,
+    plant: PlantModel | None = None,
+    reference: Reference | None = None,
 ) -> SweepResult:
     """Simulates (over ``[0, t_end]``) from every row of ``x0s`` (shape
     ``(m, n)``) and reports the settling times for ``eps`` (and for each of
     ``settle_eps``), each run's ``max |u|``, ``max kappa`` and final norm,
     and every failure with its reason.
+
+    ``plant`` (a native :mod:`ptc.plants` model with one chain: linear,
+    ``dc_motor``, ``pendulum``) and ``reference`` (a native
+    :mod:`ptc.references` object) run every row as the plant's state
+    tracking the reference, as :func:`simulate` does, and settle on the
+    error in the chain's coordinates; they run locally (``client`` raises
+    ``ValueError``) and with native laws and disturbances only.
 
     ``mode``, ``h`` and ``discretization`` choose the simulator as in
     :func:`simulate`: ``"continuous"`` (the default) or ``"sampled"`` with
@@ -742,6 +751,14 @@ def sweep(
     """
     from . import parallel
 
+    if plant is not None and not isinstance(plant, PlantModel):
+        raise TypeError(f"argument `plant`: expected a ptc.plants model or None, got {type(plant).__name__}")
+    if reference is not None and not isinstance(reference, Reference):
+        raise TypeError(f"argument `reference`: expected a ptc.references object or None, got {type(reference).__name__}")
+    with_plant = plant is not None or reference is not None
+    if with_plant and client is not None:
+        raise ValueError("argument `client`: a sweep with a plant or a reference runs locally only")
+    native_plant = None if plant is None else plant._native
     scenarios = [
         {"disturbance": d, "h": hv, "noise": nv, "u_sat": uv}
         for d in _grid(disturbance)
@@ -753,7 +770,7 @@ def sweep(
     python_dist = any(
         sc["disturbance"] is not None and not isinstance(sc["disturbance"], Disturbance) for sc in scenarios
     )
-    elsewhere = client is not None or ((python_law or python_dist) and processes != 1)
+    elsewhere = not with_plant and (client is not None or ((python_law or python_dist) and processes != 1))
     if elsewhere and not parallel.picklable(controller, [sc["disturbance"] for sc in scenarios]):
         if client is not None:
             raise ValueError("client: the controller and disturbance must pickle to run on a cluster")
@@ -770,6 +787,7 @@ def sweep(
             ubst=ubst, threads=part_threads, rtol=rtol, atol=atol, origin_cutoff=origin_cutoff, mode=mode,
             h=sc["h"], discretization=discretization, settle_eps=[float(e) for e in settle_eps],
             noise=sc["noise"], u_sat=sc["u_sat"], divergence_bound=divergence_bound, progress=cb,
+            **({"plant": native_plant, "reference": reference} if with_plant else {}),
         )
 
     try:

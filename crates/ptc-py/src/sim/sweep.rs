@@ -7,12 +7,16 @@ use crate::arrays::{array_out, States};
 use crate::controller::controller_of;
 use crate::errors::value_err;
 use crate::pending;
+use crate::plant::plant_class::PyPlant;
+use crate::plant::reference_class::PyReference;
 use crate::sim::disturbances::{disturbance_of, PyDisturbance};
 use crate::sim::options::{run_options, sim_mode};
 use crate::sim::sim_disturbance::SimDisturbance;
 use ptc_sim::closed_loop::SimOptions;
 use ptc_sim::disturbance::{BuiltinDisturbance, Disturbance};
-use ptc_sim::dynamic::{record_of_output, run_cases, DynController, SimMode, SweepOutput};
+use ptc_sim::dynamic::{
+    record_of_output, run_cases, BuiltPlant, BuiltReference, DynController, SimMode, SweepOutput,
+};
 use ptc_sim::sweep::{FailureKind, RunColumns, ThreadCount, MAX_FAILURES};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -24,7 +28,8 @@ use std::time::Instant;
 /// defaults are written there only).
 #[pyfunction]
 #[pyo3(signature = (controller, x0s, t_end, disturbance, eps, ubst, threads, rtol, atol,
-    origin_cutoff, mode, h, discretization, settle_eps, noise, u_sat, divergence_bound, progress))]
+    origin_cutoff, mode, h, discretization, settle_eps, noise, u_sat, divergence_bound, progress,
+    plant=None, reference=None))]
 #[allow(clippy::too_many_arguments)]
 fn _sweep<'py>(
     py: Python<'py>,
@@ -46,8 +51,17 @@ fn _sweep<'py>(
     u_sat: Option<f64>,
     divergence_bound: Option<f64>,
     progress: Option<&Bound<'py, PyAny>>,
+    plant: Option<&Bound<'py, PyPlant>>,
+    reference: Option<&Bound<'py, PyReference>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let (ctrl, py_law) = controller_of(controller)?;
+    let plant = match (plant, reference) {
+        (None, None) => None,
+        (p, r) => Some((
+            p.map_or(BuiltPlant::Chain, |p| p.get().built.clone()),
+            r.map(|r| r.get().built.clone()).unwrap_or_default(),
+        )),
+    };
     let n = ctrl.n();
     let states = States::parse(x0s, "x0s", Some(n))?;
     let flat: Vec<f64> = states.view()?.iter().copied().collect();
@@ -70,7 +84,17 @@ fn _sweep<'py>(
             .map_err(PyValueError::new_err)?;
     }
     let python = py_law || matches!(dist, SimDisturbance::Python(_));
+    if let Some((p, r)) = &plant {
+        if python || matches!(p, BuiltPlant::NormalForm(_)) || matches!(r, BuiltReference::User(_))
+        {
+            return Err(value_err(
+                "plant",
+                "a sweep with a plant or a reference runs native models only (no Python-written law, disturbance, plant or reference)",
+            ));
+        }
+    }
     let job = SweepJob {
+        plant: plant.as_ref(),
         ctrl: ctrl.as_ref(),
         dist: &dist,
         flat: &flat,
@@ -161,6 +185,8 @@ fn columns_into<'py>(py: Python<'py>, d: &Bound<'py, PyDict>, c: RunColumns) -> 
 /// as an initial state, with the simulator `mode` and the settling
 /// threshold `eps`.
 struct SweepJob<'a> {
+    /// The plant and the reference, for a sweep of a plant's states.
+    plant: Option<&'a (BuiltPlant, BuiltReference)>,
     ctrl: &'a dyn DynController,
     dist: &'a SimDisturbance,
     flat: &'a [f64],
@@ -209,8 +235,14 @@ fn chunked_sweep(
         let (chunk, tail) = rest.split_at((rows * n).min(rest.len()));
         let start = Instant::now();
         let (ctrl, dist, opts, mode, eps) = (job.ctrl, job.dist, job.opts, job.mode, job.eps);
+        let plant = job.plant;
         let part = py
-            .detach(|| ctrl.sweep(dist, chunk, opts, mode, eps, None, threads, None))
+            .detach(|| match plant {
+                None => ctrl.sweep(dist, chunk, opts, mode, eps, None, threads, None),
+                Some((p, r)) => {
+                    ctrl.sweep_plant(p, r, dist, chunk, opts, mode, eps, None, threads, None)
+                }
+            })
             .map_err(PyValueError::new_err)?;
         let per_row = start.elapsed().as_secs_f64() / (chunk.len() / n).max(1) as f64;
         // The settling times are also the column of `eps`: kept once.
