@@ -1,6 +1,6 @@
 //! The DC motor, a native third-order linear plant.
 
-use super::error::PlantError;
+use super::error::{check_parameters, PlantError};
 use super::linear::Linear;
 use nalgebra::{Matrix3, Vector3};
 
@@ -50,24 +50,14 @@ impl DcMotor {
     /// The parameters checked: `R`, `L`, `J`, `K_t` finite and > 0, `b`,
     /// `K_e` finite and >= 0.
     pub fn validate(&self) -> Result<Self, PlantError> {
-        for (name, value, positive) in [
+        check_parameters(&[
             ("resistance", self.resistance, true),
             ("inductance", self.inductance, true),
             ("inertia", self.inertia, true),
             ("friction", self.friction, false),
             ("torque_constant", self.torque_constant, true),
             ("back_emf_constant", self.back_emf_constant, false),
-        ] {
-            let ok = value.is_finite() && if positive { value > 0.0 } else { value >= 0.0 };
-            if !ok {
-                let must = if positive {
-                    "finite and > 0"
-                } else {
-                    "finite and >= 0"
-                };
-                return Err(PlantError::Parameter { name, value, must });
-            }
-        }
+        ])?;
         Ok(*self)
     }
 

@@ -100,6 +100,24 @@ impl fmt::Display for PlantError {
     }
 }
 
+/// Checks physical parameters `(name, value, positive)`: each finite and
+/// `> 0` (`positive`) or `>= 0`; the first that is not is the
+/// [`PlantError::Parameter`] naming it.
+pub(crate) fn check_parameters(params: &[(&'static str, f64, bool)]) -> Result<(), PlantError> {
+    for &(name, value, positive) in params {
+        let ok = value.is_finite() && if positive { value > 0.0 } else { value >= 0.0 };
+        if !ok {
+            let must = if positive {
+                "finite and > 0"
+            } else {
+                "finite and >= 0"
+            };
+            return Err(PlantError::Parameter { name, value, must });
+        }
+    }
+    Ok(())
+}
+
 impl std::error::Error for PlantError {}
 
 impl From<ptc_core::plant::PlantError> for PlantError {

@@ -1,6 +1,6 @@
 //! The damped pendulum, a native [`NormalForm`] plant.
 
-use super::error::{PlantError, PlantFault};
+use super::error::{check_parameters, PlantError, PlantFault};
 use super::normal_form::NormalForm;
 use nalgebra::SVector;
 
@@ -42,22 +42,12 @@ impl Pendulum {
 
     /// Checks the parameters: `m`, `l` finite and > 0, `b`, `g₀` finite and >= 0.
     pub fn validate(&self) -> Result<Self, PlantError> {
-        for (name, value, positive) in [
+        check_parameters(&[
             ("mass", self.mass, true),
             ("length", self.length, true),
             ("damping", self.damping, false),
             ("gravity", self.gravity, false),
-        ] {
-            let ok = value.is_finite() && if positive { value > 0.0 } else { value >= 0.0 };
-            if !ok {
-                let must = if positive {
-                    "finite and > 0"
-                } else {
-                    "finite and >= 0"
-                };
-                return Err(PlantError::Parameter { name, value, must });
-            }
-        }
+        ])?;
         Ok(*self)
     }
 

@@ -1,6 +1,6 @@
 //! The two-link planar arm, a native plant of two chains (computed torque).
 
-use super::error::PlantError;
+use super::error::{check_parameters, PlantError};
 use nalgebra::{Matrix2, Vector2, Vector4};
 
 /// A planar two-link arm in a vertical plane (Spong, Hutchinson and
@@ -55,7 +55,7 @@ impl TwoLinkArm {
         let [l1, l2] = self.lengths;
         let [c1, c2] = self.centers;
         let [i1, i2] = self.inertias;
-        for (name, value, positive) in [
+        check_parameters(&[
             ("masses[0]", m1, true),
             ("masses[1]", m2, true),
             ("lengths[0]", l1, true),
@@ -65,17 +65,7 @@ impl TwoLinkArm {
             ("inertias[0]", i1, false),
             ("inertias[1]", i2, false),
             ("gravity", self.gravity, false),
-        ] {
-            let ok = value.is_finite() && if positive { value > 0.0 } else { value >= 0.0 };
-            if !ok {
-                let must = if positive {
-                    "finite and > 0"
-                } else {
-                    "finite and >= 0"
-                };
-                return Err(PlantError::Parameter { name, value, must });
-            }
-        }
+        ])?;
         Ok(*self)
     }
 
