@@ -27,7 +27,24 @@
 //! `[2^−8, 8)`. Outside that range of exponents, or for a negative or
 //! non-finite exponent, it falls back to two `powf`.
 
-use crate::real::sig;
+use nalgebra::ComplexField;
+
+/// `sig(s, p) = sign(s) |s|^p` in `f32` by `powf`, as `crate::real::sig`
+/// computes it (the fallback outside the covered exponents), written here so
+/// that this module, which `Real`'s `f32` implementation calls, does not
+/// call back into `real`.
+fn sig(s: f32, p: f32) -> f32 {
+    if s == 0.0 {
+        0.0
+    } else {
+        let m = <f32 as ComplexField>::powf(<f32 as ComplexField>::abs(s), p);
+        if s < 0.0 {
+            -m
+        } else {
+            m
+        }
+    }
+}
 
 /// `c_j = round(2^31 / (1 + (j + 1/2)/64))`: about `1/f` for the `f` whose
 /// top six fraction bits are `j`.

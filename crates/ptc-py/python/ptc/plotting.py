@@ -16,18 +16,32 @@ elsewhere it stays a pyplot figure (``plt.show()`` shows it).
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any, Literal
+from typing import Any, Literal, Protocol
 
 import numpy as np
+import numpy.typing as npt
 
-if TYPE_CHECKING:
-    from .plant_result import PlantSimulationResult
-    from .simulation import Trajectory
-
-__all__ = ["KINDS", "plot"]
+__all__ = ["KINDS", "Drawable", "plot"]
 
 KINDS: tuple[str, ...] = ("states", "norm", "control")
 """The values of ``kind``."""
+
+
+class Drawable(Protocol):
+    """What :func:`plot` draws: a run's samples (``t``; ``x`` of shape
+    ``(T, n)``; ``u`` of shape ``(T,)`` or ``(T, m)``), its ``n``, its
+    ``t0 + Tc`` (``tc``, or ``None``) and its settling time; a tracking run
+    also has ``error`` (what ``kind="norm"`` draws then)."""
+
+    t: npt.NDArray[np.float64]
+    x: npt.NDArray[np.float64]
+    u: npt.NDArray[np.float64]
+    tc: float | None
+
+    @property
+    def n(self) -> int: ...
+
+    def settling_time(self, eps: float) -> float | None: ...
 
 
 def _pyplot() -> Any:
@@ -76,7 +90,7 @@ def _control_row(a: Any, t: Any, u: Any) -> None:
 
 
 def plot(
-    traj: Trajectory | PlantSimulationResult,
+    traj: Drawable,
     *,
     kind: Literal["states", "norm", "control"] = "states",
     ax: Any = None,

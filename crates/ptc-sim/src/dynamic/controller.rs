@@ -1,6 +1,7 @@
 //! [`DynController`]: a controller of run-time order `n`, and [`Erased`],
 //! which makes one of any `SwitchingController<f64, N>`.
 
+use super::erasure::{vector, ProgressFn};
 use super::mode::SimMode;
 use super::output::RunOutput;
 use super::plant_output::PlantOutput;
@@ -28,9 +29,6 @@ pub struct ControllerInfo {
 /// The stop condition of a batch, asked after each row (e.g. "a Python
 /// law has raised").
 pub type StopFn<'a> = &'a dyn Fn() -> bool;
-
-/// A progress callback `progress(done, total)` (called from worker threads).
-pub type ProgressFn<'a> = &'a (dyn Fn(usize, usize) + Sync);
 
 /// A controller of plant order `n` with `N` erased: the control law and the
 /// simulator entry points on slices.
@@ -150,12 +148,6 @@ where
     pub fn inner(&self) -> &C {
         &self.ctrl
     }
-}
-
-/// A slice as an `SVector` (zeros past its end).
-#[inline]
-pub(crate) fn vector<const N: usize>(s: &[f64]) -> SVector<f64, N> {
-    SVector::<f64, N>::from_fn(|i, _| s.get(i).copied().unwrap_or(0.0))
 }
 
 /// Row `i` of a broadcast batch: its time and state, `None` past the end.

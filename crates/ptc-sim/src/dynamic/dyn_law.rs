@@ -1,7 +1,7 @@
 //! [`DynLaw`]: a law `w(z, κ)` of run-time order `n`, evaluated on slices.
 
 use super::any_law::AnyLaw;
-use super::controller::vector;
+use super::erasure::vector;
 use super::error::{BuildError, Part};
 use super::law_source::LawSource;
 use ptc_core::Law;

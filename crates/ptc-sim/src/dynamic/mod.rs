@@ -60,6 +60,7 @@ mod cases;
 mod controller;
 mod controller_spec;
 mod dyn_law;
+mod erasure;
 mod error;
 mod initial_states;
 mod law_source;
@@ -79,11 +80,12 @@ mod worst_case;
 pub use any_law::AnyLaw;
 pub use builtin_law::{BuiltLaw, LawSpec};
 pub use cases::run_cases;
-pub use controller::{ControllerInfo, DynController, Erased, ProgressFn, StopFn};
+pub use controller::{ControllerInfo, DynController, Erased, StopFn};
 pub use controller_spec::{
     ControllerKind, ControllerSpec, EtaSpec, GainSpec, PostLaw, PostLawSpec,
 };
 pub use dyn_law::DynLaw;
+pub use erasure::ProgressFn;
 pub use error::{BuildError, LawError, Part};
 pub use initial_states::{grid_box, random_box};
 pub use law_source::LawSource;

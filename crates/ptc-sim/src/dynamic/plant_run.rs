@@ -5,7 +5,7 @@
 //! [`DynController::sweep_plant`]: super::DynController::sweep_plant
 //! [`Erased`]: super::Erased
 
-use super::controller::{vector, ProgressFn};
+use super::erasure::{vector, ProgressFn};
 use super::mode::SimMode;
 use super::plant_output::PlantOutput;
 use super::plant_spec::BuiltPlant;

@@ -1,6 +1,7 @@
 //! The order-erased entry points: [`simulate`] and [`sweep`].
 
-use super::controller::{DynController, ProgressFn};
+use super::controller::DynController;
+use super::erasure::ProgressFn;
 use super::mode::SimMode;
 use super::output::RunOutput;
 use super::plant_output::PlantOutput;
