@@ -2,10 +2,8 @@
 
 use super::user_calls::PyNormalForm;
 use crate::errors::{type_err, value_err};
-use crate::order::with_n;
-use nalgebra::{SMatrix, SVector};
 use ptc_sim::dynamic::{BuiltPlant, DcMotorTable, PendulumTable, PlantSpec, TwoLinkArmTable};
-use ptc_sim::plant::{Linear, PlantError};
+use ptc_sim::plant::PlantError;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use std::sync::Arc;
@@ -33,25 +31,6 @@ pub struct PyPlant {
     pub built: BuiltPlant,
 }
 
-/// `(A, b)` as the `n`-row matrix and vector they must be, controllable
-/// (ptc-core's Brunovsky transform exists and is well conditioned).
-fn linear_checked(a: Vec<Vec<f64>>, b: Vec<f64>) -> PyResult<BuiltPlant> {
-    let built = PlantSpec::Linear {
-        a: a.clone(),
-        b: b.clone(),
-    }
-    .build()
-    .map_err(plant_err)?;
-    let n = a.len();
-    let flat: Vec<f64> = a.iter().flatten().copied().collect();
-    with_n!(n, N => {
-        let am = SMatrix::<f64, N, N>::from_fn(|i, j| flat.get(i * N + j).copied().unwrap_or(f64::NAN));
-        let bv = SVector::<f64, N>::from_fn(|i, _| b.get(i).copied().unwrap_or(f64::NAN));
-        Linear::<N>::new(am, bv).map(|_| ()).map_err(plant_err)
-    })?;
-    Ok(built)
-}
-
 #[pymethods]
 impl PyPlant {
     /// The chain of integrators `x_n' = u + delta` (what `plant=None` runs).
@@ -62,11 +41,12 @@ impl PyPlant {
         }
     }
 
-    /// `x' = A x + b (u + delta)`; `a` is `n` rows of `n` values, `b` has `n`.
+    /// `x' = A x + b (u + delta)`; `a` is `n` rows of `n` values, `b` has `n`;
+    /// the pair must be controllable and well conditioned.
     #[staticmethod]
     fn linear(a: Vec<Vec<f64>>, b: Vec<f64>) -> PyResult<Self> {
         Ok(Self {
-            built: linear_checked(a, b)?,
+            built: PlantSpec::Linear { a, b }.build().map_err(plant_err)?,
         })
     }
 
@@ -91,13 +71,9 @@ impl PyPlant {
             torque_constant: torque_constant.unwrap_or(d.torque_constant),
             back_emf_constant: back_emf_constant.unwrap_or(d.back_emf_constant),
         };
-        let built = PlantSpec::DcMotor(t).build().map_err(plant_err)?;
-        if let BuiltPlant::DcMotor(m) = &built {
-            let (a, b) = m.matrices();
-            let rows: Vec<Vec<f64>> = a.row_iter().map(|r| r.iter().copied().collect()).collect();
-            linear_checked(rows, b.iter().copied().collect())?;
-        }
-        Ok(Self { built })
+        Ok(Self {
+            built: PlantSpec::DcMotor(t).build().map_err(plant_err)?,
+        })
     }
 
     /// The damped pendulum of the worked example; `None` takes the example's value.

@@ -8,17 +8,17 @@
 use super::erasure::{vector, ProgressFn};
 use super::mode::SimMode;
 use super::plant_output::PlantOutput;
-use super::plant_spec::BuiltPlant;
+use super::plant_spec::{linear, BuiltPlant};
 use super::reference_spec::BuiltReference;
 use super::slice_plant::AtOrder;
 use super::sweep_output::SweepOutput;
 use crate::closed_loop::SimOptions;
 use crate::disturbance::Disturbance;
 use crate::plant::{
-    simulate_arm, simulate_plant, simulate_plant_sampled, sweep_plant, Chain, Linear,
-    NormalFormPlant, Plant, PlantError, PlantRunError,
+    simulate_arm, simulate_plant, simulate_plant_sampled, sweep_plant, Chain, NormalFormPlant,
+    Plant, PlantError, PlantRunError,
 };
-use nalgebra::{SMatrix, SVector, Vector4};
+use nalgebra::{SVector, Vector4};
 use ptc_core::SwitchingController;
 
 /// The reference of a single chain, `None` for regulation.
@@ -33,13 +33,6 @@ fn single(reference: &BuiltReference) -> Result<Option<&BuiltReference>, PlantEr
         BuiltReference::PerChain(v) => Ok(v.first().filter(|r| !r.is_none())),
         r => Ok(Some(r)),
     }
-}
-
-/// The linear plant of order `N` from its row-major `a` and `b`.
-fn linear<const N: usize>(a: &[f64], b: &[f64]) -> Result<Linear<N>, PlantError> {
-    let am = SMatrix::<f64, N, N>::from_fn(|i, j| a.get(i * N + j).copied().unwrap_or(f64::NAN));
-    let bv = SVector::<f64, N>::from_fn(|i, _| b.get(i).copied().unwrap_or(f64::NAN));
-    Linear::new(am, bv)
 }
 
 /// One run of a single-chain plant.

@@ -2,7 +2,8 @@
 //! `[plant]` table), and [`BuiltPlant`], it validated.
 
 use super::slice_plant::SliceNormalForm;
-use crate::plant::{DcMotor, Pendulum, PlantError, TwoLinkArm};
+use crate::plant::{DcMotor, Linear, Pendulum, PlantError, TwoLinkArm};
+use nalgebra::{SMatrix, SVector};
 use serde::{Deserialize, Serialize};
 use std::sync::Arc;
 
@@ -201,11 +202,25 @@ impl BuiltPlant {
     }
 }
 
+/// The linear plant of order `N` from its row-major `a` and `b`
+/// (ptc-core's transform: an uncontrollable or ill-conditioned pair is
+/// [`PlantError::Core`]).
+pub(super) fn linear<const N: usize>(a: &[f64], b: &[f64]) -> Result<Linear<N>, PlantError> {
+    let am = SMatrix::<f64, N, N>::from_fn(|i, j| a.get(i * N + j).copied().unwrap_or(f64::NAN));
+    let bv = SVector::<f64, N>::from_fn(|i, _| b.get(i).copied().unwrap_or(f64::NAN));
+    Linear::new(am, bv)
+}
+
+/// Checks that `(a, b)` (row-major, order `n`) has ptc-core's transform.
+fn check_controllable(n: usize, a: &[f64], b: &[f64]) -> Result<(), PlantError> {
+    crate::with_n!(n, N => linear::<N>(a, b).map(|_| ()), _ => Ok(()))
+}
+
 impl PlantSpec {
     /// The plant, validated: `a` square and `b` of its size (named
     /// [`PlantError::DimensionMismatch`]), finite entries, the physical
-    /// parameters in range. Controllability is checked when the run builds
-    /// the plant at its order.
+    /// parameters in range, and a linear plant's (and the DC motor's) pair
+    /// controllable and well conditioned ([`PlantError::Core`]).
     pub fn build(&self) -> Result<BuiltPlant, PlantError> {
         Ok(match self {
             PlantSpec::Chain => BuiltPlant::Chain,
@@ -232,14 +247,12 @@ impl PlantSpec {
                         expected: n,
                     });
                 }
-                BuiltPlant::Linear {
-                    n,
-                    a: a.iter().flatten().copied().collect(),
-                    b: b.clone(),
-                }
+                let a: Vec<f64> = a.iter().flatten().copied().collect();
+                check_controllable(n, &a, b)?;
+                BuiltPlant::Linear { n, a, b: b.clone() }
             }
-            PlantSpec::DcMotor(m) => BuiltPlant::DcMotor(
-                DcMotor {
+            PlantSpec::DcMotor(m) => {
+                let motor = DcMotor {
                     resistance: m.resistance,
                     inductance: m.inductance,
                     inertia: m.inertia,
@@ -247,8 +260,11 @@ impl PlantSpec {
                     torque_constant: m.torque_constant,
                     back_emf_constant: m.back_emf_constant,
                 }
-                .validate()?,
-            ),
+                .validate()?;
+                let (a, b) = motor.matrices();
+                check_controllable(3, a.transpose().as_slice(), b.as_slice())?;
+                BuiltPlant::DcMotor(motor)
+            }
             PlantSpec::Pendulum(p) => BuiltPlant::Pendulum(
                 Pendulum {
                     mass: p.mass,

@@ -141,10 +141,21 @@ fn dimension_mismatches_are_named() {
             Err(PlantError::DimensionMismatch { .. })
         ));
     }
-    // An uncontrollable pair, named by ptc-core, at the run.
-    let unc = plant("kind = \"linear\"\na = [[1.0, 0.0], [0.0, 1.0]]\nb = [1.0, 1.0]")
-        .build()
-        .unwrap();
+    // An uncontrollable pair, named by ptc-core: at construction, and at the
+    // run for a plant built without the spec.
+    let uncontrollable = |e: &PlantError| {
+        matches!(
+            e,
+            PlantError::Core(ptc_core::plant::PlantError::Uncontrollable { .. })
+        )
+    };
+    let spec = plant("kind = \"linear\"\na = [[1.0, 0.0], [0.0, 1.0]]\nb = [1.0, 1.0]");
+    assert!(spec.build().is_err_and(|e| uncontrollable(&e)));
+    let unc = BuiltPlant::Linear {
+        n: 2,
+        a: vec![1.0, 0.0, 0.0, 1.0],
+        b: vec![1.0, 1.0],
+    };
     let r = simulate_plant(ctrl.as_ref(), &unc, &none, &z, &[0.0; 2], &o, &c);
     assert!(matches!(
         r,
