@@ -86,7 +86,8 @@ pub struct ImplicitStep<T> {
     /// `F(u)`: `0` at a root; at a jump of the law, the value on the side
     /// returned.
     pub residual: T,
-    /// Law evaluations made (the explicit start included).
+    /// Law evaluations made (the explicit start included); `0` for the
+    /// closed form of a law linear in `x` ([`Controller::linear_at`]).
     pub evaluations: u32,
     /// The solve ended at a root (`|F| <= 16 ε |u|`, or a secant step
     /// below `64 ε |u|`) or on a bracket of
@@ -382,6 +383,47 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
         }
     }
 
+    /// The closed-form solve for a controller linear in `x` at `tp`
+    /// ([`Controller::linear_at`]: `C(tp, x) = clamp(r · x, ±c)`):
+    /// `F(u) = u − sat(a + b u)` with `a = r · Φ(θh) x`, `b = r · Γ(θh)`.
+    /// For `b < 1`, `F` is increasing and its root is
+    /// `u = clamp(a / (1 − b), ±min(u_max, c))` (where the clamp bites,
+    /// `F` vanishes at the limit: `a + b u ≷ u` there). `None` (the
+    /// iterative solve then runs) for a nonlinear law, `b >= 1`, or a
+    /// non-finite quotient.
+    #[inline]
+    fn linear_step(&self, tp: T, free: &SVector<T, N>) -> Option<ImplicitStep<T>> {
+        let (row, c) = self.inner.linear_at(tp)?;
+        let a = row.dot(free);
+        let b = row.dot(&self.gamma);
+        let d = T::one() - b;
+        if !(d > T::zero()) {
+            return None;
+        }
+        let q = a / d;
+        if !q.finite() {
+            return None;
+        }
+        let lim = if c < self.u_max { c } else { self.u_max };
+        let clamp = |v: T| {
+            if v > lim {
+                lim
+            } else if v < -lim {
+                -lim
+            } else {
+                v
+            }
+        };
+        let u = clamp(q);
+        Some(ImplicitStep {
+            u,
+            residual: u - clamp(a + b * u),
+            evaluations: 0,
+            converged: true,
+            jump: false,
+        })
+    }
+
     /// The control `u_k` to hold over `[t_k, t_k + h)` for the sampled state
     /// `x_k` at `t_k`: [`ImplicitController::step`]`(t, x).u`.
     #[inline]
@@ -405,6 +447,9 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
         }
         let tp = self.prediction_time(t);
         let free = self.free(x);
+        if let Some(step) = self.linear_step(tp, &free) {
+            return step;
+        }
         let f = |u: T| u - self.sat(self.inner.control(tp, &(free + self.gamma * u)));
         let eps = T::EPSILON;
         let tiny = T::of_f64(f64::from(f32::MIN_POSITIVE));

@@ -67,6 +67,11 @@ impl<T: Real, const N: usize, W: Law<T, N>> Controller<T, N> for AutonomousContr
             saturation,
         }
     }
+
+    /// The law's row, if it is linear.
+    fn linear_at(&self, _t: T) -> Option<(SVector<T, N>, T)> {
+        self.law.linear_row().map(|f| (f, self.u_max))
+    }
 }
 
 impl<T: Real, const N: usize, W: Law<T, N>> SwitchingController<T, N>

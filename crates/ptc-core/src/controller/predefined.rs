@@ -305,6 +305,25 @@ impl<T: Real, const N: usize, W0: Law<T, N>, WL: Law<T, N>> Controller<T, N>
     fn kappa(&self, t: T) -> T {
         self.gain.kappa(t)
     }
+
+    /// In the window, for a linear `w_L0`: `r_i = g_i κ^(n−i+1)` (the row
+    /// that Horner's rule in `κ` evaluates); outside it, `w_L`'s row.
+    #[inline]
+    fn linear_at(&self, t: T) -> Option<(SVector<T, N>, T)> {
+        let row = match window_gain(&self.gain, t) {
+            Some(WindowGain { kappa, .. }) => {
+                let mut row = self.linear?;
+                let mut p = kappa;
+                for r in row.iter_mut().rev() {
+                    *r *= p;
+                    p *= kappa;
+                }
+                row
+            }
+            None => self.wl.linear_row()?,
+        };
+        all_finite(&row).then_some((row, self.u_max))
+    }
 }
 
 impl<T: Real, const N: usize, W0: Law<T, N>, WL: Law<T, N>> PredefinedTimeController<T, N, W0, WL> {

@@ -28,6 +28,16 @@ pub trait Controller<T: Real, const N: usize> {
         let _ = t;
         T::one()
     }
+
+    /// If `u(t, ·)` is linear in `x` at this `t`, `u(t, x) = clamp(r · x,
+    /// ±u_max)` for every `x` with `r · x` finite, the pair `(r, u_max)`;
+    /// `None` (the default) when it is not or not known. The implicit
+    /// discretization ([`ImplicitController`](crate::ImplicitController))
+    /// then solves its equation in closed form instead of iterating.
+    fn linear_at(&self, t: T) -> Option<(SVector<T, N>, T)> {
+        let _ = t;
+        None
+    }
 }
 
 /// What a simulator needs of a [`Controller`] beyond `u(t, x)`: the

@@ -36,7 +36,17 @@ fn plant<const N: usize>(x: &SVector<f64, N>, u: f64, h: f64) -> SVector<f64, N>
 #[test]
 fn linear_law_gives_the_closed_form_root() {
     let k = [6.0, 11.0, 6.0];
+    // Through `Controller::linear_at`: the closed form, no law evaluation.
     let ctrl = AutonomousController::new(LinearLaw::<f64, 3>::new(k).unwrap());
+    check_linear_root(ctrl, 0);
+    // The same law as an opaque function: the iterative solve.
+    let law = FnLaw::new(|z: &SVector<f64, 3>, _k: f64| -6.0 * z[0] - 11.0 * z[1] - 6.0 * z[2]);
+    check_linear_root(AutonomousController::new(law), 6);
+}
+
+/// [`linear_law_gives_the_closed_form_root`] for one controller of the law
+/// `u = −6 x_1 − 11 x_2 − 6 x_3`, at most `max_evaluations` per sample.
+fn check_linear_root<C: Controller<f64, 3> + Copy>(ctrl: C, max_evaluations: u32) {
     let row = SVector::from([-6.0, -11.0, -6.0]);
     for h in [1e-4, 1e-2, 0.3, 2.0, 50.0] {
         let imp = ImplicitController::new(ctrl, h).unwrap();
@@ -57,7 +67,7 @@ fn linear_law_gives_the_closed_form_root() {
             );
             assert!(step.converged);
             assert!(
-                step.evaluations <= 6,
+                step.evaluations <= max_evaluations,
                 "h = {h}, x = {x:?}: {} evaluations, residual {:e}, u {:e}",
                 step.evaluations,
                 step.residual,
@@ -342,5 +352,31 @@ fn polyakov_implicit_loop_converges_at_a_coarse_period() {
             x = plant(&x, imp.control(t, &x), h);
         }
         assert!(worst_after <= 1e-3, "x0 = {x0:?}: {worst_after:e}");
+    }
+}
+
+/// Where the controller's own output limit bites, the closed form returns
+/// the limit, as the iterative solve of the same (opaque) law does: `F`
+/// vanishes there, `a + b u` being beyond the limit.
+#[test]
+fn linear_closed_form_respects_the_output_limit() {
+    let lin = AutonomousController::new(LinearLaw::<f64, 2>::new([3.0, 2.0]).unwrap())
+        .with_u_max(0.5)
+        .unwrap();
+    let opaque = AutonomousController::new(FnLaw::new(|z: &SVector<f64, 2>, _k: f64| {
+        -2.0 * z[0] - 3.0 * z[1]
+    }))
+    .with_u_max(0.5)
+    .unwrap();
+    let (a, b) = (
+        ImplicitController::new(lin, 1e-2).unwrap(),
+        ImplicitController::new(opaque, 1e-2).unwrap(),
+    );
+    for x in [[10.0, 0.0], [-4.0, 1.0], [0.01, -0.02]] {
+        let x = SVector::from(x);
+        let (sa, sb) = (a.step(0.0, &x), b.step(0.0, &x));
+        assert_eq!(sa.evaluations, 0);
+        assert!(sa.u.abs() <= 0.5 && sa.residual.abs() <= 1e-15, "{sa:?}");
+        assert!((sa.u - sb.u).abs() <= 1e-14, "{sa:?} vs {sb:?}");
     }
 }

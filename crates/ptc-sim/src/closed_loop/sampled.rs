@@ -132,6 +132,10 @@ impl<C: Controller<f64, N> + ?Sized, const N: usize> Controller<f64, N> for ByRe
     fn kappa(&self, t: f64) -> f64 {
         self.0.kappa(t)
     }
+    #[inline]
+    fn linear_at(&self, t: f64) -> Option<(SVector<f64, N>, f64)> {
+        self.0.linear_at(t)
+    }
 }
 
 /// The divergence criterion on a state: the first non-finite component,
