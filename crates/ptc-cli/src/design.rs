@@ -6,7 +6,7 @@
 //! alpha, `eta = 1 - exp(-alpha T_f)`, is printed beside it, since the gain
 //! needs the pair (alpha, eta) that belong together.
 //!
-//! With `--sample-period H` (and `--example`) it runs the sampling-aware
+//! With `--sample-period H` (and `--example` or `--config`) it runs the sampling-aware
 //! design of ptc_core::design::sampled instead (docs/method.md §7.10): the
 //! gain cap `K` that keeps the explicit zero-order-hold loop stable, and the
 //! time by which `‖x‖∞ <= ball`.
@@ -51,15 +51,18 @@ pub struct DesignArgs {
     pub t_hat: Option<f64>,
     /// The sample period h (s): design the gain cap for the explicit
     /// zero-order-hold loop of `--example` instead.
-    #[arg(
-        long = "sample-period",
-        allow_hyphen_values = true,
-        requires = "example"
-    )]
+    #[arg(long = "sample-period", allow_hyphen_values = true)]
     pub sample_period: Option<f64>,
     /// The paper example whose sampled loop is designed.
-    #[arg(long, value_enum)]
+    #[arg(long, value_enum, conflicts_with = "config")]
     pub example: Option<Example>,
+    /// A configuration file (as for `ptc simulate`) whose controller's
+    /// sampled loop is designed (any redesigned law).
+    #[arg(long)]
+    pub config: Option<std::path::PathBuf>,
+    /// A bound R0 on |x(t0)|_inf: the initial states the design must cover.
+    #[arg(long = "initial-radius", allow_hyphen_values = true)]
+    pub initial_radius: Option<f64>,
     /// Safety factor 0 < c < 1 on the critical period (K = c Delta*/h).
     #[arg(long, default_value_t = 0.5, allow_hyphen_values = true)]
     pub safety: f64,
@@ -72,7 +75,8 @@ pub struct DesignArgs {
     /// A bound R on |x(t_K)|_inf when the gain reaches its cap (the probe radius).
     #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
     pub radius: f64,
-    /// The disturbance bound L (|delta| <= L); default: the example's own.
+    /// The disturbance bound L (|delta| <= L); default: the example's own
+    /// (0 for a configuration file).
     #[arg(long, allow_hyphen_values = true)]
     pub disturbance: Option<f64>,
     /// Print JSON instead of text.
@@ -95,36 +99,66 @@ fn e(err: ptc_core::Error) -> String {
     err.to_string()
 }
 
-/// `ptc design --sample-period H --example E ...`.
-fn run_sampled(a: &DesignArgs, h: f64, example: Example) -> Result<(), String> {
+/// What `ptc design --sample-period` designs: a paper example or the
+/// controller of a configuration file.
+enum Source<'a> {
+    Example(Example),
+    Config(&'a std::path::Path),
+}
+
+/// `ptc design --sample-period H (--example E | --config FILE) ...`.
+fn run_sampled(a: &DesignArgs, h: f64, source: Source<'_>) -> Result<(), String> {
     let spec = SampledSpec {
         safety: a.safety,
         noise: a.noise,
         ball: a.ball,
         radius: a.radius,
-        disturbance: a.disturbance.unwrap_or(match example {
-            Example::Polyakov => examples::POLYAKOV_L,
-            Example::Linear | Example::Basin => 0.0,
+        disturbance: a.disturbance.unwrap_or(match source {
+            Source::Example(Example::Polyakov) => examples::POLYAKOV_L,
+            _ => 0.0,
         }),
+        initial_radius: a.initial_radius,
         ..SampledSpec::new(h)
     };
-    let d: SampledDesign = match example {
-        Example::Linear => design::sampled::design(&examples::linear::<f64>().map_err(e)?, &spec),
-        Example::Basin => design::sampled::design(&examples::basin::<f64>().map_err(e)?, &spec),
-        Example::Polyakov => {
+    let d: SampledDesign = match source {
+        Source::Example(Example::Linear) => {
+            design::sampled::design(&examples::linear::<f64>().map_err(e)?, &spec)
+        }
+        Source::Example(Example::Basin) => {
+            design::sampled::design(&examples::basin::<f64>().map_err(e)?, &spec)
+        }
+        Source::Example(Example::Polyakov) => {
             design::sampled::design(&examples::polyakov::<f64>().map_err(e)?, &spec)
+        }
+        Source::Config(path) => {
+            let cfg = crate::config::load(path)?;
+            let setup = crate::config::RunSetup::from_config(&cfg)?;
+            setup.ctrl.design_sampled(&spec).ok_or_else(|| {
+                format!(
+                    "{}: the controller is autonomous (no gain to cap); the sampled design needs a redesigned one",
+                    path.display()
+                )
+            })?
         }
     }
     .map_err(e)?;
+    let (example, config) = match source {
+        Source::Example(x) => (Some(format!("{x:?}").to_lowercase()), None),
+        Source::Config(p) => (None, Some(p.display().to_string())),
+    };
     if a.json {
         let v = serde_json::json!({
-            "example": format!("{example:?}").to_lowercase(),
+            "example": example,
+            "config": config,
             "h": h,
             "safety": spec.safety,
             "noise": spec.noise,
             "ball": spec.ball,
             "radius": spec.radius,
             "disturbance": spec.disturbance,
+            "initial_radius": spec.initial_radius,
+            "radius_used": d.radius,
+            "radius_at_cap": d.initial.map(|c| c.radius_at_cap),
             "delta_star": if d.delta_star.is_finite() { serde_json::json!(d.delta_star) } else { serde_json::Value::Null },
             "kappa_cap": d.kappa_cap,
             "delta": d.delta,
@@ -155,6 +189,15 @@ fn run_sampled(a: &DesignArgs, h: f64, example: Example) -> Result<(), String> {
             d.time_to_ball, spec.ball, spec.radius, d.samples_to_ball
         );
         println!("within window   = {}", d.within_window);
+        if let Some(c) = d.initial {
+            println!(
+                "initial states  = |x(t0)|_inf <= {}: |x(t_K)|_inf <= {:.6e} measured ({} samples), guarantee from R = {}",
+                spec.initial_radius.unwrap_or(0.0),
+                c.radius_at_cap,
+                c.samples,
+                d.radius
+            );
+        }
         println!(
             "guarantee       = {}",
             if d.proved {
@@ -170,10 +213,12 @@ fn run_sampled(a: &DesignArgs, h: f64, example: Example) -> Result<(), String> {
 /// `ptc design ...`.
 pub fn run(a: &DesignArgs) -> Result<(), String> {
     if let Some(h) = a.sample_period {
-        let example = a
-            .example
-            .ok_or_else(|| "--sample-period needs --example".to_string())?;
-        return run_sampled(a, h, example);
+        let source = match (a.example, &a.config) {
+            (Some(x), None) => Source::Example(x),
+            (None, Some(p)) => Source::Config(p),
+            _ => return Err("--sample-period needs --example or --config".to_string()),
+        };
+        return run_sampled(a, h, source);
     }
     let (Some(tc), Some(t_f)) = (a.tc, a.t_f) else {
         return Err("--tc and --t-f are required".into());

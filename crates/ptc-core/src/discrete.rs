@@ -169,6 +169,18 @@ fn zoh_coefficients<T: Real, const N: usize>(sigma: T) -> (SVector<T, N>, SVecto
     (phi, gamma)
 }
 
+/// `v` clamped to `[−lim, lim]` (`lim >= 0`; `v` finite).
+#[inline]
+fn clamp_sym<T: Real>(v: T, lim: T) -> T {
+    if v > lim {
+        lim
+    } else if v < -lim {
+        -lim
+    } else {
+        v
+    }
+}
+
 /// `true` for `f32` (the bisection works on its own bit patterns).
 #[inline]
 fn single<T: Real>() -> bool {
@@ -383,18 +395,23 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
         }
     }
 
-    /// The closed-form solve for a controller linear in `x` at `tp`
-    /// ([`Controller::linear_at`]: `C(tp, x) = clamp(r · x, ±c)`):
-    /// `F(u) = u − sat(a + b u)` with `a = r · Φ(θh) x`, `b = r · Γ(θh)`.
-    /// For `b < 1`, `F` is increasing and its root is
-    /// `u = clamp(a / (1 − b), ±min(u_max, c))` (where the clamp bites,
-    /// `F` vanishes at the limit: `a + b u ≷ u` there). `None` (the
-    /// iterative solve then runs) for a nonlinear law, `b >= 1`, or a
-    /// non-finite quotient.
+    /// The closed-form solve for a controller linear in `x` at the
+    /// prediction time `tp` ([`Controller::linear_at`]:
+    /// `C(tp, x) = clamp(r · x, ±c)`): `F(u) = u − sat(a + b u)` with
+    /// `a = r · Φ(θh) x`, `b = r · Γ(θh)`. For `b < 1`, `F` is increasing
+    /// and its root is `u = clamp(a / (1 − b), ±min(u_max, c))` (where the
+    /// clamp bites, `F` vanishes at the limit: `a + b u` lies beyond it).
+    /// Returns `(u, a, b, min(u_max, c))`, or `None` (the iterative solve
+    /// then runs) for a nonlinear law, `b >= 1`, a non-finite `t`, or a
+    /// non-finite quotient (which a non-finite `x` always gives: `r` is
+    /// finite, `Φ` has no zero on or above the diagonal).
     #[inline]
-    fn linear_step(&self, tp: T, free: &SVector<T, N>) -> Option<ImplicitStep<T>> {
-        let (row, c) = self.inner.linear_at(tp)?;
-        let a = row.dot(free);
+    fn linear_solve(&self, t: T, x: &SVector<T, N>) -> Option<(T, T, T, T)> {
+        if !t.finite() {
+            return None;
+        }
+        let (row, c) = self.inner.linear_at(self.prediction_time(t))?;
+        let a = row.dot(&self.free(x));
         let b = row.dot(&self.gamma);
         let d = T::one() - b;
         if !(d > T::zero()) {
@@ -405,30 +422,17 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
             return None;
         }
         let lim = if c < self.u_max { c } else { self.u_max };
-        let clamp = |v: T| {
-            if v > lim {
-                lim
-            } else if v < -lim {
-                -lim
-            } else {
-                v
-            }
-        };
-        let u = clamp(q);
-        Some(ImplicitStep {
-            u,
-            residual: u - clamp(a + b * u),
-            evaluations: 0,
-            converged: true,
-            jump: false,
-        })
+        Some((clamp_sym(q, lim), a, b, lim))
     }
 
     /// The control `u_k` to hold over `[t_k, t_k + h)` for the sampled state
     /// `x_k` at `t_k`: [`ImplicitController::step`]`(t, x).u`.
     #[inline]
     pub fn control(&self, t: T, x: &SVector<T, N>) -> T {
-        self.step(t, x).u
+        match self.linear_solve(t, x) {
+            Some((u, ..)) => u,
+            None => self.step(t, x).u,
+        }
     }
 
     /// Solves `F(u) = u − sat(C(t + θh, Φ(θh) x + Γ(θh) u)) = 0` for the
@@ -436,6 +440,15 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
     /// [`ImplicitController::max_evaluations`] law evaluations, `u` in
     /// `[−u_max, u_max]`; a non-finite `t` or `x` gives `u = 0`.
     pub fn step(&self, t: T, x: &SVector<T, N>) -> ImplicitStep<T> {
+        if let Some((u, a, b, lim)) = self.linear_solve(t, x) {
+            return ImplicitStep {
+                u,
+                residual: u - clamp_sym(a + b * u, lim),
+                evaluations: 0,
+                converged: true,
+                jump: false,
+            };
+        }
         if !t.finite() || !all_finite(x) {
             return ImplicitStep {
                 u: T::zero(),
@@ -447,9 +460,6 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
         }
         let tp = self.prediction_time(t);
         let free = self.free(x);
-        if let Some(step) = self.linear_step(tp, &free) {
-            return step;
-        }
         let f = |u: T| u - self.sat(self.inner.control(tp, &(free + self.gamma * u)));
         let eps = T::EPSILON;
         let tiny = T::of_f64(f64::from(f32::MIN_POSITIVE));

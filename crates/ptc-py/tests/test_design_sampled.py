@@ -41,3 +41,22 @@ def test_capped_basin_does_not_diverge() -> None:
     assert not r.diverged
     window = (r.t >= d["time_to_ball"]) & (r.t < 65.0)
     assert window.any() and float(abs(r.x[window]).max()) <= 1e-2
+
+
+def test_any_controller_and_initial_radius() -> None:
+    # A controller built in Python with a native law gives the example's design.
+    h = 1e-3
+    base = examples.linear()
+    ctrl = ptc.PredefinedTimeController(base.gain, base.law, base.post_law)
+    mine = design.sampled(ctrl, h, ball=1e-2)
+    named = design.sampled("linear", h, ball=1e-2)
+    assert mine == named and mine["proved"] and mine["radius_at_cap"] is None
+    # From Ex:Linear's first initial state the guarantee's radius covers the run.
+    d = design.sampled(ctrl, h, ball=1e-2, initial_radius=50.0)
+    assert d["radius_at_cap"] is not None and d["radius_at_cap"] <= d["radius"]
+    # Ex:Polyakov from (100, 100): the explicit loop diverges before any cap.
+    with pytest.raises(ValueError, match="initial_radius"):
+        design.sampled("polyakov", h, ball=1e-2, disturbance=1.0, initial_radius=100.0)
+    # No gain to cap: an autonomous controller is not accepted.
+    with pytest.raises(TypeError, match="PredefinedTimeController"):
+        design.sampled(ptc.AutonomousController(base.post_law), h)  # type: ignore[arg-type]

@@ -121,3 +121,58 @@ fn sample_period_needs_an_example_and_rejects_bad_values() {
     assert!(!o.status.success());
     assert!(String::from_utf8_lossy(&o.stderr).contains("`h`"));
 }
+
+#[test]
+fn sample_period_designs_the_controller_of_a_config() {
+    let cfg = |name: &str| {
+        format!(
+            "{}/../../examples/config/{name}",
+            env!("CARGO_MANIFEST_DIR")
+        )
+    };
+    let run = |source: &[&str]| {
+        let mut args = vec![
+            "design",
+            "--sample-period",
+            "1e-3",
+            "--ball",
+            "1e-2",
+            "--json",
+        ];
+        args.extend_from_slice(source);
+        let o = ptc(&args);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        serde_json::from_slice::<serde_json::Value>(&o.stdout).unwrap()
+    };
+    let linear = cfg("linear.toml");
+    let from_config = run(&["--config", &linear]);
+    let from_example = run(&["--example", "linear"]);
+    for k in ["kappa_cap", "delta_star", "t_cap", "time_to_ball", "proved"] {
+        assert_eq!(from_config[k], from_example[k], "{k}");
+    }
+    assert_eq!(from_config["config"].as_str(), Some(linear.as_str()));
+    // The initial states of the config (x0 = (50, 50, 50)) are covered.
+    let j = run(&["--config", &linear, "--initial-radius", "50"]);
+    assert!(j["radius_at_cap"].as_f64().unwrap() <= j["radius_used"].as_f64().unwrap());
+    // An autonomous controller has no gain to cap.
+    let o = ptc(&[
+        "design",
+        "--sample-period",
+        "1e-3",
+        "--config",
+        &cfg("basin_autonomous.toml"),
+    ]);
+    assert!(!o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("autonomous"));
+    // One source only.
+    let o = ptc(&[
+        "design",
+        "--sample-period",
+        "1e-3",
+        "--example",
+        "linear",
+        "--config",
+        &linear,
+    ]);
+    assert!(!o.status.success());
+}

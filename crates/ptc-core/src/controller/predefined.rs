@@ -307,7 +307,8 @@ impl<T: Real, const N: usize, W0: Law<T, N>, WL: Law<T, N>> Controller<T, N>
     }
 
     /// In the window, for a linear `w_L0`: `r_i = g_i κ^(n−i+1)` (the row
-    /// that Horner's rule in `κ` evaluates); outside it, `w_L`'s row.
+    /// that Horner's rule in `κ` evaluates; `±inf` where it overflows, which
+    /// no finite `r · x` then comes from); outside it, `w_L`'s row.
     #[inline]
     fn linear_at(&self, t: T) -> Option<(SVector<T, N>, T)> {
         let row = match window_gain(&self.gain, t) {
@@ -322,7 +323,7 @@ impl<T: Real, const N: usize, W0: Law<T, N>, WL: Law<T, N>> Controller<T, N>
             }
             None => self.wl.linear_row()?,
         };
-        all_finite(&row).then_some((row, self.u_max))
+        Some((row, self.u_max))
     }
 }
 

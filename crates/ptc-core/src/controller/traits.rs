@@ -30,8 +30,10 @@ pub trait Controller<T: Real, const N: usize> {
     }
 
     /// If `u(t, ·)` is linear in `x` at this `t`, `u(t, x) = clamp(r · x,
-    /// ±u_max)` for every `x` with `r · x` finite, the pair `(r, u_max)`;
-    /// `None` (the default) when it is not or not known. The implicit
+    /// ±u_max)` for every `x` with `r · x` finite, the pair `(r, u_max)`
+    /// (an entry of `r` may be `±inf` where the gain overflows: a caller
+    /// checks that what it computes from `r` is finite); `None` (the
+    /// default) when it is not or not known. The implicit
     /// discretization ([`ImplicitController`](crate::ImplicitController))
     /// then solves its equation in closed form instead of iterating.
     fn linear_at(&self, t: T) -> Option<(SVector<T, N>, T)> {

@@ -25,34 +25,18 @@
 //! probe states ([`probe_loop`]). Everything runs in `f64` with fixed-size
 //! arrays and bounded loops: no allocation.
 
+mod initial;
+mod probes;
+mod zoh;
+
+pub use initial::{cover_initial, InitialCover};
+pub use zoh::zoh_step;
+
 use crate::controller::PredefinedTimeController;
 use crate::error::{check_positive, Error};
 use crate::law::Law;
 use nalgebra::{SMatrix, SVector};
-
-/// One sample of the chain under a held input: `Φ(Δ) y + Γ(Δ) v`, i.e.
-/// `y_i(Δ) = Σ_{j>=i} y_j Δ^(j−i)/(j−i)! + v Δ^(n−i+1)/(n−i+1)!`, by Horner's
-/// rule for each component.
-///
-/// ```
-/// use nalgebra::SVector;
-/// let y = ptc_core::design::sampled::zoh_step(&SVector::from([1.0, 2.0]), 3.0, 0.5);
-/// assert_eq!(y, SVector::from([1.0 + 2.0 * 0.5 + 3.0 * 0.125, 2.0 + 3.0 * 0.5]));
-/// ```
-pub fn zoh_step<const N: usize>(y: &SVector<f64, N>, v: f64, delta: f64) -> SVector<f64, N> {
-    let mut out = *y;
-    for (i, oi) in out.iter_mut().enumerate() {
-        // Σ_{m=0}^{M} c_m Δ^m/m!, c_m = y_{i+m} (m < M), c_M = v, M = n − i.
-        let top = N - i;
-        let mut acc = v;
-        for m in (1..=top).rev() {
-            let c = y.get(i + m - 1).copied().unwrap_or(0.0);
-            acc = c + acc * delta / m as f64;
-        }
-        *oi = acc;
-    }
-    out
-}
+use probes::{probe_direction, PROBE_SCALES};
 
 /// The base loop's matrix `M(Δ) = Φ(Δ) + Γ(Δ) gᵀ` for a linear `υ(y) = g · y`
 /// (column `j` is one [`zoh_step`] of `e_j` with input `g_j`).
@@ -315,31 +299,6 @@ pub struct ProbeOutcome {
     pub diverged: bool,
 }
 
-/// The probe directions: `±e_i`, `±(1, 1, …)`, `±(1, −1, 1, …)`; index
-/// `0 <= d < 2n + 4`.
-fn probe_direction<const N: usize>(d: usize) -> SVector<f64, N> {
-    let sign = if d & 1 == 0 { 1.0 } else { -1.0 };
-    let k = d / 2;
-    let mut v = SVector::<f64, N>::zeros();
-    for (i, vi) in v.iter_mut().enumerate() {
-        *vi = if k < N {
-            if i == k {
-                sign
-            } else {
-                0.0
-            }
-        } else if k == N || i & 1 == 0 {
-            sign
-        } else {
-            -sign
-        };
-    }
-    v
-}
-
-/// The probe set's scales (fractions of the radius).
-const PROBE_SCALES: [f64; 3] = [1.0, 0.1, 0.01];
-
 /// Runs the base ZOH loop `y_{k+1} = Φ(Δ) y_k + Γ(Δ) (υ(y_k + ν_k) + d)` for
 /// `samples` samples from each of the `3 (2n + 4)` probe states
 /// `radius · s · d` (`s ∈ {1, 0.1, 0.01}`, `d` in `±e_i`, `±(1, …, 1)`,
@@ -497,12 +456,21 @@ pub struct SampledSpec {
     pub horizon: f64,
     /// The most samples of one probe run.
     pub max_samples: u32,
+    /// A bound `R0` on `‖x(t0)‖∞`: the initial states the design must
+    /// cover (`None`: not checked). The explicit loop is run from the probe
+    /// states of radius `R0` up to `t_K` ([`cover_initial`]); if it ends
+    /// outside `radius`, the design is redone with `radius` raised to what
+    /// it measured (at most [`COVER_ROUNDS`] times).
+    pub initial_radius: Option<f64>,
 }
+
+/// The most designs [`design`] makes to cover [`SampledSpec::initial_radius`].
+pub const COVER_ROUNDS: u32 = 4;
 
 impl SampledSpec {
     /// `h` with the defaults `safety = 0.5`, `noise = 0`, `ball = 1e-3`,
     /// `radius = 1`, `disturbance = 0`, `horizon = 20`,
-    /// `max_samples = DEFAULT_PROBE_SAMPLES`.
+    /// `max_samples = DEFAULT_PROBE_SAMPLES`, `initial_radius = None`.
     pub fn new(h: f64) -> Self {
         Self {
             h,
@@ -513,6 +481,7 @@ impl SampledSpec {
             disturbance: 0.0,
             horizon: 20.0,
             max_samples: DEFAULT_PROBE_SAMPLES,
+            initial_radius: None,
         }
     }
 }
@@ -545,6 +514,12 @@ pub struct SampledDesign {
     /// `true` for a linear law (Schur–Cohn and a certified contraction);
     /// `false` for a nonlinear one (measured on the probe states).
     pub proved: bool,
+    /// The radius `R` at `t_K` the guarantee starts from: the spec's
+    /// `radius`, or the larger one measured from `initial_radius`.
+    pub radius: f64,
+    /// What the run from [`SampledSpec::initial_radius`] measured (`None`
+    /// when not asked).
+    pub initial: Option<InitialCover>,
 }
 
 /// The sampling-aware design of a redesigned controller for the explicit
@@ -565,7 +540,51 @@ pub struct SampledDesign {
 ///   diverge at `K/2, K/4, K/8`, and the sample count is measured at `K`.
 ///
 /// The cap is clamped to `[κ(t0), K_b]`.
+///
+/// With [`SampledSpec::initial_radius`] `R0`, the explicit loop is run from
+/// the probe states of radius `R0` at `t0` to `t_K` ([`cover_initial`]): a
+/// run that diverges is the error `Infeasible { name: "initial_radius" }`
+/// (no cap prevents it: the gain is below the cap then); one that ends
+/// outside `radius` makes the design start again from the radius measured,
+/// up to [`COVER_ROUNDS`] designs (then `Infeasible { name: "radius" }`).
 pub fn design<const N: usize, W0: Law<f64, N>, WL: Law<f64, N>>(
+    ctrl: &PredefinedTimeController<f64, N, W0, WL>,
+    spec: &SampledSpec,
+) -> Result<SampledDesign, Error> {
+    let Some(r0) = spec.initial_radius else {
+        return design_from(ctrl, spec);
+    };
+    let r0 = check_positive("initial_radius", r0)?;
+    let dist = check_nonnegative("disturbance", spec.disturbance)?;
+    let noise = check_nonnegative("noise", spec.noise)?;
+    let h = check_positive("h", spec.h)?;
+    let mut spec = *spec;
+    for _ in 0..COVER_ROUNDS {
+        let mut d = design_from(ctrl, &spec)?;
+        let c = cover_initial(ctrl, d.t_cap, h, r0, noise, dist);
+        if c.diverged {
+            return Err(Error::Infeasible {
+                name: "initial_radius",
+                reason: "the explicit loop diverges from initial states of this radius before the gain reaches its cap (no cap prevents it; a shorter h or a smaller radius does)",
+            });
+        }
+        if c.radius_at_cap <= spec.radius {
+            d.initial = Some(c);
+            return Ok(d);
+        }
+        // The states at t_K are larger than the design assumed: design
+        // again from them (with a margin, so that a lower cap, reached
+        // earlier, is still covered).
+        spec.radius = 2.0 * c.radius_at_cap;
+    }
+    Err(Error::Infeasible {
+        name: "radius",
+        reason: "the states reached from initial_radius when the gain reaches its cap are not covered after the last design round",
+    })
+}
+
+/// [`design`] from `‖x(t_K)‖∞ <= spec.radius` (no initial-state run).
+fn design_from<const N: usize, W0: Law<f64, N>, WL: Law<f64, N>>(
     ctrl: &PredefinedTimeController<f64, N, W0, WL>,
     spec: &SampledSpec,
 ) -> Result<SampledDesign, Error> {
@@ -686,6 +705,8 @@ pub fn design<const N: usize, W0: Law<f64, N>, WL: Law<f64, N>>(
         time_to_ball,
         within_window: time_to_ball <= t_end,
         proved,
+        radius,
+        initial: None,
     })
 }
 

@@ -239,3 +239,61 @@ fn noise_lowers_the_linear_cap_to_its_ball() {
     let r = ptc_core::design::sampled::linear_noise_ball(&g, noisy.delta, 1e-6).unwrap();
     assert!(noisy.kappa_cap.powi(2) * r <= 0.5 * spec.ball * (1.0 + 1e-9));
 }
+
+/// Ex:Polyakov from the paper's initial states at h = 1e-3: from `‖x0‖∞ <= 1`
+/// the explicit loop reaches the cap's radius and the design covers it;
+/// from (10, 10) and (100, 100) it diverges before the gain reaches any
+/// cap (the cubic and `|σ|^q` terms at `κ(t0) = 0.1`), which the design
+/// reports as `initial_radius` infeasible.
+#[test]
+fn initial_radius_is_covered_or_named_infeasible() {
+    use ptc_core::design::sampled::cover_initial;
+    let ctrl = examples::polyakov::<f64>().unwrap();
+    let h = 1e-3;
+    let mut spec = SampledSpec::new(h);
+    spec.ball = 1e-2;
+    spec.disturbance = examples::POLYAKOV_L;
+    spec.initial_radius = Some(1.0);
+    let d = design(&ctrl, &spec).unwrap();
+    let c = d.initial.unwrap();
+    assert!(!c.diverged && c.radius_at_cap <= d.radius, "{d:?}");
+    assert_eq!(d.radius, spec.radius);
+    for x0 in examples::POLYAKOV_X0 {
+        let r0 = x0[0].abs().max(x0[1].abs());
+        let c = cover_initial(&ctrl, d.t_cap, h, r0, 0.0, examples::POLYAKOV_L);
+        assert_eq!(c.diverged, r0 > 1.0, "x0 = {x0:?}: {c:?}");
+    }
+    spec.initial_radius = Some(100.0);
+    match design(&ctrl, &spec) {
+        Err(Error::Infeasible { name, .. }) => assert_eq!(name, "initial_radius"),
+        other => panic!("{other:?}"),
+    }
+    spec.initial_radius = Some(-1.0);
+    match design(&ctrl, &spec) {
+        Err(Error::NotPositive { name }) => assert_eq!(name, "initial_radius"),
+        other => panic!("{other:?}"),
+    }
+}
+
+/// Ex:Linear from (50, 50, 50) with a radius at `t_K` far below what the
+/// loop reaches there: the design starts again from the measured radius
+/// (its cap does not depend on it), and its guarantee covers the run.
+#[test]
+fn initial_radius_raises_the_guarantee_radius() {
+    let ctrl = examples::linear::<f64>().unwrap();
+    let mut spec = SampledSpec::new(1e-3);
+    spec.ball = 1e-2;
+    let plain = design(&ctrl, &spec).unwrap();
+    spec.radius = 1e-12;
+    spec.initial_radius = Some(50.0);
+    let d = design(&ctrl, &spec).unwrap();
+    let c = d.initial.unwrap();
+    assert!(
+        c.radius_at_cap > 1e-12 && c.radius_at_cap <= d.radius,
+        "{d:?}"
+    );
+    assert_eq!(d.radius, 2.0 * c.radius_at_cap);
+    assert_eq!(d.kappa_cap, plain.kappa_cap);
+    // The samples of the run: ⌈(t_K − t0)/h⌉.
+    assert_eq!(c.samples, (d.t_cap / 1e-3).ceil() as u32);
+}

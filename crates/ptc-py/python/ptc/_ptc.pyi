@@ -666,7 +666,7 @@ def design_kappa_cap(delta_star: float, h: float, safety: float) -> float:
     """See :func:`ptc.design.kappa_cap`."""
 
 def design_sampled(
-    example: str,
+    source: str | PredefinedTimeController,
     h: float,
     safety: float,
     noise: float,
@@ -675,5 +675,6 @@ def design_sampled(
     disturbance: float,
     horizon: float,
     max_samples: int,
-) -> dict[str, float | int | bool]:
+    initial_radius: float | None = None,
+) -> dict[str, float | int | bool | None]:
     """See :func:`ptc.design.sampled`."""

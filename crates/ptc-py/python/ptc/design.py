@@ -61,6 +61,10 @@ class SampledDesign(TypedDict):
     """``time_to_ball <= t0 + Tc``: inside the capped phase the guarantee covers."""
     proved: bool
     """``True`` for a linear law (Schur-Cohn, certified contraction); ``False``: measured on probes."""
+    radius: float
+    """The radius at ``t_K`` the guarantee starts from (``radius``, or larger: what ``initial_radius`` reaches)."""
+    radius_at_cap: float | None
+    """``max |x(t_K)|_inf`` measured from ``initial_radius`` (``None`` when not asked)."""
 
 
 def eta(alpha: float, t_f: float) -> float:
@@ -104,7 +108,7 @@ def kappa_cap(delta_star: float, h: float, safety: float = 0.5) -> float:
 
 
 def sampled(
-    example: Literal["linear", "basin", "polyakov"],
+    controller: Literal["linear", "basin", "polyakov"] | _ptc.PredefinedTimeController,
     h: float,
     *,
     safety: float = 0.5,
@@ -114,14 +118,23 @@ def sampled(
     disturbance: float = 0.0,
     horizon: float = 20.0,
     max_samples: int = 200_000,
+    initial_radius: float | None = None,
 ) -> SampledDesign:
-    """The gain cap that keeps a paper example's explicit ZOH loop with period ``h`` stable.
+    """The gain cap that keeps a redesigned controller's explicit ZOH loop with period ``h`` stable.
 
+    ``controller`` is a ``PredefinedTimeController`` built with any law (a
+    native one or a Python callable), or a paper example's name.
     Returns ``K`` and the practical guarantee: from ``|x(t_K)|_inf <= radius``,
     ``|x|_inf <= ball`` by ``time_to_ball`` while the gain is capped (proved for
-    the linear law, measured on probe states for the nonlinear ones).
+    a linear law, measured on probe states for a nonlinear one).
     ``noise`` bounds the measurement error per component, ``disturbance`` the
-    matched disturbance ``|delta| <= L``.
+    matched disturbance ``|delta| <= L``. ``initial_radius`` bounds
+    ``|x(t0)|_inf``: the initial states to cover (docs/method.md §7.10.1); the
+    explicit loop is run from them to ``t_K`` and the guarantee starts from the
+    radius they reach, or ``ValueError`` names ``initial_radius`` when the loop
+    diverges from them before the gain reaches any cap.
     """
-    d = _ptc.design_sampled(example, h, safety, noise, ball, radius, disturbance, horizon, max_samples)
+    d = _ptc.design_sampled(
+        controller, h, safety, noise, ball, radius, disturbance, horizon, max_samples, initial_radius
+    )
     return cast(SampledDesign, d)

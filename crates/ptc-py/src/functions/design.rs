@@ -1,12 +1,14 @@
 //! The design helpers `design_*` (re-exported by `ptc.design` under
 //! ptc-core's names).
 
+use crate::controller::predefined::PyPredefinedTimeController;
 use crate::errors::{core_err, unsupported};
+use crate::pending;
 use nalgebra::SVector;
 use ptc_core::design;
 use ptc_core::design::sampled::{SampledDesign, SampledSpec};
 use ptc_core::examples;
-use pyo3::exceptions::PyValueError;
+use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
@@ -86,17 +88,20 @@ fn design_dict<'py>(py: Python<'py>, d: &SampledDesign) -> PyResult<Bound<'py, P
     out.set_item("time_to_ball", d.time_to_ball)?;
     out.set_item("within_window", d.within_window)?;
     out.set_item("proved", d.proved)?;
+    out.set_item("radius", d.radius)?;
+    out.set_item("radius_at_cap", d.initial.map(|c| c.radius_at_cap))?;
     Ok(out)
 }
 
-/// The sampling-aware design of a paper example's explicit loop
-/// (`ptc_core::design::sampled::design`), as a dict.
+/// The sampling-aware design (`ptc_core::design::sampled::design`) of a
+/// paper example (`source` a name) or of a `PredefinedTimeController`
+/// built in Python (any law), as a dict.
 #[pyfunction]
-#[pyo3(signature = (example, h, safety, noise, ball, radius, disturbance, horizon, max_samples))]
+#[pyo3(signature = (source, h, safety, noise, ball, radius, disturbance, horizon, max_samples, initial_radius = None))]
 #[allow(clippy::too_many_arguments)]
 fn design_sampled<'py>(
     py: Python<'py>,
-    example: &str,
+    source: &Bound<'py, PyAny>,
     h: f64,
     safety: f64,
     noise: f64,
@@ -105,6 +110,7 @@ fn design_sampled<'py>(
     disturbance: f64,
     horizon: f64,
     max_samples: u32,
+    initial_radius: Option<f64>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let spec = SampledSpec {
         h,
@@ -115,8 +121,26 @@ fn design_sampled<'py>(
         disturbance,
         horizon,
         max_samples,
+        initial_radius,
     };
-    let d = match example {
+    if let Ok(ctrl) = source.cast::<PyPredefinedTimeController>() {
+        let inner = ctrl.get().dyn_inner();
+        let _ = pending::take();
+        let d = inner.design_sampled(&spec);
+        // A Python law that raised returned NaN and parked its exception.
+        pending::check(())?;
+        let d = d.ok_or_else(|| {
+            PyValueError::new_err("the controller has no gain to cap (autonomous)")
+        })?;
+        return design_dict(py, &d.map_err(core_err)?);
+    }
+    let Ok(example) = source.extract::<String>() else {
+        return Err(PyTypeError::new_err(format!(
+            "expected an example name or a ptc.PredefinedTimeController, got {}",
+            source.get_type().name()?
+        )));
+    };
+    let d = match example.as_str() {
         "linear" => Ok(examples::linear::<f64>().and_then(|c| design::sampled::design(&c, &spec))),
         "basin" => Ok(examples::basin::<f64>().and_then(|c| design::sampled::design(&c, &spec))),
         "polyakov" => {

@@ -12,6 +12,7 @@ use crate::closed_loop::{SimError, SimOptions};
 use crate::disturbance::Disturbance;
 use crate::plant::PlantRunError;
 use nalgebra::SVector;
+use ptc_core::design::sampled::{SampledDesign, SampledSpec};
 use ptc_core::{Diagnostics, SwitchingController};
 
 /// What a built controller tells about its bound.
@@ -25,6 +26,10 @@ pub struct ControllerInfo {
     /// The `η` used (redesigned).
     pub eta: Option<f64>,
 }
+
+/// The sampling-aware design of a controller of type `C`
+/// ([`ptc_core::design::sampled::design`] for a predefined-time controller).
+pub type DesignFn<C> = fn(&C, &SampledSpec) -> Result<SampledDesign, ptc_core::Error>;
 
 /// The stop condition of a batch, asked after each row (e.g. "a Python
 /// law has raised").
@@ -121,6 +126,15 @@ pub trait DynController: Send + Sync {
         threads: Option<usize>,
         progress: Option<ProgressFn<'_>>,
     ) -> Result<SweepOutput, String>;
+
+    /// The sampling-aware design of this controller's explicit ZOH loop
+    /// ([`ptc_core::design::sampled::design`], docs/method.md §7.10), or
+    /// `None` when it has none (an autonomous controller: no gain to cap).
+    /// The default is `None`.
+    fn design_sampled(&self, spec: &SampledSpec) -> Option<Result<SampledDesign, ptc_core::Error>> {
+        let _ = spec;
+        None
+    }
 }
 
 /// Any `SwitchingController<f64, N>` as a [`DynController`].
@@ -128,6 +142,7 @@ pub trait DynController: Send + Sync {
 pub struct Erased<C, const N: usize> {
     ctrl: C,
     info: ControllerInfo,
+    design: Option<DesignFn<C>>,
 }
 
 impl<C, const N: usize> Erased<C, N>
@@ -141,7 +156,19 @@ where
 
     /// Wraps `ctrl` with what it tells about its bound.
     pub fn with_info(ctrl: C, info: ControllerInfo) -> Self {
-        Self { ctrl, info }
+        Self {
+            ctrl,
+            info,
+            design: None,
+        }
+    }
+
+    /// The same wrapper answering [`DynController::design_sampled`] with
+    /// `design` (for a predefined-time controller:
+    /// `ptc_core::design::sampled::design`).
+    pub fn with_design(mut self, design: DesignFn<C>) -> Self {
+        self.design = Some(design);
+        self
     }
 
     /// The wrapped controller.
@@ -268,6 +295,10 @@ where
         super::plant_run::sweep_at::<C, N>(
             &self.ctrl, plant, reference, dist, x0s, opts, mode, eps, ubst, threads, progress,
         )
+    }
+
+    fn design_sampled(&self, spec: &SampledSpec) -> Option<Result<SampledDesign, ptc_core::Error>> {
+        self.design.map(|d| d(&self.ctrl, spec))
     }
 }
 

@@ -345,7 +345,10 @@ impl ControllerSpec {
                     ubst: Some(end),
                     eta: Some(eta),
                 };
-                Ok(Arc::new(Erased::<_, N>::with_info(c, info)))
+                Ok(Arc::new(
+                    Erased::<_, N>::with_info(c, info)
+                        .with_design(ptc_core::design::sampled::design),
+                ))
             }
         }
     }

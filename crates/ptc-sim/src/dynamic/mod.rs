@@ -80,7 +80,7 @@ mod worst_case;
 pub use any_law::AnyLaw;
 pub use builtin_law::{BuiltLaw, LawSpec};
 pub use cases::run_cases;
-pub use controller::{ControllerInfo, DynController, Erased, StopFn};
+pub use controller::{ControllerInfo, DesignFn, DynController, Erased, StopFn};
 pub use controller_spec::{
     ControllerKind, ControllerSpec, EtaSpec, GainSpec, PostLaw, PostLawSpec,
 };
