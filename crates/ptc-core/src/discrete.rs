@@ -414,7 +414,7 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
         let a = row.dot(&self.free(x));
         let b = row.dot(&self.gamma);
         let d = T::one() - b;
-        if !(d > T::zero()) {
+        if d.nan() || d <= T::zero() {
             return None;
         }
         let q = a / d;
