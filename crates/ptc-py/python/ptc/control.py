@@ -85,12 +85,35 @@ def _switching(ctrl: _Controller) -> bool:
 def capped(
     ctrl: _Controller, kappa_max: float = IO_KAPPA_MAX
 ) -> PredefinedTimeController | AutonomousController:
-    """``ctrl`` with its gain saturated at ``min(ctrl.gain.kappa_max, kappa_max)``.
+    """Return ``ctrl`` with its gain saturated at ``min(ctrl.gain.kappa_max, kappa_max)``.
 
     An :class:`~ptc.AutonomousController` (``kappa = 1``) comes back as it is;
     so does a controller whose cap is already at or below ``kappa_max``.
-    Raises ``ValueError`` for a ``kappa_max`` that is not finite or below 1,
-    ``TypeError`` for anything but a ptc controller.
+
+    Parameters
+    ----------
+    ctrl : PredefinedTimeController or AutonomousController
+        The controller.
+    kappa_max : float, default IO_KAPPA_MAX
+        The gain cap, finite and ``>= 1``.
+
+    Returns
+    -------
+    PredefinedTimeController or AutonomousController
+        The capped controller.
+
+    Raises
+    ------
+    ValueError
+        For a ``kappa_max`` that is not finite or below 1, naming it.
+    TypeError
+        For anything but a ptc controller, naming ``ctrl``.
+
+    Examples
+    --------
+    >>> import ptc, ptc.control
+    >>> ptc.control.capped(ptc.examples.linear(), 1e6).gain.kappa_max
+    1000000.0
     """
     if not isinstance(ctrl, (PredefinedTimeController, AutonomousController)):
         raise TypeError(
@@ -149,22 +172,21 @@ def nlsys(
     kappa_max: float = IO_KAPPA_MAX,
     name: str | None = None,
 ) -> Any:
-    """The closed loop ``x_i' = x_{i+1}``, ``x_n' = u(t, x) + delta`` as a
-    ``control.NonlinearIOSystem``.
+    """Build the closed loop ``x_i' = x_{i+1}``, ``x_n' = u(t, x) + delta`` as a ``control.NonlinearIOSystem``.
 
     Parameters
     ----------
-    ctrl
-        A :class:`~ptc.PredefinedTimeController` or
-        :class:`~ptc.AutonomousController`; evaluated through :func:`capped`.
-    plant
+    ctrl : PredefinedTimeController or AutonomousController
+        The controller; evaluated through :func:`capped`.
+    plant : None
         ``None``: the chain of ``ctrl.n`` integrators.
-    disturbance
+    disturbance : Disturbance, callable or float, optional
         Added to the system's input ``delta``: a :mod:`ptc.disturbance`
-        object, a callable ``delta(t)``, a number, or ``None`` (the input alone).
-    kappa_max
-        The gain cap (see the module's doc); default :data:`IO_KAPPA_MAX`.
-    name
+        object, a callable ``delta(t)``, a number, or ``None`` (the input
+        alone).
+    kappa_max : float, default IO_KAPPA_MAX
+        The gain cap (see the module's doc).
+    name : str, optional
         The system's name (python-control's default when ``None``).
 
     Returns
@@ -176,10 +198,10 @@ def nlsys(
     ------
     TypeError
         ``ctrl`` is not a ptc controller, ``plant`` is not ``None``, or
-        ``disturbance`` has an unsupported type.
+        ``disturbance`` has an unsupported type, naming it.
     ValueError
         ``kappa_max`` is not finite or below 1, or a constant ``disturbance``
-        is not finite.
+        is not finite, naming it.
 
     Examples
     --------
@@ -217,27 +239,30 @@ def nlsys(
 
 
 def controller_io(ctrl: _Controller, *, kappa_max: float = IO_KAPPA_MAX, name: str | None = None) -> Any:
-    """The controller alone, ``u = u(t, x)``, as a static ``control.NonlinearIOSystem``.
+    """Build the controller alone, ``u = u(t, x)``, as a static ``control.NonlinearIOSystem``.
 
     Parameters
     ----------
-    ctrl
-        A ptc controller; evaluated through :func:`capped`.
-    kappa_max
+    ctrl : PredefinedTimeController or AutonomousController
+        The controller; evaluated through :func:`capped`.
+    kappa_max : float, default IO_KAPPA_MAX
         The gain cap (see the module's doc).
-    name
+    name : str, optional
         The system's name.
 
     Returns
     -------
     control.NonlinearIOSystem
         No states; inputs ``x1 ... xn``; output ``u``. Connect it with
-        ``control.interconnect`` to a plant whose outputs are named ``x1 ... xn``.
+        ``control.interconnect`` to a plant whose outputs are named
+        ``x1 ... xn``.
 
     Raises
     ------
-    TypeError, ValueError
-        As :func:`capped`.
+    TypeError
+        As :func:`capped`, naming ``ctrl``.
+    ValueError
+        As :func:`capped`, naming ``kappa_max``.
 
     Examples
     --------
@@ -258,15 +283,43 @@ def controller_io(ctrl: _Controller, *, kappa_max: float = IO_KAPPA_MAX, name: s
 
 
 def settling_time(response: Any, eps: float, n: int | None = None) -> float | None:
-    """The first time with ``||x(t)||_2 <= eps`` in a python-control response.
+    """Return the first time with ``||x(t)||_2 <= eps`` in a python-control response.
 
     ``x`` is the first ``n`` outputs (default: every output but the last, as
     :func:`nlsys` orders them). The crossing is interpolated in ``log ||x||``
     between the two bracketing samples of ``response.time``, which the
     predefined-time approach to the origin makes accurate only when ``T``
     samples it finely (``1e-4`` apart near ``Tc`` is enough for ``1e-6``).
-    ``None`` when ``||x|| > eps`` throughout. Raises ``ValueError`` for an
-    ``eps`` that is not finite and positive.
+
+    Parameters
+    ----------
+    response : control.TimeResponseData
+        The response (``.time`` and ``.outputs``).
+    eps : float
+        The threshold, finite and ``> 0``.
+    n : int, optional
+        How many leading outputs are the state.
+
+    Returns
+    -------
+    float or None
+        The time, or ``None`` when ``||x|| > eps`` throughout.
+
+    Raises
+    ------
+    ValueError
+        For an ``eps`` that is not finite and positive, naming ``eps``.
+
+    Examples
+    --------
+    >>> import numpy as np, control, ptc, ptc.control
+    >>> sys = ptc.control.nlsys(ptc.examples.linear())
+    >>> resp = control.input_output_response(sys, np.linspace(0, 12, 12001), 0, [1, 0, 0],
+    ...                                      solve_ivp_kwargs=ptc.control.SOLVE_IVP_KWARGS)
+    >>> t = ptc.control.settling_time(resp, 1e-6)
+    >>> r = ptc.simulate(ptc.examples.linear(), [1.0, 0.0, 0.0], 12.0)
+    >>> abs(t - r.settling_time(1e-6)) < 1e-4
+    True
     """
     e = float(eps)
     if not math.isfinite(e) or e <= 0.0:

@@ -22,16 +22,19 @@ stable, ``Delta*`` the base loop's critical period::
 from __future__ import annotations
 
 from collections.abc import Sequence
-from typing import Literal, TypedDict, cast
+from typing import Literal, NamedTuple, TypedDict, cast
 
 from . import _ptc
 
 __all__ = [
+    "AlphaChoice",
     "SampledDesign",
     "alpha_for_gain_budget",
     "alpha_for_slack",
     "critical_period_linear",
     "eta",
+    "for_gain_budget",
+    "for_slack",
     "gain_bound",
     "kappa_cap",
     "least_ubst",
@@ -41,7 +44,19 @@ __all__ = [
 
 
 class SampledDesign(TypedDict):
-    """The result of :func:`sampled` (``ptc_core::design::sampled::SampledDesign``)."""
+    """The result of :func:`sampled` (``ptc_core::design::sampled::SampledDesign``).
+
+    A dict with the keys ``delta_star``, ``kappa_cap``, ``delta``, ``capped``,
+    ``t_cap``, ``samples_to_ball``, ``time_to_ball``, ``within_window`` and
+    ``proved``, documented at each key.
+
+    Examples
+    --------
+    >>> from ptc import design
+    >>> d: design.SampledDesign = design.sampled("linear", 1e-2)
+    >>> sorted(d)[:3]
+    ['capped', 'delta', 'delta_star']
+    """
 
     delta_star: float
     """``Delta*``, the base loop's critical period (``inf``: stable on the whole grid)."""
@@ -64,42 +79,378 @@ class SampledDesign(TypedDict):
 
 
 def eta(alpha: float, t_f: float) -> float:
-    """``eta = 1 - exp(-alpha t_f)`` (``1.0`` for ``t_f = inf``)."""
+    """Compute ``eta = 1 - exp(-alpha t_f)``, the ``eta`` that settles a law of bound ``t_f`` before ``Tc``.
+
+    Parameters
+    ----------
+    alpha : float
+        ``alpha > 0``.
+    t_f : float
+        The law's uniform settling bound ``T_f`` (in ``tau``), ``> 0``;
+        ``inf`` gives ``1.0``.
+
+    Returns
+    -------
+    float
+        ``eta``.
+
+    Raises
+    ------
+    ValueError
+        For a parameter out of range (ptc-core's message names it).
+
+    Examples
+    --------
+    >>> import math
+    >>> from ptc import design
+    >>> math.isclose(design.eta(1.0, 15.0), 1 - math.exp(-15.0))
+    True
+    >>> design.eta(1.0, math.inf)
+    1.0
+    """
     return _ptc.design_eta(alpha, t_f)
 
 
 def gain_bound(tc: float, alpha: float, t_f: float) -> float | None:
-    """The gain bound ``(exp(alpha t_f) - 1) / (alpha tc)``; ``None`` if infinite."""
+    """Compute the gain bound ``(exp(alpha t_f) - 1) / (alpha tc)`` (Corollary 2).
+
+    Parameters
+    ----------
+    tc : float
+        ``Tc > 0``.
+    alpha : float
+        ``alpha > 0``.
+    t_f : float
+        The law's settling bound ``T_f > 0``.
+
+    Returns
+    -------
+    float or None
+        The bound of ``kappa`` with ``eta = eta(alpha, t_f)``; ``None`` if
+        infinite (``t_f = inf``).
+
+    Raises
+    ------
+    ValueError
+        For a parameter out of range (ptc-core's message names it).
+
+    Examples
+    --------
+    >>> import math
+    >>> from ptc import design
+    >>> math.isclose(design.gain_bound(10.0, 1.0, 2.0), math.expm1(2.0) / 10.0)
+    True
+    """
     return _ptc.design_gain_bound(tc, alpha, t_f)
 
 
 def least_ubst(tc: float, alpha: float, t_f: float, t_hat: float) -> float:
-    """The least UBST ``(tc/eta)(1 - exp(-alpha t_hat))`` for ``0 < t_hat <= t_f``."""
+    """Compute the least UBST ``(tc/eta)(1 - exp(-alpha t_hat))`` for ``0 < t_hat <= t_f``.
+
+    Parameters
+    ----------
+    tc : float
+        ``Tc > 0``.
+    alpha : float
+        ``alpha > 0``.
+    t_f : float
+        The law's settling bound ``T_f > 0`` (which sets ``eta``).
+    t_hat : float
+        The supremum of the true settling time in ``tau``, ``0 < t_hat <= t_f``.
+
+    Returns
+    -------
+    float
+        The least upper bound of the settling time.
+
+    Raises
+    ------
+    ValueError
+        For a parameter out of range (ptc-core's message names it).
+
+    Examples
+    --------
+    >>> from ptc import design
+    >>> design.least_ubst(10.0, 1.0, 5.0, 5.0) == 10.0
+    True
+    """
     return _ptc.design_least_ubst(tc, alpha, t_f, t_hat)
 
 
 def slack(tc: float, alpha: float, t_f: float, t_hat: float) -> float:
-    """The slack ``tc - least_ubst(tc, alpha, t_f, t_hat) >= 0``."""
+    """Compute the slack ``tc - least_ubst(tc, alpha, t_f, t_hat) >= 0``.
+
+    Parameters
+    ----------
+    tc : float
+        ``Tc > 0``.
+    alpha : float
+        ``alpha > 0``.
+    t_f : float
+        The law's settling bound ``T_f > 0``.
+    t_hat : float
+        The supremum of the true settling time in ``tau``, ``0 < t_hat <= t_f``.
+
+    Returns
+    -------
+    float
+        The slack.
+
+    Raises
+    ------
+    ValueError
+        For a parameter out of range (ptc-core's message names it).
+
+    Examples
+    --------
+    >>> from ptc import design
+    >>> 0.0 < design.slack(10.0, 1.0, 5.0, 2.0) < 10.0
+    True
+    """
     return _ptc.design_slack(tc, alpha, t_f, t_hat)
 
 
 def alpha_for_gain_budget(tc: float, t_f: float, budget: float) -> float:
-    """The largest ``alpha`` whose gain bound is at most ``budget`` (needs ``budget > t_f/tc``)."""
+    """Find the largest ``alpha`` whose gain bound is at most ``budget``.
+
+    Feasible when ``budget > t_f/tc``. The ``eta`` that belongs to it is
+    ``eta(alpha, t_f)``; :func:`for_gain_budget` returns both.
+
+    Parameters
+    ----------
+    tc : float
+        ``Tc > 0``.
+    t_f : float
+        The law's settling bound ``T_f > 0``.
+    budget : float
+        The largest gain bound allowed.
+
+    Returns
+    -------
+    float
+        ``alpha``.
+
+    Raises
+    ------
+    ValueError
+        If the budget is infeasible (naming ``budget``) or a parameter is out
+        of range.
+
+    Examples
+    --------
+    >>> import math
+    >>> from ptc import design
+    >>> a = design.alpha_for_gain_budget(10.0, 10.0, 100.0)
+    >>> math.isclose(design.gain_bound(10.0, a, 10.0), 100.0, rel_tol=1e-8)
+    True
+    """
     return _ptc.design_alpha_for_gain_budget(tc, t_f, budget)
 
 
 def alpha_for_slack(tc: float, t_f: float, t_hat: float, target: float) -> float:
-    """The smallest ``alpha`` whose slack is at most ``target`` (needs ``t_hat < t_f``)."""
+    """Find the smallest ``alpha`` whose slack is at most ``target``.
+
+    Feasible when ``t_hat < t_f``. The ``eta`` that belongs to it is
+    ``eta(alpha, t_f)``; :func:`for_slack` returns both.
+
+    Parameters
+    ----------
+    tc : float
+        ``Tc > 0``.
+    t_f : float
+        The law's settling bound ``T_f > 0``.
+    t_hat : float
+        The supremum of the true settling time in ``tau``, ``0 < t_hat < t_f``.
+    target : float
+        The largest slack wanted.
+
+    Returns
+    -------
+    float
+        ``alpha``.
+
+    Raises
+    ------
+    ValueError
+        If the target is infeasible (naming ``target``) or a parameter is out
+        of range.
+
+    Examples
+    --------
+    >>> import math
+    >>> from ptc import design
+    >>> a = design.alpha_for_slack(10.0, 10.0, 4.0, 0.5)
+    >>> math.isclose(design.slack(10.0, a, 10.0, 4.0), 0.5, rel_tol=1e-8)
+    True
+    """
     return _ptc.design_alpha_for_slack(tc, t_f, t_hat, target)
 
 
+class AlphaChoice(NamedTuple):
+    """An ``alpha`` found by :func:`for_gain_budget` or :func:`for_slack`, with the ``eta`` that belongs to it.
+
+    ``eta = 1 - exp(-alpha t_f)`` and the gain bound
+    ``(exp(alpha t_f) - 1) / (alpha tc)`` at that ``alpha``: what
+    ``TimeBaseGenerator(tc, choice.alpha, choice.eta)`` needs.
+
+    Parameters
+    ----------
+    alpha : float
+        The ``alpha`` found.
+    eta : float
+        ``eta(alpha, t_f)``.
+    gain_bound : float or None
+        ``gain_bound(tc, alpha, t_f)`` (``None``: unbounded).
+
+    Examples
+    --------
+    >>> import ptc
+    >>> c = ptc.design.for_gain_budget(10.0, 10.0, 100.0)
+    >>> g = ptc.TimeBaseGenerator(10.0, c.alpha, c.eta)
+    >>> abs(g.bound - c.gain_bound) < 1e-9 * c.gain_bound
+    True
+    """
+
+    alpha: float
+    eta: float
+    gain_bound: float | None
+
+
+def for_gain_budget(tc: float, t_f: float, budget: float) -> AlphaChoice:
+    """Find the largest ``alpha`` whose gain bound is at most ``budget``, with its ``eta``.
+
+    :func:`alpha_for_gain_budget` with :func:`eta` and :func:`gain_bound` at
+    the ``alpha`` it finds (what ``ptc design --gain-budget`` prints).
+
+    Parameters
+    ----------
+    tc : float
+        ``Tc > 0``.
+    t_f : float
+        The law's settling bound ``T_f > 0``.
+    budget : float
+        The largest gain bound allowed (feasible when ``budget > t_f/tc``).
+
+    Returns
+    -------
+    AlphaChoice
+        ``(alpha, eta, gain_bound)``.
+
+    Raises
+    ------
+    ValueError
+        If the budget is infeasible (naming ``budget``) or a parameter is out
+        of range.
+
+    Examples
+    --------
+    >>> import math
+    >>> from ptc import design
+    >>> c = design.for_gain_budget(10.0, 10.0, 100.0)
+    >>> c.eta == design.eta(c.alpha, 10.0), math.isclose(c.gain_bound, 100.0, rel_tol=1e-8)
+    (True, True)
+    """
+    alpha = alpha_for_gain_budget(tc, t_f, budget)
+    return AlphaChoice(alpha, eta(alpha, t_f), gain_bound(tc, alpha, t_f))
+
+
+def for_slack(tc: float, t_f: float, t_hat: float, target: float) -> AlphaChoice:
+    """Find the smallest ``alpha`` whose slack is at most ``target``, with its ``eta``.
+
+    :func:`alpha_for_slack` with :func:`eta` and :func:`gain_bound` at the
+    ``alpha`` it finds (what ``ptc design --slack-target`` prints).
+
+    Parameters
+    ----------
+    tc : float
+        ``Tc > 0``.
+    t_f : float
+        The law's settling bound ``T_f > 0``.
+    t_hat : float
+        The supremum of the true settling time in ``tau``, ``0 < t_hat < t_f``.
+    target : float
+        The largest slack wanted.
+
+    Returns
+    -------
+    AlphaChoice
+        ``(alpha, eta, gain_bound)``.
+
+    Raises
+    ------
+    ValueError
+        If the target is infeasible (naming ``target``) or a parameter is out
+        of range.
+
+    Examples
+    --------
+    >>> import math
+    >>> from ptc import design
+    >>> c = design.for_slack(10.0, 10.0, 4.0, 0.5)
+    >>> math.isclose(design.slack(10.0, c.alpha, 10.0, 4.0), 0.5, rel_tol=1e-8)
+    True
+    """
+    alpha = alpha_for_slack(tc, t_f, t_hat, target)
+    return AlphaChoice(alpha, eta(alpha, t_f), gain_bound(tc, alpha, t_f))
+
+
 def critical_period_linear(g: Sequence[float]) -> float:
-    """``Delta* = sup{Delta: rho(Phi(Delta) + Gamma(Delta) g^T) < 1 on (0, Delta]}`` for ``upsilon = g . y``."""
+    """Compute the critical period ``Delta*`` of the sampled linear base loop ``upsilon = g . y``.
+
+    ``Delta* = sup{Delta: rho(Phi(Delta) + Gamma(Delta) g^T) < 1 on (0, Delta]}``.
+
+    Parameters
+    ----------
+    g : sequence of float
+        The gains of the base loop's linear control ``upsilon = g . y``.
+
+    Returns
+    -------
+    float
+        ``Delta*`` (``inf``: stable on the whole grid).
+
+    Raises
+    ------
+    ValueError
+        For an empty or non-finite ``g``, or a base loop that is not stable.
+
+    Examples
+    --------
+    >>> from ptc import design
+    >>> 0.0 < design.critical_period_linear([-1.0]) < 10.0
+    True
+    """
     return _ptc.design_critical_period_linear(list(g))
 
 
 def kappa_cap(delta_star: float, h: float, safety: float = 0.5) -> float:
-    """The gain cap ``K = safety * delta_star / h`` (``0 < safety < 1``)."""
+    """Compute the gain cap ``K = safety * delta_star / h``.
+
+    Parameters
+    ----------
+    delta_star : float
+        The base loop's critical period ``Delta*``.
+    h : float
+        The sampling period, ``> 0``.
+    safety : float, default 0.5
+        ``0 < safety < 1``.
+
+    Returns
+    -------
+    float
+        ``K``, for ``TimeBaseGenerator(..., kappa_max=K)``.
+
+    Raises
+    ------
+    ValueError
+        For a parameter out of range, naming it.
+
+    Examples
+    --------
+    >>> from ptc import design
+    >>> design.kappa_cap(2.0, 0.01, 0.5)
+    100.0
+    """
     return _ptc.design_kappa_cap(delta_star, h, safety)
 
 
@@ -115,13 +466,50 @@ def sampled(
     horizon: float = 20.0,
     max_samples: int = 200_000,
 ) -> SampledDesign:
-    """The gain cap that keeps a paper example's explicit ZOH loop with period ``h`` stable.
+    """Find the gain cap that keeps a paper example's explicit ZOH loop with period ``h`` stable.
 
     Returns ``K`` and the practical guarantee: from ``|x(t_K)|_inf <= radius``,
-    ``|x|_inf <= ball`` by ``time_to_ball`` while the gain is capped (proved for
-    the linear law, measured on probe states for the nonlinear ones).
-    ``noise`` bounds the measurement error per component, ``disturbance`` the
-    matched disturbance ``|delta| <= L``.
+    ``|x|_inf <= ball`` by ``time_to_ball`` while the gain is capped (proved
+    for the linear law, measured on probe states for the nonlinear ones).
+
+    Parameters
+    ----------
+    example : {"linear", "basin", "polyakov"}
+        The paper example (:mod:`ptc.examples`).
+    h : float
+        The sampling period, ``> 0``.
+    safety : float, default 0.5
+        The factor ``c`` of ``K = c Delta*/h``, ``0 < c < 1``.
+    noise : float, default 0.0
+        The bound of the measurement error per component.
+    ball : float, default 1e-3
+        The radius ``|x|_inf`` to reach.
+    radius : float, default 1.0
+        The bound of ``|x(t_K)|_inf`` the guarantee starts from.
+    disturbance : float, default 0.0
+        The bound ``L`` of the matched disturbance ``|delta| <= L``.
+    horizon : float, default 20.0
+        The time horizon of the probe runs.
+    max_samples : int, default 200000
+        The most samples a probe runs.
+
+    Returns
+    -------
+    SampledDesign
+        ``K`` (``kappa_cap``) with ``Delta*``, where the cap binds and the
+        guarantee.
+
+    Raises
+    ------
+    ValueError
+        For an unknown ``example`` or a parameter out of range.
+
+    Examples
+    --------
+    >>> from ptc import design
+    >>> d = design.sampled("linear", 1e-2)
+    >>> d["proved"], d["kappa_cap"] > 1.0
+    (True, True)
     """
     d = _ptc.design_sampled(example, h, safety, noise, ball, radius, disturbance, horizon, max_samples)
     return cast(SampledDesign, d)

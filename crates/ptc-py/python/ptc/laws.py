@@ -25,6 +25,26 @@ class BhatBernsteinLaw(BuiltinLaw):
     It has no uniform settling bound (``settling_bound`` is ``None``), so a
     redesigned controller needs ``eta = 1``; it does not reject a disturbance.
     Small ``a`` makes the closed loop stiff: ``a = 0.9`` simulates quickly.
+
+    Parameters
+    ----------
+    a : float
+        The exponent, ``0 < a < 1``.
+
+    Raises
+    ------
+    ValueError
+        If ``a`` is outside ``(0, 1)`` (ptc-core's message names it).
+
+    Examples
+    --------
+    >>> import ptc
+    >>> law = ptc.BhatBernsteinLaw(a=0.9)
+    >>> law, law.n, law.settling_bound
+    (BhatBernsteinLaw(a=0.9), 2, None)
+    >>> ctrl = ptc.PredefinedTimeController(ptc.TimeBaseGenerator(5.0, 1.0, 1.0), law, law)
+    >>> ptc.simulate(ctrl, [1.0, 0.0], 6.0).settling_time(1e-6) < 5.0
+    True
     """
 
     __slots__ = ()

@@ -34,6 +34,23 @@ class PlantSimulationResult:
     ``grid_dt``, or ``None``); ``max_abs_u``; ``x_end``; ``rhs_evals``;
     ``notes``; ``plant`` (the plant's kind); ``sim_mode``; ``tc``
     (``t0 + Tc``, or ``None``).
+
+    Parameters
+    ----------
+    data : dict
+        The simulator's result (built by :func:`ptc.simulate`, not by hand).
+    tc : float or None
+        ``t0 + Tc`` of a predefined-time controller.
+    steps : dict, optional
+        The samples to hold instead of ``data["steps"]`` (the grid's).
+
+    Examples
+    --------
+    >>> import ptc
+    >>> r = ptc.simulate(ptc.examples.linear(), [0.0, 0.0, 0.0], 12.0,
+    ...                  plant=ptc.plants.dc_motor(), reference=ptc.references.polynomial([1.0]))
+    >>> r.plant, r.states.shape[0], r.inputs.shape[0]
+    ('dc_motor', 3, 1)
     """
 
     t: _Array
@@ -78,30 +95,53 @@ class PlantSimulationResult:
 
     @property
     def time(self) -> _Array:
-        """:attr:`t` (python-control's name)."""
+        """The sample times: :attr:`t` (python-control's name)."""
         return self.t
 
     @property
     def states(self) -> _Array:
-        """``x.T``, shape ``(n_x, T)``."""
+        """The plant's states, one row each: ``x.T``, shape ``(n_x, T)``."""
         return self.x.T
 
     @property
     def inputs(self) -> _Array:
-        """``u.T``, shape ``(m, T)``."""
+        """The plant's inputs, one row each: ``u.T``, shape ``(m, T)``."""
         return self.u.T
 
     @property
     def outputs(self) -> _Array:
-        """``x.T`` over ``u.T``, shape ``(n_x + m, T)``."""
+        """The states over the inputs: ``x.T`` over ``u.T``, shape ``(n_x + m, T)``."""
         return np.vstack((self.states, self.inputs))
 
     def settling_time(self, eps: float) -> float | None:
-        """The first recorded time after which the tracking error stays
-        within ``eps``: ``max_i |error_i| <= eps`` at every later sample (on
-        the grid when there is one). ``None`` if the last sample is not within
-        ``eps``. Raises ``ValueError`` for an ``eps`` that is not finite and
-        positive."""
+        """Return the first recorded time after which the tracking error stays within ``eps``.
+
+        That is ``max_i |error_i| <= eps`` at every later sample (on the grid
+        when there is one).
+
+        Parameters
+        ----------
+        eps : float
+            The bound on the error, finite and ``> 0``.
+
+        Returns
+        -------
+        float or None
+            The time, or ``None`` if the last sample is not within ``eps``.
+
+        Raises
+        ------
+        ValueError
+            If ``eps`` is not finite and positive, naming ``eps``.
+
+        Examples
+        --------
+        >>> import ptc
+        >>> r = ptc.simulate(ptc.examples.linear(), [0.0, 0.0, 0.0], 12.0,
+        ...                  plant=ptc.plants.dc_motor(), reference=ptc.references.polynomial([1.0]))
+        >>> r.settling_time(1e-6) < 10.0
+        True
+        """
         if not (np.isfinite(eps) and eps > 0.0):
             raise ValueError(f"argument `eps`: must be finite and > 0, got {eps!r}")
         src = self.grid if self.grid is not None else self
@@ -123,13 +163,68 @@ class PlantSimulationResult:
         eps: float = 1e-3,
         time_unit: str = "s",
     ) -> Any:
-        """As :meth:`ptc.Trajectory.plot`; ``kind="norm"`` draws
-        ``||error||_2`` and ``kind="control"`` the plant's inputs ``u``."""
+        """Draw the run as a matplotlib figure, as :meth:`ptc.Trajectory.plot`.
+
+        ``kind="norm"`` draws ``||error||_2`` and ``kind="control"`` the plant's
+        inputs ``u``.
+
+        Parameters
+        ----------
+        title : str, optional
+            The figure's title.
+        kind : {"states", "norm", "control"}, default "states"
+            What to draw.
+        ax : matplotlib.axes.Axes or sequence of Axes, optional
+            The axes to draw on; a new figure when ``None``.
+        eps : float, default 1e-3
+            The threshold of the settling time marked by ``kind="norm"``.
+        time_unit : str, default "s"
+            The unit on the time axis.
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+            The figure drawn on.
+
+        Raises
+        ------
+        ValueError
+            For an unknown ``kind`` or the wrong number of axes.
+        ImportError
+            Without matplotlib.
+
+        Examples
+        --------
+        >>> import ptc
+        >>> r = ptc.simulate(ptc.examples.linear(), [0.0, 0.0, 0.0], 12.0,
+        ...                  plant=ptc.plants.dc_motor(), reference=ptc.references.polynomial([1.0]))
+        >>> fig = r.plot(kind="control")
+        >>> len(fig.axes)
+        1
+        """
         return plotting.plot(self, kind=kind, ax=ax, title=title, eps=eps, time_unit=time_unit)
 
     def to_pandas(self) -> Any:
-        """A DataFrame with columns ``time``, ``x1..``, ``u1..``, ``v1..``,
-        ``e1..`` (needs pandas)."""
+        """Return the samples as a pandas DataFrame, one row per sample.
+
+        Returns
+        -------
+        pandas.DataFrame
+            Columns ``time``, ``x1..``, ``u1..``, ``v1..``, ``e1..``.
+
+        Raises
+        ------
+        ImportError
+            Without pandas.
+
+        Examples
+        --------
+        >>> import ptc
+        >>> r = ptc.simulate(ptc.examples.linear(), [0.0, 0.0, 0.0], 12.0,
+        ...                  plant=ptc.plants.dc_motor(), reference=ptc.references.polynomial([1.0]))
+        >>> list(r.to_pandas().columns)
+        ['time', 'x1', 'x2', 'x3', 'u1', 'v1', 'e1', 'e2', 'e3']
+        """
         try:
             import pandas as pd  # type: ignore[import-untyped,unused-ignore]
         except ImportError as e:  # pragma: no cover - depends on the venv

@@ -38,9 +38,25 @@ __all__ = ["Linear", "NormalForm", "PlantModel", "dc_motor", "pendulum", "two_li
 
 
 class PlantModel:
-    """A plant the simulators run: its ``kind``, the order ``n`` of each
-    chain, the number of ``chains`` (inputs) and the plant's state length
-    ``n * chains``. Build one with the classes and functions of this module."""
+    """A plant the simulators run: its ``kind``, chain order ``n``, ``chains`` and state length.
+
+    The plant's state has length ``n * chains``. Build one with the classes
+    and functions of this module, not with this constructor.
+
+    Parameters
+    ----------
+    native : ptc._ptc.Plant
+        The native plant.
+    args : tuple
+        The arguments that rebuild it (for ``repr``, ``==`` and pickling).
+
+    Examples
+    --------
+    >>> import ptc
+    >>> p = ptc.plants.two_link_arm()
+    >>> isinstance(p, ptc.plants.PlantModel), p.kind, p.n, p.chains, p.state_len
+    (True, 'two_link_arm', 2, 2, 4)
+    """
 
     _native: Plant
     _args: tuple[Any, ...]
@@ -51,7 +67,7 @@ class PlantModel:
 
     @property
     def kind(self) -> str:
-        """``"linear"``, ``"dc_motor"``, ``"pendulum"``, ``"two_link_arm"`` or ``"normal_form"``."""
+        """The kind: ``"linear"``, ``"dc_motor"``, ``"pendulum"``, ``"two_link_arm"`` or ``"normal_form"``."""
         return self._native.kind
 
     @property
@@ -93,13 +109,13 @@ def _same(a: Any, b: Any) -> bool:
 
 
 class Linear(PlantModel):
-    """``x' = A x + B (u + delta)``: a controllable single-input linear plant.
+    """A controllable single-input linear plant ``x' = A x + B (u + delta)``.
 
     Parameters
     ----------
-    A
+    A : array_like
         The ``(n, n)`` state matrix, ``1 <= n <= 8``, finite.
-    B
+    B : array_like
         The input matrix, shape ``(n,)`` or ``(n, 1)``, finite.
 
     Raises
@@ -142,19 +158,18 @@ class Linear(PlantModel):
 
 
 class NormalForm(PlantModel):
-    """``x_i' = x_{i+1}``, ``x_n' = f(t, x) + g(t, x) (u + delta)``: a
-    feedback-linearizable plant of order ``n`` given by Python callables.
+    """A feedback-linearizable plant ``x_i' = x_{i+1}``, ``x_n' = f(t, x) + g(t, x) (u + delta)`` of Python callables.
 
     Parameters
     ----------
-    f, g
+    f, g : callable
         Callables ``(t: float, x: numpy array of length n) -> float``. Slow
         (one Python call each per evaluation) and the run holds the GIL; an
         exception they raise ends the run and comes through unchanged.
-    g_min
+    g_min : float
         The declared bound ``|g| >= g_min > 0``: the run stops with
         ``RuntimeError`` (saying when) if ``|g|`` falls below it.
-    n
+    n : int
         The order.
 
     Raises
@@ -163,6 +178,14 @@ class NormalForm(PlantModel):
         ``f`` or ``g`` is not callable.
     ValueError
         ``g_min`` is not finite and positive, or ``n`` is not in ``1..8``.
+
+    Examples
+    --------
+    >>> import math, ptc
+    >>> p = ptc.plants.NormalForm(lambda t, x: -math.sin(x[0]), lambda t, x: 2.0, 1.0, 2)
+    >>> r = ptc.simulate(ptc.examples.polyakov(), [1.0, 0.0], 12.0, plant=p)
+    >>> r.settling_time(1e-6) < 10.0
+    True
     """
 
     def __init__(
@@ -200,14 +223,45 @@ def dc_motor(
     torque_constant: float | None = None,
     back_emf_constant: float | None = None,
 ) -> PlantModel:
-    """The DC-motor position servo of the worked example: ``x = (theta [rad],
-    omega [rad/s], i [A])``, ``u`` the armature voltage [V].
+    """Build the DC-motor position servo of the worked example.
 
-    ``J omega' = K_t i - b omega``, ``L i' = u - R i - K_e omega``: a linear
-    third-order plant not in chain form. Defaults (``None``): ``R = 1 Ohm``,
-    ``L = 0.5 H``, ``J = 0.01 kg m^2``, ``b = 0.1 N m s/rad``,
-    ``K_t = K_e = 0.01`` (docs/examples.md). Raises ``ValueError`` for a
-    parameter that is not finite and positive.
+    ``x = (theta [rad], omega [rad/s], i [A])``, ``u`` the armature voltage
+    [V]; ``J omega' = K_t i - b omega``, ``L i' = u - R i - K_e omega``: a
+    linear third-order plant not in chain form (docs/examples.md).
+
+    Parameters
+    ----------
+    resistance : float, optional
+        ``R``, default 1 Ohm.
+    inductance : float, optional
+        ``L``, default 0.5 H.
+    inertia : float, optional
+        ``J``, default 0.01 kg m^2.
+    friction : float, optional
+        ``b``, default 0.1 N m s/rad.
+    torque_constant : float, optional
+        ``K_t``, default 0.01.
+    back_emf_constant : float, optional
+        ``K_e``, default 0.01.
+
+    Returns
+    -------
+    PlantModel
+        The plant (``kind`` ``"dc_motor"``, ``n = 3``, one chain).
+
+    Raises
+    ------
+    ValueError
+        For a parameter that is not finite and positive, naming it.
+
+    Examples
+    --------
+    >>> import ptc
+    >>> motor = ptc.plants.dc_motor(inertia=0.02)
+    >>> r = ptc.simulate(ptc.examples.linear(), [0.0, 0.0, 0.0], 12.0, plant=motor,
+    ...                  reference=ptc.references.polynomial([1.0]))
+    >>> r.settling_time(1e-6) < 10.0
+    True
     """
     args = tuple(
         _checked(k, v)
@@ -229,13 +283,39 @@ def pendulum(
     damping: float | None = None,
     gravity: float | None = None,
 ) -> PlantModel:
-    """The damped pendulum of the worked example: ``x = (theta [rad] from the
-    downward vertical, theta' [rad/s])``, ``u`` a torque [N m].
+    """Build the damped pendulum of the worked example.
 
-    ``m l^2 theta'' = -m g0 l sin(theta) - b theta' + u + delta``: normal form
-    with ``g = 1/(m l^2)``, so the chain sees ``delta/(m l^2)``. Defaults
-    (``None``): ``m = 1 kg``, ``l = 0.5 m``, ``b = 0.1 N m s/rad``,
-    ``g0 = 9.80665 m/s^2``.
+    ``x = (theta [rad] from the downward vertical, theta' [rad/s])``, ``u`` a
+    torque [N m]; ``m l^2 theta'' = -m g0 l sin(theta) - b theta' + u + delta``:
+    normal form with ``g = 1/(m l^2)``, so the chain sees ``delta/(m l^2)``.
+
+    Parameters
+    ----------
+    mass : float, optional
+        ``m``, default 1 kg.
+    length : float, optional
+        ``l``, default 0.5 m.
+    damping : float, optional
+        ``b``, default 0.1 N m s/rad.
+    gravity : float, optional
+        ``g0``, default 9.80665 m/s^2.
+
+    Returns
+    -------
+    PlantModel
+        The plant (``kind`` ``"pendulum"``, ``n = 2``, one chain).
+
+    Raises
+    ------
+    ValueError
+        For a parameter that is not finite (or out of its range), naming it.
+
+    Examples
+    --------
+    >>> import ptc
+    >>> r = ptc.simulate(ptc.examples.polyakov(), [3.0, 0.0], 12.0, plant=ptc.plants.pendulum())
+    >>> r.settling_time(1e-6) < 10.0
+    True
     """
     args = tuple(
         _checked(k, v) for k, v in (("mass", mass), ("length", length), ("damping", damping), ("gravity", gravity))
@@ -250,14 +330,45 @@ def two_link_arm(
     inertias: tuple[float, float] | None = None,
     gravity: float | None = None,
 ) -> PlantModel:
-    """The two-link planar arm of the worked example: ``x = (q1, q1', q2,
-    q2')`` [rad, rad/s], ``u`` the two joint torques [N m]; two chains of
-    order 2 under the computed torque ``tau = M(q) v + c(q, q') + g(q)``.
+    """Build the two-link planar arm of the worked example.
 
-    Defaults (``None``): uniform links of 1 kg and 1 m, centres of mass at
-    0.5 m, inertias ``m l^2/12``, ``g0 = 9.80665 m/s^2``. One controller
-    drives both joints; a reference for each joint goes in
-    :func:`ptc.references.per_chain`.
+    ``x = (q1, q1', q2, q2')`` [rad, rad/s], ``u`` the two joint torques
+    [N m]; two chains of order 2 under the computed torque
+    ``tau = M(q) v + c(q, q') + g(q)``. One controller drives both joints; a
+    reference for each joint goes in :func:`ptc.references.per_chain`.
+
+    Parameters
+    ----------
+    masses : tuple of float, optional
+        The links' masses, default 1 kg each.
+    lengths : tuple of float, optional
+        The links' lengths, default 1 m each.
+    centers : tuple of float, optional
+        The distances of the centres of mass from the joints, default 0.5 m.
+    inertias : tuple of float, optional
+        The links' inertias, default ``m l^2/12``.
+    gravity : float, optional
+        ``g0``, default 9.80665 m/s^2.
+
+    Returns
+    -------
+    PlantModel
+        The plant (``kind`` ``"two_link_arm"``, ``n = 2``, two chains).
+
+    Raises
+    ------
+    ValueError
+        For a pair that is not two finite values, or a parameter out of its
+        range, naming it.
+
+    Examples
+    --------
+    >>> import ptc
+    >>> arm = ptc.plants.two_link_arm(masses=(1.0, 0.5))
+    >>> ref = ptc.references.per_chain([ptc.references.polynomial([0.5]), None])
+    >>> r = ptc.simulate(ptc.examples.polyakov(), [0.0, 0.0, 0.0, 0.0], 12.0, plant=arm, reference=ref)
+    >>> r.u.shape[1]
+    2
     """
     pairs = {"masses": masses, "lengths": lengths, "centers": centers, "inertias": inertias}
     checked: list[Any] = []

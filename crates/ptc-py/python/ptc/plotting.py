@@ -28,10 +28,22 @@ KINDS: tuple[str, ...] = ("states", "norm", "control")
 
 
 class Drawable(Protocol):
-    """What :func:`plot` draws: a run's samples (``t``; ``x`` of shape
-    ``(T, n)``; ``u`` of shape ``(T,)`` or ``(T, m)``), its ``n``, its
-    ``t0 + Tc`` (``tc``, or ``None``) and its settling time; a tracking run
-    also has ``error`` (what ``kind="norm"`` draws then)."""
+    """What :func:`plot` draws: a run's samples, its order, ``t0 + Tc`` and settling time.
+
+    ``t``; ``x`` of shape ``(T, n)``; ``u`` of shape ``(T,)`` or ``(T, m)``;
+    ``n``; ``tc`` (``t0 + Tc``, or ``None``) and ``settling_time(eps)``; a
+    tracking run also has ``error`` (what ``kind="norm"`` draws then).
+    :class:`ptc.SimulationResult`, :class:`ptc.Trajectory` and
+    :class:`ptc.PlantSimulationResult` are drawables.
+
+    Examples
+    --------
+    >>> import ptc
+    >>> from ptc.plotting import Drawable
+    >>> r: Drawable = ptc.simulate(ptc.examples.linear(), [1.0, 0.0, 0.0], 12.0)
+    >>> r.n, r.tc
+    (3, 10.0)
+    """
 
     t: npt.NDArray[np.float64]
     x: npt.NDArray[np.float64]
@@ -39,9 +51,30 @@ class Drawable(Protocol):
     tc: float | None
 
     @property
-    def n(self) -> int: ...
+    def n(self) -> int:
+        """The plant order ``n``."""
+        ...
 
-    def settling_time(self, eps: float) -> float | None: ...
+    def settling_time(self, eps: float) -> float | None:
+        """Return the first time the run is within ``eps`` of the origin (or reference).
+
+        Parameters
+        ----------
+        eps : float
+            The threshold.
+
+        Returns
+        -------
+        float or None
+            The time, or ``None`` if the run did not settle to ``eps``.
+
+        Examples
+        --------
+        >>> import ptc
+        >>> ptc.simulate(ptc.examples.linear(), [1.0, 0.0, 0.0], 12.0).settling_time(1e-3) < 10.0
+        True
+        """
+        ...
 
 
 def _pyplot() -> Any:
@@ -98,23 +131,25 @@ def plot(
     eps: float = 1e-3,
     time_unit: str = "s",
 ) -> Any:
-    """Draw ``traj``; see the module's doc for the kinds.
+    """Draw ``traj`` as a matplotlib figure; see the module's doc for the kinds.
+
+    The figure is returned without being shown twice in a notebook.
 
     Parameters
     ----------
-    traj
+    traj : Drawable
         The run.
-    kind
-        ``"states"`` (default), ``"norm"`` or ``"control"``.
-    ax
+    kind : {"states", "norm", "control"}, default "states"
+        What to draw.
+    ax : matplotlib.axes.Axes or sequence of Axes, optional
         Axes to draw on: one for ``"norm"`` and ``"control"``, ``n + 1`` (a
         sequence or an array) for ``"states"``; ``None``: a new figure.
-    title
+    title : str, optional
         A title over the top axes.
-    eps
+    eps : float, default 1e-3
         The settling threshold marked by ``kind="norm"``.
-    time_unit
-        The unit of the time axis (``"s"``); ``""`` for none.
+    time_unit : str, default "s"
+        The unit of the time axis; ``""`` for none.
 
     Returns
     -------
@@ -125,9 +160,17 @@ def plot(
     ------
     ValueError
         An unknown ``kind``, a wrong number of axes, or an ``eps`` that is not
-        finite and positive.
+        finite and positive, naming it.
     ImportError
         matplotlib is not installed.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt, ptc
+    >>> r = ptc.simulate(ptc.examples.linear(), [1.0, 0.0, 0.0], 12.0)
+    >>> fig, axes = plt.subplots(4, 1)
+    >>> ptc.plotting.plot(r, ax=axes, time_unit="min") is fig
+    True
     """
     if kind not in KINDS:
         raise ValueError(f"argument `kind`: must be one of {', '.join(map(repr, KINDS))}, got {kind!r}")

@@ -29,14 +29,72 @@ def _finite(name: str, value: float) -> float:
 
 
 def sine(amplitude: float, omega: float, phase: float = 0.0) -> Reference:
-    """``r(t) = amplitude sin(omega t + phase)``, with its derivatives in closed form."""
+    """Build the reference ``r(t) = amplitude sin(omega t + phase)``.
+
+    Its derivatives are in closed form.
+
+    Parameters
+    ----------
+    amplitude : float
+        The amplitude.
+    omega : float
+        The angular frequency [rad per time unit].
+    phase : float, default 0.0
+        The phase [rad].
+
+    Returns
+    -------
+    Reference
+        The reference.
+
+    Raises
+    ------
+    ValueError
+        For a value that is not finite, naming it.
+
+    Examples
+    --------
+    >>> import ptc
+    >>> ref = ptc.references.sine(0.5, 1.0)
+    >>> r = ptc.simulate(ptc.examples.linear(), [0.0, 0.0, 0.0], 12.0,
+    ...                  plant=ptc.plants.dc_motor(), reference=ref)
+    >>> float(abs(r.error[-1]).max()) < 1e-6
+    True
+    """
     return Reference.sine(_finite("amplitude", amplitude), _finite("omega", omega), _finite("phase", phase))
 
 
 def polynomial(coeffs: Sequence[float], t0: float = 0.0) -> Reference:
-    """``r(t) = sum_j coeffs[j] (t - t0)^j`` (lowest degree first; one
-    coefficient is a set-point). Raises ``ValueError`` for no coefficient or
-    a non-finite one."""
+    """Build the reference ``r(t) = sum_j coeffs[j] (t - t0)^j``.
+
+    Lowest degree first; one coefficient is a set-point.
+
+    Parameters
+    ----------
+    coeffs : sequence of float
+        The coefficients, at least one, finite.
+    t0 : float, default 0.0
+        The time origin.
+
+    Returns
+    -------
+    Reference
+        The reference.
+
+    Raises
+    ------
+    ValueError
+        For no coefficient or a non-finite one (naming ``coeffs``), or a
+        non-finite ``t0``.
+
+    Examples
+    --------
+    >>> import ptc
+    >>> r = ptc.simulate(ptc.examples.linear(), [0.0, 0.0, 0.0], 12.0,
+    ...                  reference=ptc.references.polynomial([2.0]))
+    >>> round(float(r.x[-1, 0]), 6)
+    2.0
+    """
     cs = [float(c) for c in coeffs]
     if not cs:
         raise ValueError("argument `coeffs`: needs at least one coefficient")
@@ -46,14 +104,64 @@ def polynomial(coeffs: Sequence[float], t0: float = 0.0) -> Reference:
 
 
 def callable_reference(func: Callable[[float], Any]) -> Reference:
-    """A Python callable ``r(t) -> [r, r', ..., r^(n)]`` as a reference. A
-    wrong length or a non-finite value stops the run with ``ValueError``; an
-    exception of ``func`` comes through unchanged."""
+    """Wrap a Python callable ``r(t) -> [r, r', ..., r^(n)]`` as a reference.
+
+    A wrong length or a non-finite value stops the run with ``ValueError``;
+    an exception of ``func`` comes through unchanged.
+
+    Parameters
+    ----------
+    func : callable
+        ``func(t)`` giving the reference and its first ``n`` derivatives.
+
+    Returns
+    -------
+    Reference
+        The reference.
+
+    Raises
+    ------
+    TypeError
+        If ``func`` is not callable, naming ``reference``.
+
+    Examples
+    --------
+    >>> import ptc
+    >>> ref = ptc.references.callable_reference(lambda t: [1.0, 0.0, 0.0, 0.0])
+    >>> r = ptc.simulate(ptc.examples.linear(), [0.0, 0.0, 0.0], 12.0, reference=ref)
+    >>> round(float(r.x[-1, 0]), 6)
+    1.0
+    """
     return Reference.callable(func)
 
 
 def per_chain(chains: Sequence[Reference | Callable[[float], Any] | None]) -> Reference:
-    """One reference per chain of a plant with several (``None``: regulation of that chain)."""
+    """Combine one reference per chain of a plant with several.
+
+    Parameters
+    ----------
+    chains : sequence of Reference, callable or None
+        One per chain; ``None`` regulates that chain to the origin.
+
+    Returns
+    -------
+    Reference
+        The combined reference.
+
+    Raises
+    ------
+    TypeError
+        For an entry that is neither a reference, a callable nor ``None``.
+
+    Examples
+    --------
+    >>> import ptc
+    >>> ref = ptc.references.per_chain([ptc.references.polynomial([0.5]), None])
+    >>> r = ptc.simulate(ptc.examples.polyakov(), [0.0] * 4, 12.0,
+    ...                  plant=ptc.plants.two_link_arm(), reference=ref)
+    >>> round(float(r.x[-1, 0]), 6), round(float(r.x[-1, 2]), 6)
+    (0.5, 0.0)
+    """
     return Reference.per_chain([as_reference(c) or polynomial([0.0]) for c in chains])
 
 

@@ -30,11 +30,12 @@ _Dist = Disturbance | Callable[[float], SupportsFloat] | None
 
 
 class Trajectory:
-    """Recorded samples of a run: ``t``, ``x`` (shape ``(len(t), n)``),
-    ``u`` (the control applied; the equivalent control while sliding),
-    ``kappa``, ``tau`` (numpy arrays), ``phase`` (``"before"``, ``"window"``,
-    ``"after"``) and ``mode`` (``"free"``, ``"sliding"``, ``"at_origin"``,
-    ``"sampled"``) (lists of str).
+    """Recorded samples of a run.
+
+    ``t``, ``x`` (shape ``(len(t), n)``), ``u`` (the control applied; the
+    equivalent control while sliding), ``kappa``, ``tau`` (numpy arrays),
+    ``phase`` (``"before"``, ``"window"``, ``"after"``) and ``mode``
+    (``"free"``, ``"sliding"``, ``"at_origin"``, ``"sampled"``) (lists of str).
 
     :attr:`delta` is the matched disturbance ``delta(t)`` at the recorded
     times (the run's disturbance is a function of ``t`` alone, so this is what
@@ -46,6 +47,23 @@ class Trajectory:
     :attr:`inputs` (``u`` over ``delta``, shape ``(2, len(t))``) and
     :attr:`outputs` (``x.T`` over ``u``, shape ``(n + 1, len(t))``). ``t``,
     ``x`` and ``u`` stay as the sample-major aliases.
+
+    Parameters
+    ----------
+    data : dict
+        The simulator's samples (built by :func:`simulate`, not by hand).
+    tc : float, optional
+        ``t0 + Tc`` of a predefined-time controller.
+    disturbance : Disturbance or callable, optional
+        The run's disturbance, evaluated for :attr:`delta`.
+
+    Examples
+    --------
+    >>> import ptc
+    >>> r = ptc.simulate(ptc.examples.linear(), [1.0, 0.0, 0.0], 12.0, grid_dt=1.0)
+    >>> g = r.grid
+    >>> g.states.shape == (3, len(g.time)), g.inputs.shape[0], g.outputs.shape[0]
+    (True, 2, 4)
     """
 
     t: _Array
@@ -87,14 +105,18 @@ class Trajectory:
 
     @property
     def states(self) -> _Array:
-        """The states, one row per ``x_i``: ``x.T``, shape ``(n, len(t))``
-        (python-control's and scipy's layout; a view of :attr:`x`)."""
+        """The states, one row per ``x_i``: ``x.T``, shape ``(n, len(t))``.
+
+        python-control's and scipy's layout; a view of :attr:`x`.
+        """
         return self.x.T
 
     @property
     def delta(self) -> _Array:
-        """``delta(t)`` at the recorded times, shape ``(len(t),)`` (zeros
-        without a disturbance; computed once, on first use)."""
+        """The disturbance ``delta(t)`` at the recorded times, shape ``(len(t),)``.
+
+        Zeros without a disturbance; computed once, on first use.
+        """
         if self._delta is None:
             d = self._disturbance
             if d is None:
@@ -106,24 +128,45 @@ class Trajectory:
 
     @property
     def inputs(self) -> _Array:
-        """The closed loop's inputs, one row each: the control ``u(t)`` over
-        the disturbance :attr:`delta`, shape ``(2, len(t))`` (a new array)."""
+        """The closed loop's inputs, one row each: ``u(t)`` over :attr:`delta`.
+
+        Shape ``(2, len(t))`` (a new array).
+        """
         return np.vstack((self.u, self.delta))
 
     @property
     def outputs(self) -> _Array:
-        """The outputs of the closed loop, ``y = (x_1, ..., x_n, u)``: the
-        :attr:`states` over ``u``, shape ``(n + 1, len(t))`` (a new array)."""
+        """The closed loop's outputs ``y = (x_1, ..., x_n, u)``: :attr:`states` over ``u``.
+
+        Shape ``(n + 1, len(t))`` (a new array).
+        """
         return np.vstack((self.states, self.u))
 
     def settling_time(self, eps: float) -> float | None:
-        """The first recorded time with ``||x(t)||_2 <= eps`` (``None``: never).
+        """Return the first recorded time with ``||x(t)||_2 <= eps``.
 
         Resolution: the recorded samples. The true first crossing lies in
         ``(t[k-1], t[k]]``, so the value is an upper bound within one recorded
         step (or grid spacing). :meth:`SimulationResult.settling_time` returns
         the simulator's event-located time instead for the ``settle_eps`` the
         run was asked for.
+
+        Parameters
+        ----------
+        eps : float
+            The threshold on ``||x||_2``.
+
+        Returns
+        -------
+        float or None
+            The time, or ``None`` if no sample is within ``eps``.
+
+        Examples
+        --------
+        >>> import ptc
+        >>> r = ptc.simulate(ptc.examples.linear(), [1.0, 0.0, 0.0], 12.0, grid_dt=0.5)
+        >>> r.grid.settling_time(1e-3) <= 10.0
+        True
         """
         if len(self.t) == 0:
             return None
@@ -140,23 +183,73 @@ class Trajectory:
         eps: float = 1e-3,
         time_unit: str = "s",
     ) -> Any:
-        """A matplotlib figure of the run (needs matplotlib: ``pip install
-        matplotlib``, or the ``ptc[plot]`` extra).
+        """Draw the run as a matplotlib figure.
 
-        ``kind="states"``: one row per ``x_i(t)``, then ``u(t)`` (symlog);
-        ``"norm"``: ``||x||_2`` on a log axis with the settling time at ``eps``
-        marked; ``"control"``: ``u(t)``. A dashed line marks ``t0 + Tc``.
-        ``ax``: the axes to draw on (one, or ``n + 1`` for ``"states"``);
-        ``time_unit`` labels the time axis. Returns the figure without showing
-        it (once in a notebook). See :func:`ptc.plotting.plot`.
+        Needs matplotlib (``pip install matplotlib``, or the ``ptc[plot]``
+        extra). A dashed line marks ``t0 + Tc``. The figure is returned without
+        being shown (once in a notebook). See :func:`ptc.plotting.plot`.
+
+        Parameters
+        ----------
+        title : str, optional
+            The figure's title.
+        kind : {"states", "norm", "control"}, default "states"
+            ``"states"``: one row per ``x_i(t)``, then ``u(t)`` (symlog);
+            ``"norm"``: ``||x||_2`` on a log axis with the settling time at
+            ``eps`` marked; ``"control"``: ``u(t)``.
+        ax : matplotlib.axes.Axes or sequence of Axes, optional
+            The axes to draw on (one, or ``n + 1`` for ``"states"``); a new figure
+            when ``None``.
+        eps : float, default 1e-3
+            The threshold of the settling time marked by ``kind="norm"``.
+        time_unit : str, default "s"
+            The unit on the time axis.
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+            The figure drawn on.
+
+        Raises
+        ------
+        ValueError
+            For an unknown ``kind`` or the wrong number of axes, naming it.
+        ImportError
+            Without matplotlib.
+
+        Examples
+        --------
+        >>> import ptc
+        >>> r = ptc.simulate(ptc.examples.linear(), [1.0, 0.0, 0.0], 12.0)
+        >>> fig = r.plot(kind="norm", title="Ex:Linear")
+        >>> len(fig.axes)
+        1
         """
         return plotting.plot(self, kind=kind, ax=ax, title=title, eps=eps, time_unit=time_unit)
 
     def to_pandas(self) -> Any:
-        """A pandas DataFrame with columns ``time`` (python-control's name
-        for :attr:`t`), ``x1`` ... ``xn``, ``u``, ``delta``, ``kappa``, ``tau``,
-        ``phase``, ``mode``, one row per sample. Needs pandas
-        (``pip install pandas``, or the ``ptc[pandas]`` extra)."""
+        """Return the samples as a pandas DataFrame, one row per sample.
+
+        Needs pandas (``pip install pandas``, or the ``ptc[pandas]`` extra).
+
+        Returns
+        -------
+        pandas.DataFrame
+            Columns ``time`` (python-control's name for :attr:`t`), ``x1`` ...
+            ``xn``, ``u``, ``delta``, ``kappa``, ``tau``, ``phase``, ``mode``.
+
+        Raises
+        ------
+        ImportError
+            Without pandas.
+
+        Examples
+        --------
+        >>> import ptc
+        >>> df = ptc.simulate(ptc.examples.linear(), [1.0, 0.0, 0.0], 12.0).to_pandas()
+        >>> list(df.columns[:5])
+        ['time', 'x1', 'x2', 'x3', 'u']
+        """
         try:
             import pandas as pd  # type: ignore[import-untyped,unused-ignore]
         except ImportError as e:  # pragma: no cover - depends on the venv
@@ -186,17 +279,60 @@ def _same(a: Any, b: Any) -> bool:
 
 @dataclass(frozen=True, eq=False)
 class Divergence:
-    """Where, when and why a sampled-data run was stopped as diverged
-    (:attr:`SimulationResult.divergence`).
+    """Where, when and why a sampled-data run was stopped as diverged (:attr:`SimulationResult.divergence`).
 
     A sampled loop diverges when it is sampled too slowly: a predefined-time
     law near ``Tc``, where ``kappa`` grows without bound at a fixed ``h``, or
-    a law whose gain grows with ``|x|`` sampled at a large state. The simulator stops at the first
-    sample where a state component is not finite or exceeds ``bound``, or
-    where the law's value overflowed, or where a state near the float limit
-    made the next period's integration overflow; the result keeps the samples up to the
-    last one within the bound. ``str()`` is :attr:`message`. Equal when every
-    field is (``x`` elementwise, NaN equal to NaN); picklable; not hashable.
+    a law whose gain grows with ``|x|`` sampled at a large state. The
+    simulator stops at the first sample where a state component is not finite
+    or exceeds ``bound``, or where the law's value overflowed, or where a
+    state near the float limit made the next period's integration overflow;
+    the result keeps the samples up to the last one within the bound.
+    ``str()`` is :attr:`message`. Equal when every field is (``x``
+    elementwise, NaN equal to NaN); picklable; not hashable.
+
+    Parameters
+    ----------
+    t : float
+        The sample time at which the criterion held.
+    reason : {"beyond_bound", "non_finite_state", "control_overflow", "state_overflow"}
+        Which criterion: ``|x[component]| > bound``, ``x[component]`` inf or
+        NaN, the law's value at the float limit, or ``x[component]`` near the
+        float limit with the next period's integration overflowed.
+    component : int or None
+        The offending state component, 0-based (``x[component]`` is the
+        paper's ``x_(component+1)``; the ``ptc`` command's JSON counts from 1);
+        ``None`` for ``"control_overflow"``.
+    x : numpy.ndarray
+        The state at ``t`` (for ``"control_overflow"``, the last recorded
+        state), shape ``(n,)``, read-only.
+    u : float
+        The control held over the last period (for ``"control_overflow"``,
+        the overflowed value at ``t``).
+    bound : float
+        The bound ``|x_i|`` was checked against (``divergence_bound``, or the
+        default ``1e12 * max(1, max_i |x0_i|)``).
+    kappa : float
+        The gain ``kappa`` at the last recorded sample.
+    max_kappa : float
+        The largest ``kappa`` over the recorded samples (``max_kappa * h``:
+        the largest gain-per-sample the loop ran at).
+    h : float
+        The sampling period ``h``.
+    min_norm : float
+        The smallest ``||x||_2`` over the recorded samples: where the state
+        stopped converging and began to grow.
+    t_min : float
+        The time of ``min_norm``.
+    message : str
+        The simulator's one-line account (also in :attr:`SimulationResult.notes`).
+
+    Examples
+    --------
+    >>> import ptc
+    >>> r = ptc.simulate(ptc.examples.basin(), [1.0, 5.0, 0.0], 70.0, mode="sampled", h=0.1)
+    >>> r.diverged, r.divergence.reason
+    (True, 'beyond_bound')
     """
 
     #: The sample time at which the criterion held.
@@ -254,8 +390,7 @@ class Divergence:
 
 
 class SimulationResult(Trajectory):
-    """The result of :func:`simulate`: the recorded steps (the
-    :class:`Trajectory` attributes), and
+    """The result of :func:`simulate`: the recorded steps (the :class:`Trajectory` attributes) and the run's summary.
 
     * ``settling``: ``{eps: first time with ||x||_2 <= eps, or None}`` for
       each requested ``settle_eps`` (located by the simulator);
@@ -271,6 +406,22 @@ class SimulationResult(Trajectory):
       :class:`Divergence` (``None`` otherwise, and always in continuous
       mode); ``diverged``: whether it is set. The recorded samples then end at
       or before ``divergence.t``, and the repr shows the message.
+
+    Parameters
+    ----------
+    data : dict
+        The simulator's result (built by :func:`simulate`, not by hand).
+    tc : float, optional
+        ``t0 + Tc`` of a predefined-time controller.
+    disturbance : Disturbance or callable, optional
+        The run's disturbance, evaluated for :attr:`delta`.
+
+    Examples
+    --------
+    >>> import ptc
+    >>> r = ptc.simulate(ptc.examples.linear(), [1.0, 0.0, 0.0], 12.0)
+    >>> r.settling_time(1e-6) < 10.0, r.sim_mode, r.diverged
+    (True, 'continuous', False)
     """
 
     settling: dict[float, float | None]
@@ -302,13 +453,29 @@ class SimulationResult(Trajectory):
         return self.divergence is not None
 
     def settling_time(self, eps: float) -> float | None:
-        """The first time with ``||x(t)||_2 <= eps`` (``None``: not within the run).
+        """Return the first time with ``||x(t)||_2 <= eps``.
 
         For an ``eps`` in the run's ``settle_eps``, the simulator's value
-        (located on the dense output, continuous mode; the first sample,
-        sampled mode); otherwise from the recorded samples (and the grid, if
-        any), an upper bound within one recorded step: see
-        :meth:`Trajectory.settling_time`.
+        (located on the dense output, continuous mode; the first sample, sampled
+        mode); otherwise from the recorded samples (and the grid, if any), an
+        upper bound within one recorded step: see :meth:`Trajectory.settling_time`.
+
+        Parameters
+        ----------
+        eps : float
+            The threshold on ``||x||_2``.
+
+        Returns
+        -------
+        float or None
+            The time, or ``None`` if the run did not settle to ``eps``.
+
+        Examples
+        --------
+        >>> import ptc
+        >>> r = ptc.simulate(ptc.examples.linear(), [1.0, 0.0, 0.0], 12.0, settle_eps=1e-6)
+        >>> r.settling_time(1e-6) == r.settling[1e-6]
+        True
         """
         if eps in self.settling:
             return self.settling[eps]
@@ -358,66 +525,115 @@ def simulate(
     plant: PlantModel | None = None,
     reference: Reference | Callable[[float], Any] | None = None,
 ) -> Any:
-    """Simulates the closed loop from ``x0`` (shape ``(n,)``, finite) over
-    ``[t_start, t_end]``.
+    """Simulate the closed loop from ``x0`` over ``[t_start, t_end]``.
 
-    With ``plant`` (a :mod:`ptc.plants` model) and/or ``reference`` (a
-    :mod:`ptc.references` object or a callable ``r(t) -> [r, r', ...,
-    r^(n)]``), the controller drives the plant (``x0`` is then the plant's
-    state, of length ``plant.state_len``) through its change of coordinates,
-    tracking the reference, and the result is a
+    Without ``plant`` and ``reference`` the plant is the chain of integrators
+    ``x_i' = x_{i+1}``, ``x_n' = u(t, x) + delta(t)`` and the result a
+    :class:`SimulationResult`. With ``plant`` (a :mod:`ptc.plants` model)
+    and/or ``reference`` (a :mod:`ptc.references` object or a callable
+    ``r(t) -> [r, r', ..., r^(n)]``), the controller drives the plant (``x0``
+    is then the plant's state, of length ``plant.state_len``) through its
+    change of coordinates, tracking the reference, and the result is a
     :class:`~ptc.PlantSimulationResult` (``.x``, ``.u``, ``.v``, ``.error``;
-    ``settling_time`` on the error). ``origin_cutoff`` and ``settle_eps`` do
-    not apply then (``ValueError`` for a cut-off). Without them, the plant is
-    the chain of integrators and the result a :class:`SimulationResult`:
+    ``settling_time`` on the error); ``origin_cutoff`` and ``settle_eps`` do
+    not apply then.
 
-    * ``mode="continuous"``: the ideal (Filippov) simulator, adaptive
-      Dormand-Prince with tolerances ``rtol``/``atol``, switch times hit
-      exactly, sliding handled with the equivalent control. ``method``:
-      the Runge-Kutta pair, ``"auto"`` (the default: DOP853 when
-      ``rtol < 5e-9``, so at the default tolerances, else Dormand-Prince
-      5(4)), ``"dopri5"`` or ``"dop853"`` (``ValueError`` otherwise).
-      ``origin_cutoff``: once ``||x||_2 <= origin_cutoff`` (and the law can
-      hold the origin) the state is set to 0 and held there.
-    * ``mode="sampled"``: what firmware does; requires ``h`` (the control
-      period); ``noise=(amplitude, seed)`` adds uniform measurement noise,
-      ``u_sat`` saturates the actuator. A loop sampled too slowly diverges
-      (a predefined-time law near ``Tc``, where ``kappa`` grows at a fixed
-      ``h``; a law whose gain grows with ``|x|``, at a large state). The run
-      then stops at the first sample where a state component is not finite
-      or has ``|x_i| > divergence_bound``, or where the law's value
-      overflowed, and returns normally: the samples up to the last one within the bound,
-      ``result.divergence`` (a :class:`Divergence`: when, which component,
-      why) set, its message in ``result.notes``. It does not raise, nor
-      record overflowed (``+-1.8e308``) or non-finite states.
-      ``divergence_bound``: ``None`` (the default) is
-      ``1e12 * max(1, max_i |x0_i|)``, far above any transient of a
-      converging loop; ``math.inf`` keeps only the non-finite state and
-      control overflow checks. It must be ``> 0`` (not NaN), and ``x0`` within
-      it. ``discretization``: ``"explicit"`` (the default, the paper's law:
-      evaluated at the sample and held) or ``"implicit"`` (the held control
-      solves ``u = C(t_k + theta h, Phi x_k + Gamma u)``, the law at the
-      state it produces, which converges where the explicit loop diverges
-      near ``Tc``; docs/method.md section 7.8, docs/sampled.md).
+    ``mode="continuous"`` is the ideal (Filippov) simulator: adaptive
+    Runge-Kutta, switch times hit exactly, sliding handled with the
+    equivalent control. ``mode="sampled"`` is what firmware does: the control
+    is evaluated every ``h`` and held. A loop sampled too slowly diverges (a
+    predefined-time law near ``Tc``, where ``kappa`` grows at a fixed ``h``;
+    a law whose gain grows with ``|x|``, at a large state): the run then stops
+    at the first sample where a state component is not finite or has
+    ``|x_i| > divergence_bound``, or where the law's value overflowed, and
+    returns normally, with the samples up to the last one within the bound,
+    ``result.divergence`` (a :class:`Divergence`: when, which component, why)
+    set and its message in ``result.notes``.
 
-    ``h``, ``noise``, ``u_sat``, ``divergence_bound`` and an implicit
-    ``discretization`` apply to sampled mode
-    only: given with ``mode="continuous"`` they raise ``ValueError`` (the
-    continuous simulator has no divergence stop; ``result.divergence`` is
-    then ``None``).
+    A run with a Python callable disturbance holds the GIL (an exception
+    raised by it, ``KeyboardInterrupt`` included, propagates as itself);
+    otherwise the run releases the GIL and Ctrl-C stops it with
+    ``KeyboardInterrupt`` within about 0.05 s.
 
-    ``disturbance``: ``None`` (zero), a :mod:`ptc.disturbance` built-in, or a
-    Python callable ``f(t) -> float`` (slower: the run then holds the GIL, and
-    an exception raised by ``f``, ``KeyboardInterrupt`` included, propagates
-    as itself; otherwise the run releases the GIL and Ctrl-C stops it with
-    ``KeyboardInterrupt`` within about 0.05 s: the calling thread checks for
-    signals while the run goes on a worker thread). ``grid_dt`` also records on a uniform grid (``result.grid``). ``settle_eps``: the
-    thresholds of the settling times the simulator locates.
+    Parameters
+    ----------
+    controller : PredefinedTimeController or AutonomousController
+        The controller.
+    x0 : array_like
+        The initial state, shape ``(n,)``, finite.
+    t_end : float
+        The end of the run.
+    disturbance : Disturbance or callable, optional
+        ``None`` (zero), a :mod:`ptc.disturbance` built-in, or a Python
+        callable ``f(t) -> float`` (slower).
+    mode : {"continuous", "sampled"}, default "continuous"
+        The simulator.
+    h : float, optional
+        The control period; required by (and only for) ``mode="sampled"``.
+    rtol, atol : float, default 1e-10, 1e-12
+        The integration tolerances.
+    t_start : float, default 0.0
+        The start of the run.
+    origin_cutoff : float, optional
+        Once ``||x||_2 <= origin_cutoff`` (and the law can hold the origin)
+        the state is set to 0 and held there.
+    grid_dt : float, optional
+        Also record on a uniform grid of this spacing (``result.grid``).
+    noise : tuple of (float, int), optional
+        ``(amplitude, seed)``: uniform measurement noise (sampled mode only).
+    u_sat : float, optional
+        The actuator's saturation (sampled mode only).
+    settle_eps : float or sequence of float, default (1e-3, 1e-6)
+        The thresholds of the settling times the simulator locates.
+    divergence_bound : float, optional
+        Sampled mode only: the divergence threshold on ``|x_i|``, ``> 0``
+        (``None``: ``1e12 * max(1, max_i |x0_i|)``, far above any transient of
+        a converging loop; ``math.inf`` keeps only the non-finite state and
+        control overflow checks).
+    discretization : {"explicit", "implicit"}, default "explicit"
+        Sampled mode: ``"explicit"`` holds the law's value at the sample (the
+        paper's law); ``"implicit"`` holds the control that solves
+        ``u = C(t_k + theta h, Phi x_k + Gamma u)``, which converges where the
+        explicit loop diverges near ``Tc`` (docs/sampled.md).
+    method : {"auto", "dopri5", "dop853"}, default "auto"
+        The Runge-Kutta pair of the continuous simulator (``"auto"``: DOP853
+        when ``rtol < 5e-9``, so at the default tolerances, else
+        Dormand-Prince 5(4)).
+    plant : ptc.plants.PlantModel, optional
+        The plant to drive (default: the chain of integrators).
+    reference : Reference or callable, optional
+        What the plant's output tracks (default: the origin).
 
-    Raises ``ValueError`` for a bad ``x0`` (shape, NaN or inf, naming
-    ``x0``) or invalid options (the simulator's message, naming the option,
-    e.g. ``divergence_bound``), ``RuntimeError`` when the integration fails
-    (a diverged sampled run is a result, not an error).
+    Returns
+    -------
+    SimulationResult or PlantSimulationResult
+        The run: a :class:`PlantSimulationResult` with ``plant`` or
+        ``reference``, else a :class:`SimulationResult`.
+
+    Raises
+    ------
+    ValueError
+        For a bad ``x0`` (shape, NaN or inf, naming ``x0``), an invalid option
+        (the simulator's message, naming it, e.g. ``divergence_bound``), a
+        sampled-mode option (``h``, ``noise``, ``u_sat``,
+        ``divergence_bound``, an implicit ``discretization``) given with
+        ``mode="continuous"``, or ``origin_cutoff`` with a plant or reference.
+    TypeError
+        If ``plant`` is not a :mod:`ptc.plants` model, naming ``plant``.
+    RuntimeError
+        When the integration fails (a diverged sampled run is a result, not
+        an error).
+
+    Examples
+    --------
+    >>> import numpy as np, ptc
+    >>> r = ptc.simulate(ptc.examples.basin(), np.array([np.pi / 2, 5.0, 0.0]), 70.0,
+    ...                  origin_cutoff=1e-12)
+    >>> r.settling_time(1e-6) < 65.0
+    True
+    >>> s = ptc.simulate(ptc.examples.linear(), [1.0, 0.0, 0.0], 12.0, mode="sampled", h=1e-3)
+    >>> s.sim_mode, s.diverged
+    ('sampled', False)
     """
     if plant is not None or reference is not None:
         return _simulate_plant(
@@ -434,14 +650,27 @@ def simulate(
 
 
 class Failures(Sequence[str]):
-    """Every failed run of a sweep, in input order: a sequence of messages
-    (``str``), with the compact rows behind it as arrays: :attr:`run_index`
-    (the run's row in the result), :attr:`kind` (the reason's name, see
-    :attr:`kinds`) and :attr:`t` (when it failed; NaN when the simulator
-    gave no time). The first 10 messages are the simulator's own; the others
-    are made on access from the rows (``"x0 = [...]: <kind> at t = ..."``),
-    so that a sweep with millions of failures holds 24 bytes per failure,
-    not a string. Compares equal to a list of the same messages.
+    """Every failed run of a sweep, in input order: a sequence of messages (``str``).
+
+    The compact rows behind it are arrays: :attr:`run_index` (the run's row
+    in the result), :attr:`kind` (the reason's name, see :attr:`kinds`) and
+    :attr:`t` (when it failed; NaN when the simulator gave no time). The first
+    10 messages are the simulator's own; the others are made on access from
+    the rows (``"x0 = [...]: <kind> at t = ..."``), so that a sweep with
+    millions of failures holds 24 bytes per failure, not a string. Compares
+    equal to a list of the same messages.
+
+    Parameters
+    ----------
+    data : dict
+        The sweep's columns (built by :func:`sweep`, not by hand).
+
+    Examples
+    --------
+    >>> import ptc
+    >>> s = ptc.sweep(ptc.examples.linear(), [[1.0, 0.0, 0.0], [1e300, 0.0, 0.0]], 12.0)
+    >>> len(s.failures), s.failures == list(s.failures)
+    (1, True)
     """
 
     #: Every reason a run can fail with, in the order of their codes.
@@ -461,12 +690,24 @@ class Failures(Sequence[str]):
 
     @property
     def kind(self) -> list[str]:
-        """Each failed run's reason, e.g. ``"too_many_steps"``,
-        ``"beyond_bound"`` (a list of ``n_failed`` str)."""
+        """Each failed run's reason, e.g. ``"too_many_steps"`` (a list of ``n_failed`` str)."""
         return [self.kinds[c] for c in self._codes]
 
     def counts(self) -> dict[str, int]:
-        """How many runs failed with each reason (reasons that occurred)."""
+        """Count the failed runs by reason.
+
+        Returns
+        -------
+        dict of str to int
+            How many runs failed with each reason that occurred.
+
+        Examples
+        --------
+        >>> import ptc
+        >>> s = ptc.sweep(ptc.examples.linear(), [[1.0, 0.0, 0.0]], 12.0)
+        >>> s.failures.counts()
+        {}
+        """
         codes, counts = np.unique(self._codes, return_counts=True)
         return {self.kinds[int(c)]: int(k) for c, k in zip(codes, counts)}
 
@@ -539,9 +780,10 @@ def _simulate_plant(
 
 
 class SweepResult:
-    """The result of :func:`sweep`, one entry per run in input order (a
-    sweep over several scenarios runs every initial state under each:
-    scenario ``s``, state ``i`` is run ``s * m + i``).
+    """The result of :func:`sweep`, one entry per run in input order.
+
+    A sweep over several scenarios runs every initial state under each:
+    scenario ``s``, state ``i`` is run ``s * m + i``.
 
     * ``x0``: the initial states, shape ``(runs, n)``;
     * ``settle``: their settling times for ``eps`` (NaN: not settled within
@@ -565,6 +807,18 @@ class SweepResult:
       ``min(4 x cores, states)``), or ``None``.
 
     :meth:`to_pandas` gives one row per run.
+
+    Parameters
+    ----------
+    data : dict
+        The sweep's columns (built by :func:`sweep`, not by hand).
+
+    Examples
+    --------
+    >>> import ptc
+    >>> s = ptc.sweep(ptc.examples.linear(), ptc.examples.LINEAR_X0, 12.0, ubst=10.0)
+    >>> s.settle.shape, s.n_failed, s.slack > 0
+    ((3,), 0, True)
     """
 
     x0: _Array
@@ -608,11 +862,31 @@ class SweepResult:
         self.scenarios = list(data.get("scenarios", [{}]))
 
     def to_pandas(self) -> Any:
-        """A pandas DataFrame, one row per run: ``x1`` ... ``xn``, ``settle``,
-        ``settle@<eps>`` for each threshold, ``max_abs_u``, ``max_kappa``,
-        ``final_norm``, ``failure`` (the reason, or ``None``), ``scenario``
-        and, for a sweep over several scenarios, the scenario's
-        ``disturbance`` (repr), ``h``, ``noise`` and ``u_sat``. Needs pandas."""
+        """Return the sweep as a pandas DataFrame, one row per run.
+
+        Needs pandas (``pip install pandas``, or the ``ptc[pandas]`` extra).
+
+        Returns
+        -------
+        pandas.DataFrame
+            Columns ``x1`` ... ``xn``, ``settle``, ``settle@<eps>`` for each
+            threshold, ``max_abs_u``, ``max_kappa``, ``final_norm``, ``failure``
+            (the reason, or ``None``), ``scenario`` and, for a sweep over several
+            scenarios, the scenario's ``disturbance`` (repr), ``h``, ``noise`` and
+            ``u_sat``.
+
+        Raises
+        ------
+        ImportError
+            Without pandas.
+
+        Examples
+        --------
+        >>> import ptc
+        >>> df = ptc.sweep(ptc.examples.linear(), ptc.examples.LINEAR_X0, 12.0).to_pandas()
+        >>> len(df), list(df.columns[:4])
+        (3, ['x1', 'x2', 'x3', 'settle'])
+        """
         try:
             import pandas as pd  # type: ignore[import-untyped,unused-ignore]
         except ImportError as e:  # pragma: no cover - depends on the venv
@@ -702,26 +976,13 @@ def sweep(
     plant: PlantModel | None = None,
     reference: Reference | None = None,
 ) -> SweepResult:
-    """Simulates (over ``[0, t_end]``) from every row of ``x0s`` (shape
-    ``(m, n)``) and reports the settling times for ``eps`` (and for each of
-    ``settle_eps``), each run's ``max |u|``, ``max kappa`` and final norm,
-    and every failure with its reason.
+    """Simulate from every row of ``x0s`` and report the settling times.
 
-    ``plant`` (a native :mod:`ptc.plants` model with one chain: linear,
-    ``dc_motor``, ``pendulum``) and ``reference`` (a native
-    :mod:`ptc.references` object) run every row as the plant's state
-    tracking the reference, as :func:`simulate` does, and settle on the
-    error in the chain's coordinates; they run locally (``client`` raises
-    ``ValueError``) and with native laws and disturbances only.
-
-    ``mode``, ``h`` and ``discretization`` choose the simulator as in
-    :func:`simulate`: ``"continuous"`` (the default) or ``"sampled"`` with
-    the period ``h`` (required) and ``discretization`` ``"explicit"`` (the
-    default) or ``"implicit"``; ``noise=(amplitude, seed)``, ``u_sat`` and
-    ``divergence_bound`` as there. A sampled run that diverged counts as
-    failed (in ``n_failed``, its reason in ``failures``) and has no settling
-    time; the sampling options with ``mode="continuous"`` raise
-    ``ValueError``.
+    Each run goes over ``[0, t_end]``; the result has the settling times for
+    ``eps`` (and for each of ``settle_eps``), each run's ``max |u|``,
+    ``max kappa`` and final norm, and every failure with its reason. A sampled
+    run that diverged counts as failed (in ``n_failed``, its reason in
+    ``failures``) and has no settling time.
 
     **Scenarios.** A *list* as ``disturbance`` (e.g.
     ``ptc.disturbance.sine_family(1.0).members(16, seed=0)``), ``h``,
@@ -731,23 +992,93 @@ def sweep(
     ``result.scenarios`` say which run had which.
 
     **Where the runs go.** With a native law and disturbance the GIL is
-    released and the runs go in parallel on ``threads`` threads (all cores
-    if ``None``; at most ``min(4 x cores, m)``, a larger request is capped
-    and the result's ``note`` says so), in chunks of about 0.1 s with a
-    check for signals between them (Ctrl-C stops the sweep with
-    ``KeyboardInterrupt``). A Python-written law (or a Python callable
+    released and the runs go in parallel on ``threads`` threads, in chunks of
+    about 0.1 s with a check for signals between them (Ctrl-C stops the sweep
+    with ``KeyboardInterrupt``). A Python-written law (or a Python callable
     disturbance) holds the GIL, so its runs are spread over ``processes``
-    worker processes (all cores if ``None``; ``1``: one after the other in
-    this process, where an exception of the callable propagates as itself);
-    the law and disturbance must then pickle (a lambda does not: such a
-    sweep runs in this process). With a ``dask.distributed.Client`` as
-    ``client``, the states go in chunks of ``chunk_size`` (default
-    :func:`ptc.parallel.default_chunk_size`) to the cluster's workers, each
-    chunk on ``threads`` threads (default 1); the results come back in
-    order, bit for bit the local sweep's, and a chunk whose worker died is
-    rerun elsewhere. ``progress``: ``True`` for a tqdm bar (if tqdm is
-    installed), or a callable ``progress(done, total)`` called as chunks
-    finish. ``ubst``: the bound to report the slack against (e.g. ``Tc``).
+    worker processes; the law and disturbance must then pickle (a lambda does
+    not: such a sweep runs in this process). With a Dask ``client`` the
+    states go in chunks of ``chunk_size`` to the cluster's workers, each chunk
+    on ``threads`` threads (default 1); the results come back in order, bit
+    for bit the local sweep's, and a chunk whose worker died is rerun
+    elsewhere.
+
+    Parameters
+    ----------
+    controller : PredefinedTimeController or AutonomousController
+        The controller.
+    x0s : array_like
+        The initial states, shape ``(m, n)``.
+    t_end : float
+        The end of each run.
+    disturbance : Disturbance, callable or list of Disturbance, optional
+        As in :func:`simulate`; a list is a sweep dimension.
+    eps : float, default 1e-6
+        The threshold of ``settle``.
+    ubst : float, optional
+        The bound to report the slack against (e.g. ``Tc``).
+    threads : int, optional
+        Threads for native runs (all cores if ``None``; at most
+        ``min(4 x cores, m)``, a larger request is capped and the result's
+        ``note`` says so).
+    rtol, atol : float, default 1e-8, 1e-10
+        The integration tolerances.
+    origin_cutoff : float, optional
+        As in :func:`simulate`.
+    mode : {"continuous", "sampled"}, default "continuous"
+        The simulator, as in :func:`simulate`.
+    h : float or list of float, optional
+        The control period of ``mode="sampled"``; a list is a sweep dimension.
+    discretization : {"explicit", "implicit"}, default "explicit"
+        As in :func:`simulate`.
+    settle_eps : sequence of float, default ()
+        More settling thresholds (``settle_at``).
+    noise : tuple of (float, int) or list of them, optional
+        ``(amplitude, seed)`` measurement noise (sampled mode); a list is a
+        sweep dimension.
+    u_sat : float or list of float, optional
+        The actuator's saturation (sampled mode); a list is a sweep dimension.
+    divergence_bound : float, optional
+        As in :func:`simulate`.
+    progress : bool or callable, optional
+        ``True`` for a tqdm bar (if tqdm is installed), or a callable
+        ``progress(done, total)`` called as chunks finish.
+    client : dask.distributed.Client, optional
+        Run the chunks on this Dask cluster (docs/cluster.md).
+    processes : int, optional
+        Worker processes for a Python-written law (all cores if ``None``;
+        ``1``: one after the other in this process, where an exception of the
+        callable propagates as itself).
+    chunk_size : int, optional
+        States per cluster task (default :func:`ptc.parallel.default_chunk_size`).
+    plant : ptc.plants.PlantModel, optional
+        A native model with one chain (linear, ``dc_motor``, ``pendulum``):
+        every row is the plant's state, settling on the tracking error in the
+        chain's coordinates; local runs with native laws and disturbances only.
+    reference : Reference, optional
+        A native :mod:`ptc.references` object to track.
+
+    Returns
+    -------
+    SweepResult
+        One entry per run, in input order.
+
+    Raises
+    ------
+    ValueError
+        For invalid states or options (naming them), a sampled-mode option
+        with ``mode="continuous"``, a ``client`` with a plant or reference, or
+        a ``client`` with a controller or disturbance that does not pickle.
+    TypeError
+        If ``plant`` or ``reference`` is of the wrong type, naming it.
+
+    Examples
+    --------
+    >>> import numpy as np, ptc
+    >>> x0s = np.random.default_rng(0).uniform(-10, 10, (16, 3))
+    >>> s = ptc.sweep(ptc.examples.basin(), x0s, 70.0, ubst=65.0, origin_cutoff=1e-12)
+    >>> s.n_failed, s.max_settle < 65.0
+    (0, True)
     """
     from . import parallel
 

@@ -46,14 +46,33 @@ _Array = npt.NDArray[np.float64]
 class WorstCase:
     """The result of :func:`worst_case`.
 
-    ``settling_time``: the largest settling time found (``math.inf`` if the
-    worst case found did not settle by ``t_end``, or its run failed);
-    ``x0``: the initial state giving it; ``disturbance``: the family member
-    giving it (``None`` without a family) and ``params`` its point in the
-    family's unit cube; ``evaluations``: the runs used (at most the budget);
-    ``slack``: ``ubst - settling_time``, the empirical margin to the bound
-    (negative: the bound was violated; ``None`` without a bound);
-    ``random_best``: the worst settling time of the warm-start sample.
+    Parameters
+    ----------
+    settling_time : float
+        The largest settling time found (``math.inf`` if the worst case found
+        did not settle by ``t_end``, or its run failed).
+    x0 : numpy.ndarray
+        The initial state giving it.
+    disturbance : Disturbance or None
+        The family member giving it (``None`` without a family).
+    params : numpy.ndarray
+        The member's point in the family's unit cube.
+    evaluations : int
+        The runs used (at most the budget).
+    slack : float or None
+        ``ubst - settling_time``, the empirical margin to the bound (negative:
+        the bound was violated; ``None`` without a bound).
+    random_best : float
+        The worst settling time of the warm-start sample.
+    ubst : float or None
+        The bound the slack is measured against.
+
+    Examples
+    --------
+    >>> import ptc
+    >>> w = ptc.worst_case(ptc.examples.linear(), [-1.0] * 3, [1.0] * 3, 12.0, budget=200)
+    >>> w.slack > 0.0, w.evaluations <= 200
+    (True, True)
     """
 
     settling_time: float
@@ -95,16 +114,70 @@ def worst_case(
     polish: float = 0.25,
     chunk_size: int = 256,
 ) -> WorstCase:
-    """Searches the box ``[low, high]`` of initial states (and, with a
-    :class:`ptc.disturbance.Family` as ``disturbances``, its members) for
-    the largest settling time to ``||x|| <= eps`` over ``[0, t_end]``,
-    within ``budget`` runs (see the module's doc; ``warm_start``: the
-    fraction of the budget spent on the seeded random sample). A run that
-    does not settle by ``t_end`` (or fails) counts as worse than any that
-    does. ``ubst``: the bound for the slack (default: ``t0 + Tc`` of a
-    predefined-time controller). ``client``: a ``dask.distributed.Client``
-    to evaluate each generation on, in chunks of ``chunk_size`` runs.
+    """Search the box ``[low, high]`` of initial states for the largest settling time.
+
+    With a :class:`ptc.disturbance.Family` as ``disturbances`` the search also
+    goes over its members. The settling time is to ``||x|| <= eps`` over
+    ``[0, t_end]``, searched with a seeded random sample then differential
+    evolution (see the module's doc), within ``budget`` runs. A run that does
+    not settle by ``t_end`` (or fails) counts as worse than any that does.
     Needs scipy.
+
+    Parameters
+    ----------
+    controller : PredefinedTimeController or AutonomousController
+        The controller.
+    low, high : array_like
+        The corners of the box of initial states, shape ``(n,)``.
+    t_end : float
+        The end of each run.
+    disturbances : ptc.disturbance.Family, optional
+        A family of disturbances to search too.
+    budget : int, default 2000
+        The most runs.
+    seed : int, default 0
+        The seed of the search.
+    client : dask.distributed.Client, optional
+        A cluster to evaluate each generation on, in chunks of ``chunk_size``
+        runs.
+    eps : float, default 1e-6
+        The settling threshold.
+    ubst : float, optional
+        The bound for the slack (default: ``t0 + Tc`` of a predefined-time
+        controller).
+    threads : int, optional
+        Threads per batch of runs (all cores if ``None``).
+    rtol, atol : float, default 1e-8, 1e-10
+        The integration tolerances.
+    origin_cutoff : float, optional
+        As in :func:`ptc.simulate`.
+    warm_start : float, default 0.25
+        The fraction of the budget spent on the seeded random sample.
+    polish : float, default 0.25
+        The fraction of the budget spent refining the best case found.
+    chunk_size : int, default 256
+        Runs per cluster task.
+
+    Returns
+    -------
+    WorstCase
+        The worst case found.
+
+    Raises
+    ------
+    ValueError
+        For a box that is not finite with ``low <= high`` (naming ``low`` and
+        ``high``), or a ``budget`` too small for the search's dimension.
+    ImportError
+        Without scipy.
+
+    Examples
+    --------
+    >>> import ptc
+    >>> w = ptc.worst_case(ptc.examples.polyakov(), [-5.0, -5.0], [5.0, 5.0], 12.0,
+    ...                    disturbances=ptc.disturbance.sine_family(1.0), budget=300, seed=1)
+    >>> w.settling_time < 10.0, w.disturbance is not None
+    (True, True)
     """
     from scipy.optimize import differential_evolution  # type: ignore[import-untyped,unused-ignore]
 

@@ -9,7 +9,30 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyType};
 use std::sync::Arc;
 
-/// The autonomous controller `u = law(x)` (`kappa = 1`).
+/// The autonomous controller ``u = law(x)`` (``kappa = 1``), as in the paper's comparisons.
+///
+/// Parameters
+/// ----------
+/// law : LinearLaw, BasinLaw, AldanaLopezLaw, BuiltinLaw, PythonLaw or callable
+///     The law.
+/// u_max : float, optional
+///     The output limit: ``u`` is clamped to ``[-u_max, u_max]``.
+/// n : int, optional
+///     The plant order, needed only for a Python callable of undeclared order.
+///
+/// Raises
+/// ------
+/// ValueError
+///     If the order cannot be inferred (naming ``n``) or is out of range.
+/// TypeError
+///     If ``law`` is not a law or a callable, naming ``law``.
+///
+/// Examples
+/// --------
+/// >>> import ptc
+/// >>> ctrl = ptc.AutonomousController(ptc.LinearLaw([6.0, 11.0, 6.0]), u_max=5.0)
+/// >>> ctrl.control(0.0, [1.0, 0.0, 0.0])
+/// -5.0
 #[pyclass(frozen, module = "ptc", name = "AutonomousController")]
 pub struct PyAutonomousController {
     inner: Arc<dyn DynController>,
@@ -42,7 +65,7 @@ impl PyAutonomousController {
         })
     }
 
-    /// The plant order `n`.
+    /// The plant order ``n``.
     #[getter]
     fn n(&self) -> usize {
         self.inner.n()
@@ -52,13 +75,40 @@ impl PyAutonomousController {
     fn law(&self, py: Python<'_>) -> Py<PyAny> {
         self.law.clone_ref(py)
     }
-    /// The output limit, or `None`.
+    /// The output limit, or ``None`` (unlimited).
     #[getter]
     fn u_max(&self) -> Option<f64> {
         self.u_max
     }
 
-    /// `u(t, x) = law(x)`.
+    /// Compute the control ``u(t, x) = law(x)``.
+    ///
+    /// ``t`` only sets the output's shape.
+    ///
+    /// Parameters
+    /// ----------
+    /// t : float or array_like
+    ///     A time, or times of shape ``(m,)``.
+    /// x : array_like
+    ///     A state of shape ``(n,)``, or states of shape ``(m, n)``.
+    ///
+    /// Returns
+    /// -------
+    /// float or numpy.ndarray
+    ///     A float for one ``t`` and one ``x``, else an array of shape ``(m,)``.
+    ///
+    /// Raises
+    /// ------
+    /// ValueError
+    ///     If a shape does not fit, naming ``t`` or ``x``.
+    /// TypeError
+    ///     If ``t`` or ``x`` is not real, naming it.
+    ///
+    /// Examples
+    /// --------
+    /// >>> import ptc
+    /// >>> ptc.examples.linear_autonomous().control(0.0, [0.0, 0.0, 1.0])
+    /// -21.0
     fn control<'py>(
         &self,
         t: &Bound<'py, PyAny>,
@@ -67,7 +117,35 @@ impl PyAutonomousController {
         control(self.inner.as_ref(), t, x, || self.has_python_law(t.py()))
     }
 
-    /// `u(t, x)` with what led to it.
+    /// Compute ``u(t, x)`` with what led to it, as :meth:`PredefinedTimeController.diagnostics`.
+    ///
+    /// The phase is always ``"after"`` and ``kappa = 1``.
+    ///
+    /// Parameters
+    /// ----------
+    /// t : float or array_like
+    ///     A time, or times of shape ``(m,)``.
+    /// x : array_like
+    ///     A state of shape ``(n,)``, or states of shape ``(m, n)``.
+    ///
+    /// Returns
+    /// -------
+    /// dict
+    ///     The keys of :meth:`PredefinedTimeController.diagnostics`.
+    ///
+    /// Raises
+    /// ------
+    /// ValueError
+    ///     If a shape does not fit, naming ``t`` or ``x``.
+    /// TypeError
+    ///     If ``t`` or ``x`` is not real, naming it.
+    ///
+    /// Examples
+    /// --------
+    /// >>> import ptc
+    /// >>> d = ptc.examples.linear_autonomous().diagnostics(0.0, [1.0, 0.0, 0.0])
+    /// >>> d["u"], d["phase"], d["kappa"]
+    /// (-257.25, 'after', 1.0)
     fn diagnostics<'py>(
         &self,
         t: &Bound<'py, PyAny>,

@@ -11,8 +11,48 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyType};
 use std::sync::Arc;
 
-/// Theorem 1's controller: `u = kappa^n upsilon(Omega^-1 x)` in the window,
-/// `post_law(x)` outside it.
+/// Theorem 1's controller: ``u = kappa^n upsilon(Omega^-1 x)`` on ``[t0, t0 + Tc)``, ``post_law(x)`` outside.
+///
+/// ``upsilon(y) = w_L0(z) + a_n z_1 + ... + a_1 z_n`` at ``z = Q^-1 y``
+/// (docs/method.md §4). Construction checks ``eta >= 1 - exp(-alpha T_f)``
+/// and, for a linear law, Lemma 2's root condition. ``control`` never returns
+/// NaN or inf: a non-finite state gives ``u = 0`` (flagged
+/// ``non_finite_state`` in ``diagnostics``); the simulator, not ``control``,
+/// rejects NaN states.
+///
+/// Parameters
+/// ----------
+/// gain : TimeBaseGenerator
+///     The gain ``kappa(t)``.
+/// law : LinearLaw, BasinLaw, AldanaLopezLaw, BuiltinLaw, PythonLaw or callable
+///     The law ``w_L0`` redesigned on the window.
+/// post_law : LinearLaw, BasinLaw, AldanaLopezLaw, BuiltinLaw, PythonLaw or callable
+///     The law ``w_L`` used outside the window.
+/// u_max : float, optional
+///     The output limit: ``u`` is clamped to ``[-u_max, u_max]``.
+/// n : int, optional
+///     The plant order, needed only when both laws are Python callables of
+///     undeclared order.
+///
+/// Raises
+/// ------
+/// ValueError
+///     If the laws' orders differ (naming ``law`` or ``post_law``), the order
+///     cannot be inferred (naming ``n``), or ``eta`` is too small for the
+///     law's settling bound (ptc-core's message).
+/// TypeError
+///     If ``law`` or ``post_law`` is not a law or a callable, naming it.
+///
+/// Examples
+/// --------
+/// >>> import ptc
+/// >>> gain = ptc.TimeBaseGenerator(tc=10.0, alpha=1.0, eta=1.0)
+/// >>> ctrl = ptc.PredefinedTimeController(gain, ptc.LinearLaw([21.0, 134.75, 257.25]),
+/// ...                                     ptc.LinearLaw([6.0, 11.0, 6.0]))
+/// >>> ctrl.n, ctrl.switch_times
+/// (3, (0.0, 10.0))
+/// >>> ctrl.control(20.0, [1.0, 0.0, 0.0])
+/// -6.0
 #[pyclass(frozen, module = "ptc", name = "PredefinedTimeController")]
 pub struct PyPredefinedTimeController {
     inner: Arc<dyn DynController>,
@@ -56,41 +96,68 @@ impl PyPredefinedTimeController {
         })
     }
 
-    /// The plant order `n`.
+    /// The plant order ``n``.
     #[getter]
     fn n(&self) -> usize {
         self.inner.n()
     }
-    /// The gain.
+    /// The gain, a :class:`TimeBaseGenerator`.
     #[getter]
     fn gain(&self, py: Python<'_>) -> Py<PyTimeBaseGenerator> {
         self.gain.clone_ref(py)
     }
-    /// The redesigned law `w_L0`.
+    /// The redesigned law ``w_L0``.
     #[getter]
     fn law(&self, py: Python<'_>) -> Py<PyAny> {
         self.law.clone_ref(py)
     }
-    /// The post-window law `w_L`.
+    /// The post-window law ``w_L``.
     #[getter]
     fn post_law(&self, py: Python<'_>) -> Py<PyAny> {
         self.post_law.clone_ref(py)
     }
-    /// The output limit, or `None` (unlimited: the largest float).
+    /// The output limit, or ``None`` (unlimited).
     #[getter]
     fn u_max(&self) -> Option<f64> {
         self.u_max
     }
 
-    /// `(t0, t0 + Tc)`: the times where the law switches.
+    /// The times ``(t0, t0 + Tc)`` where the window opens and where ``post_law`` takes over.
     #[getter]
     fn switch_times(&self, py: Python<'_>) -> (f64, f64) {
         let g = &self.gain.bind(py).get().inner;
         (g.t0(), g.t0() + g.tc())
     }
 
-    /// A new controller, equal to this one but with the window restarted at
-    /// `t0` (the class is immutable, so this one is left as it is).
+    /// Return a new controller with the window restarted at ``t0``.
+    ///
+    /// For a set-point change or a new manoeuvre: the same gain parameters,
+    /// laws, ``u_max`` and ``n``. The classes are immutable, so ``self`` is left
+    /// as it is.
+    ///
+    /// Parameters
+    /// ----------
+    /// t0 : float
+    ///     The new start time of the window.
+    ///
+    /// Returns
+    /// -------
+    /// PredefinedTimeController
+    ///     The rearmed controller.
+    ///
+    /// Raises
+    /// ------
+    /// ValueError
+    ///     If ``t0`` is not finite.
+    ///
+    /// Examples
+    /// --------
+    /// >>> import ptc
+    /// >>> ctrl = ptc.examples.linear()
+    /// >>> ctrl.rearm(5.0).switch_times
+    /// (5.0, 15.0)
+    /// >>> ctrl.switch_times
+    /// (0.0, 10.0)
     fn rearm(slf: &Bound<'_, Self>, t0: f64) -> PyResult<Self> {
         let py = slf.py();
         let s = slf.get();
@@ -104,7 +171,38 @@ impl PyPredefinedTimeController {
         )
     }
 
-    /// `z = Q^-1 Omega(t)^-1 x` in the window, `x` outside it.
+    /// Compute the coordinates ``z`` in which the law is evaluated.
+    ///
+    /// ``z = Q^-1 Omega(t)^-1 x`` inside the window ``[t0, t0 + Tc)`` (with
+    /// ``Omega^-1 x = (x_1, x_2/kappa, ..., x_n/kappa^(n-1))`` and ``Q^-1`` as
+    /// :func:`q_inverse` gives it), ``z = x`` outside it.
+    ///
+    /// Parameters
+    /// ----------
+    /// t : float or array_like
+    ///     A time, or times of shape ``(m,)``.
+    /// x : array_like
+    ///     A state of shape ``(n,)``, or states of shape ``(m, n)``.
+    ///
+    /// Returns
+    /// -------
+    /// numpy.ndarray
+    ///     Shape ``(n,)`` for one ``t`` and one ``x``, else ``(m, n)`` (a length-1
+    ///     side broadcasts).
+    ///
+    /// Raises
+    /// ------
+    /// ValueError
+    ///     If a shape does not fit, naming ``t`` or ``x``.
+    /// TypeError
+    ///     If ``t`` or ``x`` is not real, naming it.
+    ///
+    /// Examples
+    /// --------
+    /// >>> import ptc
+    /// >>> ctrl = ptc.examples.linear()
+    /// >>> ctrl.z_coordinates(20.0, [1.0, 2.0, 3.0]).tolist()
+    /// [1.0, 2.0, 3.0]
     fn z_coordinates<'py>(
         &self,
         t: &Bound<'py, PyAny>,
@@ -114,7 +212,40 @@ impl PyPredefinedTimeController {
         z_coordinates(g, self.inner.n(), t, x)
     }
 
-    /// `u(t, x)`.
+    /// Compute the control ``u(t, x)``.
+    ///
+    /// A batch of 4096 or more rows with native laws releases the GIL (other
+    /// Python threads run meanwhile) and is computed in chunks of 65536, checking
+    /// for Ctrl-C between them.
+    ///
+    /// Parameters
+    /// ----------
+    /// t : float or array_like
+    ///     A time, or times of shape ``(m,)``.
+    /// x : array_like
+    ///     A state of shape ``(n,)``, or states of shape ``(m, n)``.
+    ///
+    /// Returns
+    /// -------
+    /// float or numpy.ndarray
+    ///     A float for one ``t`` and one ``x``, else an array of shape ``(m,)``
+    ///     (a length-1 side broadcasts).
+    ///
+    /// Raises
+    /// ------
+    /// ValueError
+    ///     If a shape does not fit, naming ``t`` or ``x``.
+    /// TypeError
+    ///     If ``t`` or ``x`` is not real, naming it.
+    /// KeyboardInterrupt
+    ///     On Ctrl-C during a long batch.
+    ///
+    /// Examples
+    /// --------
+    /// >>> import ptc
+    /// >>> ctrl = ptc.examples.linear()
+    /// >>> ctrl.control([20.0, 30.0], [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]).tolist()
+    /// [-6.0, -11.0]
     fn control<'py>(
         &self,
         t: &Bound<'py, PyAny>,
@@ -123,7 +254,36 @@ impl PyPredefinedTimeController {
         control(self.inner.as_ref(), t, x, || self.has_python_law(t.py()))
     }
 
-    /// `u(t, x)` with what led to it.
+    /// Compute ``u(t, x)`` together with what led to it.
+    ///
+    /// Parameters
+    /// ----------
+    /// t : float or array_like
+    ///     A time, or times of shape ``(m,)``.
+    /// x : array_like
+    ///     A state of shape ``(n,)``, or states of shape ``(m, n)``.
+    ///
+    /// Returns
+    /// -------
+    /// dict
+    ///     Keys ``u``, ``phase``, ``kappa``, ``tau``, ``upsilon``,
+    ///     ``kappa_saturated``, ``output_saturated``, ``nan_fallback`` and
+    ///     ``non_finite_state``: floats, str and bools for one sample, arrays for
+    ///     a batch.
+    ///
+    /// Raises
+    /// ------
+    /// ValueError
+    ///     If a shape does not fit, naming ``t`` or ``x``.
+    /// TypeError
+    ///     If ``t`` or ``x`` is not real, naming it.
+    ///
+    /// Examples
+    /// --------
+    /// >>> import ptc
+    /// >>> d = ptc.examples.linear().diagnostics(20.0, [1.0, 0.0, 0.0])
+    /// >>> d["phase"], d["u"], d["kappa"]
+    /// ('after', -6.0, 1.0)
     fn diagnostics<'py>(
         &self,
         t: &Bound<'py, PyAny>,

@@ -10,50 +10,49 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-/// `eta = 1 - exp(-alpha t_f)`.
+/// The native :func:`ptc.design.eta` (use that function; it documents the formula).
 #[pyfunction]
 #[pyo3(signature = (alpha, t_f))]
 fn design_eta(alpha: f64, t_f: f64) -> PyResult<f64> {
     design::eta(alpha, t_f).map_err(core_err)
 }
 
-/// `(exp(alpha t_f) - 1) / (alpha tc)`, or `None` for `t_f = inf`.
+/// The native :func:`ptc.design.gain_bound` (use that function; it documents the formula).
 #[pyfunction]
 #[pyo3(signature = (tc, alpha, t_f))]
 fn design_gain_bound(tc: f64, alpha: f64, t_f: f64) -> PyResult<Option<f64>> {
     design::gain_bound(tc, alpha, t_f).map_err(core_err)
 }
 
-/// `(tc / eta)(1 - exp(-alpha t_hat))`.
+/// The native :func:`ptc.design.least_ubst` (use that function; it documents the formula).
 #[pyfunction]
 #[pyo3(signature = (tc, alpha, t_f, t_hat))]
 fn design_least_ubst(tc: f64, alpha: f64, t_f: f64, t_hat: f64) -> PyResult<f64> {
     design::least_ubst(tc, alpha, t_f, t_hat).map_err(core_err)
 }
 
-/// `tc - least_ubst(tc, alpha, t_f, t_hat)`.
+/// The native :func:`ptc.design.slack` (use that function; it documents the formula).
 #[pyfunction]
 #[pyo3(signature = (tc, alpha, t_f, t_hat))]
 fn design_slack(tc: f64, alpha: f64, t_f: f64, t_hat: f64) -> PyResult<f64> {
     design::slack(tc, alpha, t_f, t_hat).map_err(core_err)
 }
 
-/// The largest `alpha` whose gain bound stays within `budget`.
+/// The native :func:`ptc.design.alpha_for_gain_budget` (use that function; it documents the formula).
 #[pyfunction]
 #[pyo3(signature = (tc, t_f, budget))]
 fn design_alpha_for_gain_budget(tc: f64, t_f: f64, budget: f64) -> PyResult<f64> {
     design::alpha_for_gain_budget(tc, t_f, budget).map_err(core_err)
 }
 
-/// The smallest `alpha` whose slack is at most `target`.
+/// The native :func:`ptc.design.alpha_for_slack` (use that function; it documents the formula).
 #[pyfunction]
 #[pyo3(signature = (tc, t_f, t_hat, target))]
 fn design_alpha_for_slack(tc: f64, t_f: f64, t_hat: f64, target: f64) -> PyResult<f64> {
     design::alpha_for_slack(tc, t_f, t_hat, target).map_err(core_err)
 }
 
-/// `Δ* = sup{Δ: ρ(Φ(Δ) + Γ(Δ) gᵀ) < 1 on (0, Δ]}` of the linear base loop
-/// `υ = g · y` (`∞`: stable on the whole grid).
+/// The native :func:`ptc.design.critical_period_linear` (use that function; it documents the formula).
 #[pyfunction]
 #[pyo3(signature = (g))]
 fn design_critical_period_linear(g: Vec<f64>) -> PyResult<f64> {
@@ -68,7 +67,7 @@ fn design_critical_period_linear(g: Vec<f64>) -> PyResult<f64> {
     go!(1, 2, 3, 4, 5, 6, 7, 8)
 }
 
-/// `K = safety · Δ* / h`.
+/// The native :func:`ptc.design.kappa_cap` (use that function; it documents the formula).
 #[pyfunction]
 #[pyo3(signature = (delta_star, h, safety))]
 fn design_kappa_cap(delta_star: f64, h: f64, safety: f64) -> PyResult<f64> {
@@ -89,8 +88,7 @@ fn design_dict<'py>(py: Python<'py>, d: &SampledDesign) -> PyResult<Bound<'py, P
     Ok(out)
 }
 
-/// The sampling-aware design of a paper example's explicit loop
-/// (`ptc_core::design::sampled::design`), as a dict.
+/// The native :func:`ptc.design.sampled` (use that function; it documents the formula).
 #[pyfunction]
 #[pyo3(signature = (example, h, safety, noise, ball, radius, disturbance, horizon, max_samples))]
 #[allow(clippy::too_many_arguments)]

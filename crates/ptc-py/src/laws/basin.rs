@@ -9,7 +9,41 @@ use ptc_sim::dynamic::{LawSource, LawSpec};
 use pyo3::prelude::*;
 use pyo3::types::PyType;
 
-/// The Basin et al. homogeneous fixed-time law, time-scaled by `rho`.
+/// The Basin et al. homogeneous fixed-time law, time-scaled by ``rho`` (Corollary 4).
+///
+/// ``g_i(s) = sig(s, (n - n eps1)/(n - (i-1) eps1)) + sig(s, (n + n eps2)/(n + (i-1) eps2))``,
+/// ``w(z) = rho^n (-k_n g_1(z_1) - ... - k_1 g_n(rho^-(n-1) z_n))``
+/// (docs/method.md §5, typo T2 corrected). Called as ``law(x, kappa=1.0)``:
+/// ``x`` of shape ``(n,)`` gives a float, ``(m, n)`` an array of shape ``(m,)``.
+///
+/// Parameters
+/// ----------
+/// k : array_like
+///     The gains ``(k_1, ..., k_n)``, Hurwitz as for :class:`LinearLaw`.
+/// eps1 : float
+///     ``0 < eps1 < 1``.
+/// eps2 : float
+///     ``eps2 > 0``.
+/// rho : float, default 1.0
+///     ``rho > 0``, the time scaling of the law.
+/// t_bbf : float, optional
+///     The unscaled law's UBST ``T_BBF``, giving ``settling_bound = t_bbf / rho``.
+///
+/// Raises
+/// ------
+/// ValueError
+///     If a parameter is out of its range (ptc-core's message names it).
+/// TypeError
+///     If ``k`` is not a 1-d sequence of real numbers, naming ``k``.
+///
+/// Examples
+/// --------
+/// >>> import ptc
+/// >>> law = ptc.BasinLaw([3.0, 3.0, 1.0], 3 / 22, 3 / 18, rho=2.0, t_bbf=578.38)
+/// >>> law.settling_bound
+/// 289.19
+/// >>> law([0.0, 0.0, 0.0])
+/// 0.0
 #[pyclass(frozen, module = "ptc", name = "BasinLaw")]
 pub struct PyBasinLaw {
     k: Vec<f64>,
@@ -55,37 +89,37 @@ impl PyBasinLaw {
         })
     }
 
-    /// The gains `(k_1, ..., k_n)`.
+    /// The gains ``(k_1, ..., k_n)``.
     #[getter]
     fn k<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
         self.k.clone().into_pyarray(py)
     }
-    /// `eps1`.
+    /// The exponent parameter ``eps1``, ``0 < eps1 < 1``.
     #[getter]
     fn eps1(&self) -> f64 {
         self.eps1
     }
-    /// `eps2`.
+    /// The exponent parameter ``eps2 > 0``.
     #[getter]
     fn eps2(&self) -> f64 {
         self.eps2
     }
-    /// `rho`.
+    /// The time scaling ``rho > 0``.
     #[getter]
     fn rho(&self) -> f64 {
         self.rho
     }
-    /// `T_BBF`, the unscaled law's UBST, if given.
+    /// ``T_BBF``, the unscaled law's UBST, or ``None`` when not given.
     #[getter]
     fn t_bbf(&self) -> Option<f64> {
         self.t_bbf
     }
-    /// The order `n`.
+    /// The order ``n``.
     #[getter]
     fn n(&self) -> usize {
         self.k.len()
     }
-    /// `T_BBF / rho`, if `T_BBF` was given.
+    /// The settling bound ``T_BBF / rho``, or ``None`` without ``t_bbf``.
     #[getter]
     fn settling_bound(&self) -> Option<f64> {
         self.t_bbf.map(|t| t / self.rho)

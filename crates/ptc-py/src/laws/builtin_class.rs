@@ -9,14 +9,39 @@ use ptc_sim::dynamic::LawSource;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple, PyType};
 
-/// A built-in law `w(z, κ)` given by its kind (a `LawSpec` tag such as
-/// `"bhat_bernstein"`) and its parameters as keywords, e.g.
-/// `BuiltinLaw("bhat_bernstein", a=0.5)`.
+/// A built-in law ``w(z, kappa)`` by its kind and parameters: the base of the classes of :mod:`ptc.laws`.
 ///
-/// Python subclasses give each law a typed constructor taking the
-/// parameters by their names; `repr` and pickling rely on that:
-/// `repr` is `ClassName(p=v, ...)` and unpickling calls
-/// `ClassName(**params)`.
+/// ``BuiltinLaw("bhat_bernstein", a=0.5)`` is the law of kind
+/// ``"bhat_bernstein"`` (the ``kind`` of the ``ptc`` command's ``[law]``
+/// table) with parameter ``a``. A subclass gives the law a constructor taking
+/// the parameters by name: ``repr`` writes ``ClassName(p=v, ...)`` and
+/// unpickling calls ``ClassName(**params)``. Called as ``law(x, kappa=1.0)``:
+/// ``x`` of shape ``(n,)`` gives a float, ``(m, n)`` an array of shape ``(m,)``.
+///
+/// Parameters
+/// ----------
+/// kind : str
+///     The law kind, e.g. ``"bhat_bernstein"``.
+/// **params
+///     The law's parameters: real numbers, 1-d sequences of them, strings or
+///     ``None``.
+///
+/// Raises
+/// ------
+/// ValueError
+///     For an unknown ``kind`` (naming ``kind``), or a value the law rejects
+///     (ptc-core's message).
+/// TypeError
+///     For an unknown or missing parameter, or one of the wrong type, naming it.
+///
+/// Examples
+/// --------
+/// >>> import ptc
+/// >>> law = ptc.BuiltinLaw("bhat_bernstein", a=0.5)
+/// >>> law.kind, law.n, law.params
+/// ('bhat_bernstein', 2, {'a': 0.5})
+/// >>> law([1.0, 0.0]) < 0.0
+/// True
 #[pyclass(subclass, frozen, module = "ptc", name = "BuiltinLaw")]
 pub struct PyBuiltinLaw {
     kind: String,
@@ -55,7 +80,7 @@ impl PyBuiltinLaw {
         })
     }
 
-    /// The law kind, e.g. `"bhat_bernstein"`.
+    /// The law kind, e.g. ``"bhat_bernstein"``.
     #[getter]
     fn kind(&self) -> &str {
         &self.kind
@@ -71,14 +96,13 @@ impl PyBuiltinLaw {
         Ok(d)
     }
 
-    /// The order `n`.
+    /// The order ``n``.
     #[getter]
     fn n(&self) -> usize {
         self.law.n()
     }
 
-    /// The uniform bound `T_f` of the settling time, `None` if the law has
-    /// none.
+    /// The uniform bound ``T_f`` of the settling time, ``None`` if the law has none.
     #[getter]
     fn settling_bound(&self) -> Option<f64> {
         self.law.settling_bound()

@@ -9,7 +9,34 @@ use ptc_sim::dynamic::{LawSource, LawSpec};
 use pyo3::prelude::*;
 use pyo3::types::PyType;
 
-/// Linear state feedback `w(z) = -k_n z_1 - ... - k_1 z_n`.
+/// Linear state feedback ``w(z) = -k_n z_1 - ... - k_1 z_n``.
+///
+/// The order is ``n = len(k)``, from 1 to ``N_MAX``; it settles
+/// asymptotically, so a redesigned controller with it needs ``eta = 1``.
+/// Called as ``law(x, kappa=1.0)``: ``x`` of shape ``(n,)`` gives a float,
+/// ``(m, n)`` an array of shape ``(m,)``.
+///
+/// Parameters
+/// ----------
+/// k : array_like
+///     The gains ``(k_1, ..., k_n)``: ``s^n + k_1 s^(n-1) + ... + k_n`` must
+///     be Hurwitz.
+///
+/// Raises
+/// ------
+/// ValueError
+///     If the polynomial is not Hurwitz or ``n`` is out of range.
+/// TypeError
+///     If ``k`` is not a 1-d sequence of real numbers, naming ``k``.
+///
+/// Examples
+/// --------
+/// >>> import ptc
+/// >>> law = ptc.LinearLaw([6.0, 11.0, 6.0])
+/// >>> law([1.0, 0.0, 0.0])
+/// -6.0
+/// >>> law.n
+/// 3
 #[pyclass(frozen, module = "ptc", name = "LinearLaw")]
 pub struct PyLinearLaw {
     k: Vec<f64>,
@@ -32,19 +59,19 @@ impl PyLinearLaw {
         Ok(Self { k, law })
     }
 
-    /// The gains `(k_1, ..., k_n)`.
+    /// The gains ``(k_1, ..., k_n)``.
     #[getter]
     fn k<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
         self.k.clone().into_pyarray(py)
     }
 
-    /// The order `n`.
+    /// The order ``n``.
     #[getter]
     fn n(&self) -> usize {
         self.k.len()
     }
 
-    /// `None`: the linear law settles asymptotically.
+    /// ``None``: the linear law settles asymptotically.
     #[getter]
     fn settling_bound(&self) -> Option<f64> {
         None

@@ -14,7 +14,39 @@ use pyo3::prelude::*;
 use pyo3::types::PyType;
 use std::sync::Arc;
 
-/// A user law: a Python callable `func(z, kappa) -> float`.
+/// A user law: a Python callable ``func(z, kappa) -> float``.
+///
+/// ``z`` is a float64 array of shape ``(n,)``. Slow (one Python call and one
+/// array per evaluation): for prototyping. An exception raised by ``func``
+/// propagates unchanged out of the call that evaluated the law. A plain
+/// callable passed as a law is wrapped as ``PythonLaw(func)``. Called as
+/// ``law(x, kappa=1.0)``: ``x`` of shape ``(n,)`` gives a float, ``(m, n)`` an
+/// array of shape ``(m,)``.
+///
+/// Parameters
+/// ----------
+/// func : callable
+///     ``func(z, kappa) -> float``.
+/// settling_bound : float, optional
+///     The declared uniform settling bound ``T_f`` (in ``tau``); without it a
+///     redesigned controller needs ``eta = 1``.
+/// n : int, optional
+///     The declared order (``None``: any order).
+///
+/// Raises
+/// ------
+/// TypeError
+///     If ``func`` is not callable, naming ``func``.
+/// ValueError
+///     If ``settling_bound`` is not positive and finite, or ``n`` is out of
+///     range.
+///
+/// Examples
+/// --------
+/// >>> import ptc
+/// >>> law = ptc.PythonLaw(lambda z, kappa: -z[0] - 2.0 * z[1], n=2)
+/// >>> law([1.0, 1.0])
+/// -3.0
 #[pyclass(frozen, module = "ptc", name = "PythonLaw")]
 pub struct PyPythonLaw {
     func: Py<PyAny>,
@@ -53,17 +85,17 @@ impl PyPythonLaw {
         })
     }
 
-    /// The callable.
+    /// The callable ``func(z, kappa)``.
     #[getter]
     fn func(&self, py: Python<'_>) -> Py<PyAny> {
         self.func.clone_ref(py)
     }
-    /// The declared settling bound `T_f` (in tau), or `None`.
+    /// The declared settling bound ``T_f`` (in tau), or ``None``.
     #[getter]
     fn settling_bound(&self) -> Option<f64> {
         self.settling_bound
     }
-    /// The declared order, or `None` (any order).
+    /// The declared order, or ``None`` (any order).
     #[getter]
     fn n(&self) -> Option<usize> {
         self.n

@@ -24,7 +24,13 @@ pub fn plant_err(e: PlantError) -> PyErr {
     }
 }
 
-/// A plant: what `ptc.plants` builds (see there for each kind).
+/// A plant the simulators run; build one with :mod:`ptc.plants`.
+///
+/// Examples
+/// --------
+/// >>> from ptc import _ptc
+/// >>> _ptc.Plant.chain().kind
+/// 'chain'
 #[pyclass(frozen, module = "ptc._ptc", name = "Plant")]
 pub struct PyPlant {
     /// The validated plant.
@@ -33,7 +39,12 @@ pub struct PyPlant {
 
 #[pymethods]
 impl PyPlant {
-    /// The chain of integrators `x_n' = u + delta` (what `plant=None` runs).
+    /// Build the chain of integrators ``x_n' = u + delta`` (what ``plant=None`` runs).
+    ///
+    /// Returns
+    /// -------
+    /// Plant
+    ///     The chain plant, of any order.
     #[staticmethod]
     fn chain() -> Self {
         Self {
@@ -41,8 +52,24 @@ impl PyPlant {
         }
     }
 
-    /// `x' = A x + b (u + delta)`; `a` is `n` rows of `n` values, `b` has `n`;
-    /// the pair must be controllable and well conditioned.
+    /// Build the linear plant ``x' = A x + b (u + delta)``.
+    ///
+    /// Parameters
+    /// ----------
+    /// a : sequence of sequence of float
+    ///     ``A``: ``n`` rows of ``n`` values.
+    /// b : sequence of float
+    ///     ``b``: ``n`` values.
+    ///
+    /// Returns
+    /// -------
+    /// Plant
+    ///     The plant.
+    ///
+    /// Raises
+    /// ------
+    /// ValueError
+    ///     If the pair is not controllable or badly conditioned, naming ``a`` or ``b``.
     #[staticmethod]
     fn linear(a: Vec<Vec<f64>>, b: Vec<f64>) -> PyResult<Self> {
         Ok(Self {
@@ -50,7 +77,22 @@ impl PyPlant {
         })
     }
 
-    /// The DC motor of the worked example; `None` takes the example's value.
+    /// Build the DC motor of the worked example (:func:`ptc.plants.dc_motor`).
+    ///
+    /// Parameters
+    /// ----------
+    /// resistance, inductance, inertia, friction, torque_constant, back_emf_constant : float, optional
+    ///     The physical parameters; ``None`` takes the example's value.
+    ///
+    /// Returns
+    /// -------
+    /// Plant
+    ///     The plant.
+    ///
+    /// Raises
+    /// ------
+    /// ValueError
+    ///     If a parameter is not positive and finite, naming it.
     #[staticmethod]
     #[pyo3(signature = (resistance=None, inductance=None, inertia=None, friction=None,
         torque_constant=None, back_emf_constant=None))]
@@ -76,7 +118,22 @@ impl PyPlant {
         })
     }
 
-    /// The damped pendulum of the worked example; `None` takes the example's value.
+    /// Build the damped pendulum of the worked example (:func:`ptc.plants.pendulum`).
+    ///
+    /// Parameters
+    /// ----------
+    /// mass, length, damping, gravity : float, optional
+    ///     The physical parameters; ``None`` takes the example's value.
+    ///
+    /// Returns
+    /// -------
+    /// Plant
+    ///     The plant.
+    ///
+    /// Raises
+    /// ------
+    /// ValueError
+    ///     If a parameter is out of its range, naming it.
     #[staticmethod]
     #[pyo3(signature = (mass=None, length=None, damping=None, gravity=None))]
     fn pendulum(
@@ -97,8 +154,24 @@ impl PyPlant {
         })
     }
 
-    /// The two-link planar arm of the worked example; `None` takes the
-    /// example's value.
+    /// Build the two-link planar arm of the worked example (:func:`ptc.plants.two_link_arm`).
+    ///
+    /// Parameters
+    /// ----------
+    /// masses, lengths, centers, inertias : tuple of float, optional
+    ///     The links' parameters, one per link; ``None`` takes the example's value.
+    /// gravity : float, optional
+    ///     The gravity; ``None`` takes the example's value.
+    ///
+    /// Returns
+    /// -------
+    /// Plant
+    ///     The plant, of two chains.
+    ///
+    /// Raises
+    /// ------
+    /// ValueError
+    ///     If a parameter is out of its range, naming it.
     #[staticmethod]
     #[pyo3(signature = (masses=None, lengths=None, centers=None, inertias=None, gravity=None))]
     fn two_link_arm(
@@ -121,8 +194,29 @@ impl PyPlant {
         })
     }
 
-    /// `x_i' = x_{i+1}`, `x_n' = f(t, x) + g(t, x)(u + delta)` with Python
-    /// callables `f` and `g` of order `n` and the declared `g_min > 0`.
+    /// Build the normal-form plant ``x_i' = x_{i+1}``, ``x_n' = f(t, x) + g(t, x)(u + delta)``.
+    ///
+    /// Parameters
+    /// ----------
+    /// f, g : callable
+    ///     Python callables ``(t, x) -> float``.
+    /// g_min : float
+    ///     The declared lower bound ``g_min > 0`` of ``g``.
+    /// n : int
+    ///     The order.
+    ///
+    /// Returns
+    /// -------
+    /// Plant
+    ///     The plant.
+    ///
+    /// Raises
+    /// ------
+    /// TypeError
+    ///     If ``f`` or ``g`` is not callable, naming it.
+    /// ValueError
+    ///     If ``g_min`` is not positive and finite (naming ``g_min``), or ``n`` is
+    ///     out of range.
     #[staticmethod]
     fn normal_form(
         f: &Bound<'_, PyAny>,
@@ -154,14 +248,13 @@ impl PyPlant {
         })
     }
 
-    /// The plant's kind: `"chain"`, `"linear"`, `"dc_motor"`, `"pendulum"`,
-    /// `"two_link_arm"` or `"normal_form"`.
+    /// The plant's kind: ``"chain"``, ``"linear"``, ``"dc_motor"``, ``"pendulum"``, ``"two_link_arm"`` or ``"normal_form"``.
     #[getter]
     fn kind(&self) -> &'static str {
         self.built.name()
     }
 
-    /// The order of each chain (`None` for the chain plant: any).
+    /// The order of each chain (``None`` for the chain plant: any).
     #[getter]
     fn n(&self) -> Option<usize> {
         self.built.chain_order()

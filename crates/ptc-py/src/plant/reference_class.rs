@@ -8,7 +8,13 @@ use ptc_sim::dynamic::{BuiltReference, ReferenceSpec};
 use pyo3::prelude::*;
 use std::sync::Arc;
 
-/// A reference `r(t)` with its derivatives: what `ptc.references` builds.
+/// A reference ``r(t)`` with its derivatives: what :mod:`ptc.references` builds.
+///
+/// Examples
+/// --------
+/// >>> from ptc import _ptc
+/// >>> type(_ptc.Reference.polynomial([1.0])).__name__
+/// 'Reference'
 #[pyclass(frozen, module = "ptc._ptc", name = "Reference")]
 pub struct PyReference {
     /// The validated reference.
@@ -17,7 +23,32 @@ pub struct PyReference {
 
 #[pymethods]
 impl PyReference {
-    /// `r = amplitude sin(omega t + phase)`.
+    /// Build the reference ``r = amplitude sin(omega t + phase)``.
+    ///
+    /// Parameters
+    /// ----------
+    /// amplitude : float
+    ///     The amplitude.
+    /// omega : float
+    ///     The angular frequency.
+    /// phase : float, default 0.0
+    ///     The phase.
+    ///
+    /// Returns
+    /// -------
+    /// Reference
+    ///     The reference.
+    ///
+    /// Raises
+    /// ------
+    /// ValueError
+    ///     If a parameter is not finite, naming it.
+    ///
+    /// Examples
+    /// --------
+    /// >>> from ptc.references import Reference
+    /// >>> type(Reference.sine(1.0, 2.0)).__name__
+    /// 'Reference'
     #[staticmethod]
     #[pyo3(signature = (amplitude, omega, phase=0.0))]
     fn sine(amplitude: f64, omega: f64, phase: f64) -> PyResult<Self> {
@@ -31,7 +62,33 @@ impl PyReference {
         })
     }
 
-    /// `r = sum_j coeffs[j] (t - t0)^j`.
+    /// Build the reference ``r = sum_j coeffs[j] (t - t0)^j``.
+    ///
+    /// Parameters
+    /// ----------
+    /// coeffs : sequence of float
+    ///     The coefficients, constant term first.
+    /// t0 : float, default 0.0
+    ///     The time origin.
+    ///
+    /// Returns
+    /// -------
+    /// Reference
+    ///     The reference.
+    ///
+    /// Raises
+    /// ------
+    /// ValueError
+    ///     If a coefficient is not finite or there is none.
+    ///
+    /// Examples
+    /// --------
+    /// >>> import ptc
+    /// >>> from ptc.references import Reference
+    /// >>> r = ptc.simulate(ptc.examples.linear(), [0.0, 0.0, 0.0], 12.0,
+    /// ...                  reference=Reference.polynomial([1.0]))
+    /// >>> round(float(r.x[-1, 0]), 6)
+    /// 1.0
     #[staticmethod]
     #[pyo3(signature = (coeffs, t0=0.0))]
     fn polynomial(coeffs: Vec<f64>, t0: f64) -> PyResult<Self> {
@@ -41,7 +98,28 @@ impl PyReference {
         })
     }
 
-    /// A Python callable `r(t) -> [r, r', ..., r^(n)]`.
+    /// Wrap a Python callable ``r(t) -> [r, r', ..., r^(n)]`` as a reference.
+    ///
+    /// Parameters
+    /// ----------
+    /// func : callable
+    ///     ``func(t)`` giving ``r`` and its first ``n`` derivatives.
+    ///
+    /// Returns
+    /// -------
+    /// Reference
+    ///     The reference.
+    ///
+    /// Raises
+    /// ------
+    /// TypeError
+    ///     If ``func`` is not callable, naming ``reference``.
+    ///
+    /// Examples
+    /// --------
+    /// >>> from ptc.references import Reference
+    /// >>> type(Reference.callable(lambda t: [0.0, 0.0, 0.0])).__name__
+    /// 'Reference'
     #[staticmethod]
     fn callable(func: &Bound<'_, PyAny>) -> PyResult<Self> {
         if !func.is_callable() {
@@ -57,7 +135,24 @@ impl PyReference {
         })
     }
 
-    /// One reference per chain of a plant with several.
+    /// Combine one reference per chain of a plant with several.
+    ///
+    /// Parameters
+    /// ----------
+    /// chains : sequence of Reference
+    ///     One reference per chain.
+    ///
+    /// Returns
+    /// -------
+    /// Reference
+    ///     The combined reference.
+    ///
+    /// Examples
+    /// --------
+    /// >>> from ptc.references import Reference
+    /// >>> one = Reference.polynomial([0.5])
+    /// >>> type(Reference.per_chain([one, one])).__name__
+    /// 'Reference'
     #[staticmethod]
     fn per_chain(chains: Vec<PyRef<'_, PyReference>>) -> Self {
         Self {

@@ -10,7 +10,37 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyType;
 
-/// A built-in disturbance `delta(t)` (see `ptc.disturbance`).
+/// A built-in matched disturbance ``delta(t)``, evaluated natively by the simulators.
+///
+/// Build one with the :mod:`ptc.disturbance` functions (``zero()``,
+/// ``sine(amplitude, period, phase=0.0)``, ``constant(value)``,
+/// ``random(bound, interval, seed)``, ``square(amplitude, period, phase=0.0)``,
+/// ``piecewise_constant(bound, interval, seed)``) or a family's ``members``.
+/// Callable as ``d(t)``, picklable, comparable, hashable; the repr rebuilds it.
+///
+/// Parameters
+/// ----------
+/// kind : str
+///     ``"zero"``, ``"sine"``, ``"constant"``, ``"random"``, ``"square"`` or
+///     ``"piecewise_constant"``.
+/// params : sequence of float
+///     The kind's parameters, in the order of its :mod:`ptc.disturbance`
+///     function.
+/// seed : int, default 0
+///     The seed of ``"random"`` and ``"piecewise_constant"``.
+///
+/// Raises
+/// ------
+/// ValueError
+///     For an unknown kind or a wrong number of parameters (naming ``kind``),
+///     or an invalid parameter value.
+///
+/// Examples
+/// --------
+/// >>> import ptc
+/// >>> d = ptc.Disturbance("constant", [0.5])
+/// >>> d(3.0), d.bound, d.kind
+/// (0.5, 0.5, 'constant')
 #[pyclass(frozen, module = "ptc", name = "Disturbance")]
 pub struct PyDisturbance {
     inner: BuiltinDisturbance,
@@ -105,8 +135,7 @@ impl PyDisturbance {
         Ok(Self { inner })
     }
 
-    /// The kind: ``"zero"``, ``"sine"``, ``"constant"``, ``"random"``,
-    /// ``"square"`` or ``"piecewise_constant"``.
+    /// The kind: ``"zero"``, ``"sine"``, ``"constant"``, ``"random"``, ``"square"`` or ``"piecewise_constant"``.
     #[getter]
     fn kind(&self) -> &'static str {
         self.kind_params().0
@@ -217,11 +246,13 @@ pub fn disturbance_of(obj: Option<&Bound<'_, PyAny>>) -> PyResult<SimDisturbance
     }
 }
 
-/// Members of a disturbance family (`ptc.disturbance.Family`): `kind`
-/// `"sines"` (`bound`, frequencies `[a, b]`), `"square"` (`bound`, periods
-/// `[a, b]`) or `"piecewise_constant"` (`bound`, interval `a`; `b`
-/// unused); with `points` (rows in the unit cube), the members at those
-/// points, else the first `count` members for `seed`.
+/// Members of a disturbance family (use :class:`ptc.disturbance.Family`).
+///
+/// ``kind`` ``"sines"`` (``bound``, frequencies ``[a, b]``), ``"square"``
+/// (``bound``, periods ``[a, b]``) or ``"piecewise_constant"`` (``bound``,
+/// interval ``a``; ``b`` unused); with ``points`` (rows in the unit cube),
+/// the members at those points, else the first ``count`` members for
+/// ``seed``.
 #[pyfunction]
 #[pyo3(signature = (kind, bound, a, b, count, seed, points=None))]
 fn _family_members(

@@ -44,9 +44,25 @@ fn state_arg(obj: &Bound<'_, PyAny>, name: &str, n: usize) -> PyResult<Vec<f64>>
     Ok(v)
 }
 
-/// One closed-loop run; the dict is turned into a `ptc.SimulationResult`
-/// by `ptc.simulate`, which passes every argument (the defaults are
-/// written there only).
+/// One closed-loop run as a dict (use :func:`ptc.simulate`, which has the
+/// defaults and passes every argument; the dict becomes a
+/// ``ptc.SimulationResult``).
+///
+/// A run with native laws and disturbance releases the GIL and goes on a
+/// worker thread while the calling thread checks for signals every 50 ms:
+/// Ctrl-C cancels it (``KeyboardInterrupt``).
+///
+/// ``divergence_bound`` (sampled mode only; ``ValueError`` with
+/// ``mode="continuous"``, or when not ``> 0``): a sampled run stops as
+/// diverged at the first sample with a state component beyond it or not
+/// finite, or with the law's value overflowed (``None``: ``1e12 * max(1,
+/// max_i |x0_i|)``). The dict's ``"divergence"`` is then a dict of the
+/// fields of :class:`ptc.Divergence` (``reason`` one of ``"beyond_bound"``,
+/// ``"non_finite_state"``, ``"control_overflow"``, ``"state_overflow"``; ``component`` 0-based or
+/// ``None``; ``x`` an array; ``message``), and ``None`` otherwise.
+///
+/// ``method``: ``"auto"``, ``"dopri5"`` or ``"dop853"`` (``ValueError``
+/// naming ``method`` otherwise).
 #[pyfunction]
 #[pyo3(signature = (controller, x0, t_end, disturbance, mode, h, rtol, atol, t_start,
     origin_cutoff, grid_dt, noise, u_sat, settle_eps, divergence_bound, discretization, method))]

@@ -23,9 +23,9 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use std::time::Instant;
 
-/// The settling times of many initial states; the dict is turned into a
-/// `ptc.SweepResult` by `ptc.sweep`, which passes every argument (the
-/// defaults are written there only).
+/// A sweep as a dict (use :func:`ptc.sweep`, which has the defaults and
+/// passes every argument; the dict becomes a ``ptc.SweepResult``).
+/// ``progress(done, total)`` is called with the GIL between chunks.
 #[pyfunction]
 #[pyo3(signature = (controller, x0s, t_end, disturbance, eps, ubst, threads, rtol, atol,
     origin_cutoff, mode, h, discretization, settle_eps, noise, u_sat, divergence_bound, progress,
