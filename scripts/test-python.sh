@@ -4,7 +4,9 @@
 # the compiled module (mypy's stubtest), type-checks the package (mypy --strict) and runs the
 # pytest suite (warnings are errors, see crates/ptc-py/pyproject.toml), the
 # Dask tests included (a LocalCluster of two worker processes; dask,
-# distributed and scipy are pinned below).
+# distributed and scipy are pinned below), the docstring checks (numpydoc's
+# validator, pinned below, and the Examples as doctests) and the check that
+# the stub's docstrings are the compiled module's (tools/gen_stub.py).
 #
 # Environment:
 #   PTC_VENV          the venv to create/update (default: <repo>/.venv)
@@ -27,7 +29,7 @@ py="$venv/bin/python"
 "$py" -m pip install --quiet --disable-pip-version-check \
     "maturin>=1.9,<2" "numpy>=1.24" "pytest>=8" "hypothesis>=6.100" "mypy>=1.10" \
     "matplotlib>=3.7" "pandas>=2.0" "control==0.10.2" \
-    "dask==2026.8.0" "distributed==2026.8.0" "scipy==1.17.1" "tqdm==4.70.1"
+    "dask==2026.8.0" "distributed==2026.8.0" "scipy==1.17.1" "tqdm==4.70.1" "numpydoc==1.11.0"
 
 start=$(date +%s)
 if [ "${PTC_PY_DEVELOP:-0}" = 1 ]; then
