@@ -119,3 +119,28 @@ def test_design_subnormal_inputs_are_valid_or_named() -> None:
             call()
     with pytest.raises(ValueError, match="budget"):
         design.alpha_for_gain_budget(65.0, 5e-324, 5.0)
+
+
+def test_alpha_comes_with_its_eta() -> None:
+    # for_gain_budget / for_slack: the alpha of alpha_for_* together with
+    # eta = 1 - exp(-alpha t_f) and the gain bound (exp(alpha t_f) - 1)/(alpha tc)
+    # at that alpha, computed here with math (to rounding: 1e-14 relative).
+    tc, t_f = 65.0, 15.0
+    c = design.for_gain_budget(tc, t_f, 50.0)
+    assert c.alpha == design.alpha_for_gain_budget(tc, t_f, 50.0)
+    assert c.eta == pytest.approx(-math.expm1(-c.alpha * t_f), rel=1e-14)
+    assert c.gain_bound is not None
+    assert c.gain_bound == pytest.approx(math.expm1(c.alpha * t_f) / (c.alpha * tc), rel=1e-14)
+    assert c.gain_bound == pytest.approx(50.0, rel=1e-8)
+    # The pair builds the gain whose own bound is the budget.
+    g = ptc.TimeBaseGenerator(tc, c.alpha, c.eta)
+    assert g.bound == pytest.approx(50.0, rel=1e-8)
+    s = design.for_slack(tc, t_f, 6.0, 1.0)
+    assert s.alpha == design.alpha_for_slack(tc, t_f, 6.0, 1.0)
+    assert s.eta == pytest.approx(-math.expm1(-s.alpha * t_f), rel=1e-14)
+    assert tc - (tc / s.eta) * -math.expm1(-s.alpha * 6.0) == pytest.approx(1.0, rel=1e-8)
+    assert tuple(s) == (s.alpha, s.eta, s.gain_bound)
+    with pytest.raises(ValueError, match="budget"):
+        design.for_gain_budget(10.0, 10.0, 0.5)
+    with pytest.raises(ValueError, match="target"):
+        design.for_slack(10.0, 10.0, 9.99, 5.0)

@@ -696,9 +696,9 @@ class PythonLaw:
     Examples
     --------
     >>> import ptc
-    >>> law = ptc.PythonLaw(lambda z, kappa: -z[0] - 2.0 * z[1], n=2)
+    >>> law = ptc.PythonLaw(lambda z, kappa: -3.0 * float(z.sum()), n=2)
     >>> law([1.0, 1.0])
-    -3.0
+    -6.0
     """
 
     def __new__(

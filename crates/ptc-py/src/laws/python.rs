@@ -44,9 +44,9 @@ use std::sync::Arc;
 /// Examples
 /// --------
 /// >>> import ptc
-/// >>> law = ptc.PythonLaw(lambda z, kappa: -z[0] - 2.0 * z[1], n=2)
+/// >>> law = ptc.PythonLaw(lambda z, kappa: -3.0 * float(z.sum()), n=2)
 /// >>> law([1.0, 1.0])
-/// -3.0
+/// -6.0
 #[pyclass(frozen, module = "ptc", name = "PythonLaw")]
 pub struct PyPythonLaw {
     func: Py<PyAny>,
