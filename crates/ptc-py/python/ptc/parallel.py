@@ -311,7 +311,7 @@ def run_on_client(
     ...             origin_cutoff=None, mode="continuous", h=None, discretization="explicit",
     ...             settle_eps=[], noise=None, u_sat=None, divergence_bound=None, progress=None)
     >>> from distributed import Client
-    >>> with Client(processes=False, dashboard_address=None) as client:
+    >>> with Client(processes=False, dashboard_address=":0") as client:
     ...     [part] = parallel.run_on_client(client, [args], None, 1)
     >>> part["n_failed"]
     0
