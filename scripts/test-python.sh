@@ -58,3 +58,8 @@ echo "--> pytest"
 start=$(date +%s)
 "$py" -m pytest -c "$repo/$crate/pyproject.toml" --rootdir "$repo/$crate" -q "$repo/$crate/tests"
 echo "--> pytest took $(( $(date +%s) - start )) s"
+if [ "${PTC_PY_DEVELOP:-0}" != 1 ]; then
+    # What a new user does: the README's Python blocks, verbatim, in a fresh
+    # venv with the wheel and its `all` extra.
+    "$repo/scripts/check-quickstart-python.sh" "$wheel"
+fi
