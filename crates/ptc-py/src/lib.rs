@@ -30,7 +30,7 @@
 //! ├── sim                  the simulator bindings
 //! │   ├── simulate         _simulate, result dicts
 //! │   ├── sweep            _sweep, chunked and serial sweeps
-//! │   ├── interruption     Ctrl-C: worker thread + signal polling
+//! │   ├── interruption     Ctrl-C: signal polling from the run
 //! │   ├── options          the SimOptions both take
 //! │   ├── disturbances     Disturbance class, the `disturbance` argument
 //! │   └── sim_disturbance  SimDisturbance: built-in or Python delta(t)

@@ -152,8 +152,8 @@ def interrupted_after(call: Callable[[], object], delay: float = 0.3) -> float:
 
 @pytest.mark.parametrize("dist", [None, ptc.disturbance.sine(0.5, 2.0)], ids=["exact", "dopri"])
 def test_ctrl_c_stops_a_long_sampled_run(dist: ptc.Disturbance | None) -> None:
-    # 1.2e7 samples (seconds of work, ~1 GB recorded): one native run on a
-    # worker thread, the calling thread checking for signals every 50 ms.
+    # 1.2e7 samples (seconds of work, ~1 GB recorded): one native run with
+    # the GIL released, checking for signals at most every 50 ms.
     ctrl = examples.linear()
     late = interrupted_after(
         lambda: ptc.simulate(ctrl, np.ones(3), 12.0, mode="sampled", h=1e-6, disturbance=dist)
@@ -172,8 +172,8 @@ def test_ctrl_c_stops_a_long_continuous_run() -> None:
 
 
 def test_a_short_native_run_returns_at_once() -> None:
-    # The calling thread waits in 50 ms slices, but the worker wakes it when
-    # it is done: a run of a millisecond does not take a slice.
+    # Signals are polled at most every 50 ms from within the run: a run of
+    # a millisecond does not wait for a poll.
     ctrl = examples.linear()
     secs = []
     for _ in range(5):

@@ -585,9 +585,9 @@ def _simulate(
     """One closed-loop run as a dict (use :func:`ptc.simulate`, which has the
     defaults and passes every argument).
 
-    A run with native laws and disturbance releases the GIL and goes on a
-    worker thread while the calling thread checks for signals every 50 ms:
-    Ctrl-C cancels it (``KeyboardInterrupt``).
+    A run with native laws and disturbance releases the GIL and checks for
+    signals (taking the GIL back briefly) at most every 50 ms: Ctrl-C
+    cancels it (``KeyboardInterrupt``).
 
     ``divergence_bound`` (sampled mode only; ``ValueError`` with
     ``mode="continuous"``, or when not ``> 0``): a sampled run stops as

@@ -410,8 +410,8 @@ def simulate(
     Python callable ``f(t) -> float`` (slower: the run then holds the GIL, and
     an exception raised by ``f``, ``KeyboardInterrupt`` included, propagates
     as itself; otherwise the run releases the GIL and Ctrl-C stops it with
-    ``KeyboardInterrupt`` within about 0.05 s: the calling thread checks for
-    signals while the run goes on a worker thread). ``grid_dt`` also records on a uniform grid (``result.grid``). ``settle_eps``: the
+    ``KeyboardInterrupt`` within about 0.05 s: the run checks for signals,
+    taking the GIL back briefly, at most every 0.05 s). ``grid_dt`` also records on a uniform grid (``result.grid``). ``settle_eps``: the
     thresholds of the settling times the simulator locates.
 
     Raises ``ValueError`` for a bad ``x0`` (shape, NaN or inf, naming

@@ -4,9 +4,9 @@
 //!
 //! GIL: a run whose law and disturbance are all native releases the GIL, so
 //! other Python threads run meanwhile, and stops on Ctrl-C
-//! (`interruption`: the run goes on a worker thread with a
-//! `ptc_sim::ode::CancelToken` while the calling thread checks for signals
-//! every `SIGNAL_POLL`); a run involving a Python callable holds it (each
+//! (`interruption`: the run stays on the calling thread, and its
+//! `ptc_sim::ode::CancelToken` polls for signals at most every
+//! `SIGNAL_POLL`); a run involving a Python callable holds it (each
 //! call needs it anyway), and an exception raised by the callable
 //! (`KeyboardInterrupt` included) ends the run and propagates as itself. A
 //! native sweep goes in chunks with a check for signals between them, so

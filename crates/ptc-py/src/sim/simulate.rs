@@ -12,7 +12,7 @@ use crate::sim::sim_disturbance::SimDisturbance;
 use ptc_sim::closed_loop::{Divergence, SimOptions};
 use ptc_sim::dynamic::TrajectoryOutput;
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyList};
+use pyo3::types::{PyDict, PyList, PyString};
 
 /// A trajectory as a dict of arrays.
 fn traj_dict<'py>(py: Python<'py>, tr: TrajectoryOutput) -> PyResult<Bound<'py, PyDict>> {
@@ -23,9 +23,30 @@ fn traj_dict<'py>(py: Python<'py>, tr: TrajectoryOutput) -> PyResult<Bound<'py, 
     d.set_item("u", array_out(py, tr.u, &[len])?)?;
     d.set_item("kappa", array_out(py, tr.kappa, &[len])?)?;
     d.set_item("tau", array_out(py, tr.tau, &[len])?)?;
-    d.set_item("phase", PyList::new(py, tr.phase)?)?;
-    d.set_item("mode", PyList::new(py, tr.mode)?)?;
+    d.set_item("phase", names_list(py, &tr.phase)?)?;
+    d.set_item("mode", names_list(py, &tr.mode)?)?;
     Ok(d)
+}
+
+/// A list of a run's per-step names (phases or modes: a few distinct
+/// `&'static str`s, repeated once per recorded step) holding one Python
+/// string per distinct name, shared: the same list as one new string per
+/// step, without a string allocation per step.
+fn names_list<'py>(py: Python<'py>, names: &[&'static str]) -> PyResult<Bound<'py, PyList>> {
+    let mut seen: Vec<(&'static str, Bound<'py, PyString>)> = Vec::new();
+    let mut items = Vec::with_capacity(names.len());
+    for &name in names {
+        let s = match seen.iter().find(|(k, _)| *k == name) {
+            Some((_, s)) => s.clone(),
+            None => {
+                let s = PyString::new(py, name);
+                seen.push((name, s.clone()));
+                s
+            }
+        };
+        items.push(s);
+    }
+    PyList::new(py, items)
 }
 
 /// A finite state of order `n` from argument `name`.

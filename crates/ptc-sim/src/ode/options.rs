@@ -71,8 +71,18 @@ pub const CANCEL_CHECK_INTERVAL: usize = 1024;
 /// caller. Unused (`None`, the default) it costs one predictable branch per
 /// [`CANCEL_CHECK_INTERVAL`] steps. Two tokens compare equal when they
 /// share the flag.
+///
+/// A token may also carry a poll ([`with_poll`](Self::with_poll)), asked at
+/// each check whether to stop: a run on the thread that must watch for
+/// something (Python's signal handlers run only on the main thread) looks
+/// for it itself, at the run's own check interval, without a second thread.
 #[derive(Clone, Default)]
-pub struct CancelToken(Arc<AtomicBool>);
+pub struct CancelToken {
+    /// Set by [`cancel`](Self::cancel).
+    flag: Arc<AtomicBool>,
+    /// Asked at each check while the flag is not set; `true` cancels.
+    poll: Option<Arc<dyn Fn() -> bool + Send + Sync>>,
+}
 
 impl CancelToken {
     /// A token not (yet) cancelled.
@@ -80,28 +90,49 @@ impl CancelToken {
         Self::default()
     }
 
-    /// Asks every run holding this token (or a clone) to stop.
-    pub fn cancel(&self) {
-        self.0.store(true, Ordering::Relaxed);
+    /// A token that [`is_cancelled`](Self::is_cancelled) also asks `poll`
+    /// (while not cancelled): `poll()` returning `true` cancels it. `poll`
+    /// runs on the run's thread, at the run's check interval; it may keep
+    /// its own rate (it is called every [`CANCEL_CHECK_INTERVAL`] steps).
+    pub fn with_poll(poll: impl Fn() -> bool + Send + Sync + 'static) -> Self {
+        Self {
+            flag: Arc::default(),
+            poll: Some(Arc::new(poll)),
+        }
     }
 
-    /// Whether [`cancel`](Self::cancel) was called.
+    /// Asks every run holding this token (or a clone) to stop.
+    pub fn cancel(&self) {
+        self.flag.store(true, Ordering::Relaxed);
+    }
+
+    /// Whether [`cancel`](Self::cancel) was called, or the token's poll (if
+    /// any) says to stop now (which cancels it).
     pub fn is_cancelled(&self) -> bool {
-        self.0.load(Ordering::Relaxed)
+        if self.flag.load(Ordering::Relaxed) {
+            return true;
+        }
+        match &self.poll {
+            Some(poll) if poll() => {
+                self.cancel();
+                true
+            }
+            _ => false,
+        }
     }
 }
 
 impl fmt::Debug for CancelToken {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.debug_tuple("CancelToken")
-            .field(&self.is_cancelled())
+            .field(&self.flag.load(Ordering::Relaxed))
             .finish()
     }
 }
 
 impl PartialEq for CancelToken {
     fn eq(&self, other: &Self) -> bool {
-        Arc::ptr_eq(&self.0, &other.0)
+        Arc::ptr_eq(&self.flag, &other.flag)
     }
 }
 

@@ -223,3 +223,42 @@ fn continuous_unused_token_changes_nothing() {
         assert_eq!(plain, hooked);
     }
 }
+
+#[test]
+fn a_polled_token_stops_the_run_on_its_own_thread() {
+    // The poll says stop at its third call: the run's checks before its
+    // first step and after 1024 steps pass, the one after 2048 stops it, on
+    // the run's own thread.
+    let calls = std::sync::Arc::new(std::sync::atomic::AtomicUsize::new(0));
+    let counter = std::sync::Arc::clone(&calls);
+    let token = CancelToken::with_poll(move || {
+        counter.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1 >= 3
+    });
+    let opts = Options::new()
+        .with_h_max(1e-6)
+        .with_max_steps(20_000_000)
+        .with_cancel(Some(token.clone()));
+    let mut ode = Dopri5::new(0.0, V1::new(1.0), opts).unwrap();
+    let mut f = |_t: f64, y: &V1| -y;
+    let r = ode.advance(&mut f, 10.0, &mut [], |_| ptc_sim::ode::Control::Continue);
+    let Err(OdeError::Cancelled { t, .. }) = r else {
+        panic!("expected Cancelled, got {r:?}");
+    };
+    assert_eq!(ode.stats().steps(), 2 * CANCEL_CHECK_INTERVAL);
+    assert!(t > 0.0, "{t}");
+    assert_eq!(calls.load(std::sync::atomic::Ordering::Relaxed), 3);
+    // Cancelled for good: the poll is not asked again.
+    assert!(token.is_cancelled());
+    assert_eq!(calls.load(std::sync::atomic::Ordering::Relaxed), 3);
+    assert_eq!(format!("{token:?}"), "CancelToken(true)");
+}
+
+#[test]
+fn a_poll_that_never_stops_changes_nothing() {
+    let ctrl = examples::polyakov::<f64>().unwrap();
+    let x0 = SVector::from(POLYAKOV_X0[0]);
+    let plain = simulate(&ctrl, &SINE, x0, &sim_opts(12.0, None)).unwrap();
+    let polled = CancelToken::with_poll(|| false);
+    let hooked = simulate(&ctrl, &SINE, x0, &sim_opts(12.0, Some(polled))).unwrap();
+    assert_eq!(plain, hooked);
+}
