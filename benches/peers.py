@@ -31,6 +31,7 @@ the markers `<!-- peers:begin -->` and `<!-- peers:end -->` of the given
 file with it, so the BENCHMARKS.md table is the run's output.
 """
 import argparse
+import ctypes
 import datetime
 import math
 import os
@@ -188,25 +189,53 @@ EXAMPLES = [
 PEERS = {"numbalsoda LSODA": lsoda, "numbalsoda DOP853": dop853}
 
 
+def check_laws(rng=np.random.default_rng(0), count=200):
+    """Each cfunc's control equals ptc's own (`controller.control`) at random
+    (t, x), in the window and after it: relative 1e-9 (the same formulas in
+    another order of operations; the largest difference seen is ~1e-13).
+    Returns the largest relative difference."""
+    worst = 0.0
+    dptr = ctypes.POINTER(ctypes.c_double)
+    for name, fn, tc, t_end, x0s, ctrl, dist in EXAMPLES:
+        n = len(x0s[0])
+        scale = np.max(np.abs(np.array(x0s)), axis=0)
+        for _ in range(count):
+            t = rng.uniform(0.0, t_end)
+            x = rng.uniform(-1.0, 1.0, n) * scale * rng.choice([1e-6, 1e-2, 1.0])
+            du, p = np.zeros(n), np.zeros(2 + n)
+            fn.ctypes(t, x.ctypes.data_as(dptr), du.ctypes.data_as(dptr), p.ctypes.data_as(dptr))
+            u = du[-1] - (0.0 if dist is None else math.sin(TWO_PI_5 * t))
+            ref = ctrl.control(t, x)
+            rel = abs(u - ref) / max(abs(ref), 1e-300)
+            worst = max(worst, rel)
+            if rel > 1e-9:
+                sys.exit(f"{name}: the cfunc's law differs from ptc's at t = {t}, x = {x}: "
+                         f"{u} against {ref}")
+    return worst
+
+
 def pieces(tc, t_end):
     return [(0.0, tc), (tc, t_end)] if tc is not None and tc < t_end else [(0.0, t_end)]
 
 
 class QuietStdout:
-    """Sends file descriptor 1 to /dev/null while open: the peers' C and
-    Fortran codes print their failures there ("more than nmax steps"); the
-    failure is reported in the table instead."""
+    """Sends file descriptors 1 and 2 to /dev/null while open: the peers' C
+    and Fortran codes print their failures there ("more than nmax steps");
+    the failure is reported in the table instead."""
 
     def __enter__(self):
         sys.stdout.flush()
-        self.saved = os.dup(1)
+        sys.stderr.flush()
+        self.saved = [os.dup(1), os.dup(2)]
         null = os.open(os.devnull, os.O_WRONLY)
         os.dup2(null, 1)
+        os.dup2(null, 2)
         os.close(null)
 
     def __exit__(self, *exc):
-        os.dup2(self.saved, 1)
-        os.close(self.saved)
+        for fd, saved in zip((1, 2), self.saved):
+            os.dup2(saved, fd)
+            os.close(saved)
 
 
 def run_peer(solve, fptr, x0, parts, grids=None):
@@ -321,6 +350,8 @@ def fmt_settle(s, ref):
 def verdict(finished, settle, ref, note):
     """How the peer settles the closed loop, in words."""
     if not finished:
+        if settle is not None and ref is not None and abs(settle - ref) <= 1e-6 * ref:
+            return f"a piece fails ({note}); the next piece, restarted, settles right"
         return f"fails: {note}"
     if ref is None or settle is None:
         return "finishes" if settle == ref else "finishes, wrong settle (silently)"
@@ -336,6 +367,7 @@ def main():
     ap.add_argument("--splice")
     args = ap.parse_args()
     load0 = os.getloadavg()
+    law_diff = check_laws()
     rust = parse_rust(args.peers_rs)
     sweep = parse_sweep(args.sim)
     rows = []  # (example, x0, code, min, median, evals, finished, settle, ref, note)
@@ -365,8 +397,19 @@ def main():
                     s = settle_peer(solve, fn.address, x0, parts)
                 note = "" if fin else f"piece stopped at t = {stop:.6g}"
                 rows.append((name, x0, code, lo, med, ev, fin, s, ref, note))
+                if len(parts) > 1:
+                    # The same peer not split at Tc: what the split is for.
+                    whole = [(0.0, t_end)]
+                    with QuietStdout():
+                        lo, med, (ev, fin, _, stop) = timed(
+                            lambda: run_peer(solve, fn.address, x0, whole), STALL_REPS)
+                        s = settle_peer(solve, fn.address, x0, whole)
+                    note = "" if fin else f"stopped at t = {stop:.6g}"
+                    rows.append((name, x0, code + ", not split", lo, med, ev, fin, s, ref, note))
             print(f"# {name} {x0} done", file=sys.stderr)
-    meta = run_meta(load0, os.getloadavg())
+    meta = run_meta(load0, os.getloadavg()) + (
+        f" The cfuncs' laws equal ptc's `control` at 200 random (t, x) per example to "
+        f"{law_diff:.1e} relative.")
     md = meta + "\n\n" + markdown(rows, sweep)
     print(md)
     if args.markdown:
@@ -402,6 +445,13 @@ def ratio_range(v):
     return f"{min(v):.2f}–{max(v):.2f}x" if len(v) > 1 else f"{v[0]:.2f}x"
 
 
+def eligible(row):
+    """A peer's run counts against ptc when every piece finished, or when a
+    piece failed but the run still settles within 1e-6 relative of ptc."""
+    fin, s, ref = row[6], row[7], row[8]
+    return fin or (s is not None and ref is not None and abs(s - ref) <= 1e-6 * ref)
+
+
 def markdown(rows, sweep):
     out = []
     peers = ("ode_solvers Dopri5 (Rust)", "ode_solvers Dop853 (Rust)", "numbalsoda LSODA",
@@ -419,7 +469,7 @@ def markdown(rows, sweep):
             me = next(r for r in sel if r[2] == "ptc-sim (Rust)")
             pyr = next(r for r in sel if r[2] == "ptc.simulate (Python)")
             py_r.append(pyr[3] / me[3])
-            ok = [r for r in sel if r[2] in peers and r[6]]
+            ok = [r for r in sel if r[2] in peers and eligible(r)]
             if ok:
                 bw = min(ok, key=lambda r: r[3])
                 be = min(ok, key=lambda r: r[5])
@@ -451,9 +501,10 @@ def markdown(rows, sweep):
     out.append("|---|---|---|")
     out.extend(goals)
     out.append("")
-    out.append("The best peer of a state is the fastest (fewest RHS evaluations) of the peers "
-               "that finish every piece; ratios are ptc-sim (Rust) over it, per state, "
-               "the range over the example's states.")
+    out.append("The best peer of a state is the fastest (fewest RHS evaluations) of the peers, "
+               "split at Tc, that finish every piece or settle within 1e-6 of ptc anyway; ratios are ptc-sim (Rust) over it, per "
+               "state, the range over the example's states. The rows \"not split\" are the "
+               "same peer over [0, t_end] in one piece (not counted as peers).")
     out.append("")
     out.append("| example | x0 | code | wall min ms | wall median ms | RHS evals | settle(1e-6) "
                "(rel. to ptc) | verdict |")

@@ -5,7 +5,9 @@
 //! integrated at rtol 1e-10, atol 1e-12 to the same end time, split at `Tc`
 //! (the user knows the controller switches there; ptc-sim's hard stop does
 //! the same). A piece that fails goes on from the last accepted step (the
-//! next piece starts there), as `benches/scipy_compare.py` does.
+//! next piece starts there), as `benches/scipy_compare.py` does. The peers
+//! run with the crate's default parameters but for its stiffness test,
+//! which is off (it would end the runs early).
 //!
 //! Each row gives the wall time (min and median over the repeats), the RHS
 //! evaluations (every call, counted by the right-hand side itself), whether
@@ -32,6 +34,15 @@ use std::time::Instant;
 
 /// The settling threshold of the tables.
 const SETTLE_EPS: f64 = 1e-6;
+
+/// The peers' step limit per piece (`ode_solvers`' default).
+const MAX_STEPS: u32 = 100_000;
+
+/// `n_stiff` of `ode_solvers` (its stiffness test every `n_stiff` accepted
+/// steps): never. With its default (1000) the crate ends a run with
+/// "The problem seems to become stiff" (Hairer's code only warns): Dop853
+/// within t < 0.1 on Ex:Linear, Dopri5 just before Tc on Ex:Basin1.
+const NO_STIFFNESS_TEST: u32 = u32::MAX;
 
 /// End of the Ex:Linear window rows (`Tc = 10`), as in `benches/sim.rs`.
 const LINEAR_WINDOW_END: f64 = 9.999;
@@ -103,15 +114,52 @@ fn run_peer<C: Controller<f64, N>, const N: usize>(
         };
         let (res, xs, ys) = match peer {
             Peer::Dopri5 => {
-                let mut s = Dopri5::new(sys, a, b, b - a, y, DEFAULT_RTOL, DEFAULT_ATOL);
-                s.set_output(OutputType::Sparse);
+                // The crate's defaults (safety 0.9, β 0.04, factors 0.2 … 10,
+                // h_max the span, h from its initial-step guess, 100000
+                // steps) but for the stiffness test, which would end the run.
+                let mut s = Dopri5::from_param(
+                    sys,
+                    a,
+                    b,
+                    b - a,
+                    y,
+                    DEFAULT_RTOL,
+                    DEFAULT_ATOL,
+                    0.9,
+                    0.04,
+                    0.2,
+                    10.0,
+                    b - a,
+                    0.0,
+                    MAX_STEPS,
+                    NO_STIFFNESS_TEST,
+                    OutputType::Sparse,
+                );
                 let r = s.integrate();
                 let (xs, ys) = s.results().get();
                 (r.map(|_| ()), xs.clone(), ys.clone())
             }
             Peer::Dop853 => {
-                let mut s = Dop853::new(sys, a, b, b - a, y, DEFAULT_RTOL, DEFAULT_ATOL);
-                s.set_output(OutputType::Sparse);
+                // The crate's defaults (safety 0.9, β 0, factors 0.333 … 6),
+                // again without the stiffness test.
+                let mut s = Dop853::from_param(
+                    sys,
+                    a,
+                    b,
+                    b - a,
+                    y,
+                    DEFAULT_RTOL,
+                    DEFAULT_ATOL,
+                    0.9,
+                    0.0,
+                    0.333,
+                    6.0,
+                    b - a,
+                    0.0,
+                    MAX_STEPS,
+                    NO_STIFFNESS_TEST,
+                    OutputType::Sparse,
+                );
                 let r = s.integrate();
                 let (xs, ys) = s.results().get();
                 (r.map(|_| ()), xs.clone(), ys.clone())
@@ -196,7 +244,7 @@ fn print_row<const N: usize>(
     error: Option<&str>,
     settle: Option<f64>,
 ) {
-    let settle = settle.map_or("-".to_string(), |s| format!("{s:.10}"));
+    let settle = settle.map_or("-".to_string(), |s| format!("{s:?}"));
     println!(
         "| {name} | {x0:?} | {t_end} | {code} | {:.4} | {:.4} | {evals} | {} | {settle} | {} |",
         wall.0,
@@ -244,7 +292,16 @@ fn example<C, const N: usize>(
         let r = last.expect("one run");
         let settle_ptc = r.settling_time(SETTLE_EPS);
         let evals = r.stats.ode.rhs_evals;
-        print_row(name, x0, t_end, "ptc-sim", min_median(walls), evals, None, settle_ptc);
+        print_row(
+            name,
+            x0,
+            t_end,
+            "ptc-sim",
+            min_median(walls),
+            evals,
+            None,
+            settle_ptc,
+        );
         for peer in [Peer::Dopri5, Peer::Dop853] {
             let mut walls = Vec::with_capacity(peer_reps);
             let mut last = None;
@@ -257,7 +314,16 @@ fn example<C, const N: usize>(
             let r = last.expect("one run");
             let s = settle(ctrl, dist, &r, SETTLE_EPS);
             let err = r.error.as_deref();
-            print_row(name, x0, t_end, peer.name(), min_median(walls), r.evals, err, s);
+            print_row(
+                name,
+                x0,
+                t_end,
+                peer.name(),
+                min_median(walls),
+                r.evals,
+                err,
+                s,
+            );
         }
     }
 }
