@@ -442,7 +442,8 @@ def run_meta(load0, load1):
 
 
 def ratio_range(v):
-    return f"{min(v):.2f}–{max(v):.2f}x" if len(v) > 1 else f"{v[0]:.2f}x"
+    fmt = (lambda r: f"{r:.2f}") if min(v) >= 0.01 else (lambda r: f"{r:.1e}")
+    return f"{fmt(min(v))}–{fmt(max(v))}x" if len(v) > 1 else f"{fmt(v[0])}x"
 
 
 def eligible(row):
@@ -486,7 +487,18 @@ def markdown(rows, sweep):
             goals.append(f"| {name}: RHS ≤ 1.0x best peer | {ratio_range(rhs_r)} "
                          f"(fewest: {', '.join(sorted(best_e))}) | {'met' if e_met else 'missed'} |")
         else:
-            goals.append(f"| {name}: against the best peer | no peer finishes | met (no peer) |")
+            # No peer gives an answer: ptc's time against the fastest peer
+            # run, stalled or failed, for scale.
+            stalled = []
+            for x0 in [r[1] for r in rows if r[0] == name and r[2] == "ptc-sim (Rust)"]:
+                sel = [r for r in rows if r[0] == name and r[1] == x0]
+                me = next(r for r in sel if r[2] == "ptc-sim (Rust)")
+                others = [r for r in sel if r[2] in peers]
+                if others:
+                    stalled.append(me[3] / min(r[3] for r in others))
+            scale = f"; ptc / the fastest failed peer run: {ratio_range(stalled)}" if stalled else ""
+            goals.append(f"| {name}: against the best peer | no peer finishes{scale} "
+                         f"| met (no peer) |")
         p_met = max(py_r) <= 1.3
         py_ok &= p_met
         goals.append(f"| {name}: ptc.simulate ≤ 1.3x Rust | {ratio_range(py_r)} "

@@ -49,7 +49,7 @@ impl SignalPoll {
 
 /// Runs the native `run` (given `opts` with a fresh cancellation token) on
 /// the calling thread with the GIL released. The token polls for signals
-/// ([`SignalPoll`]) at the run's cancellation checks: Python runs signal
+/// (a `SignalPoll`) at the run's cancellation checks: Python runs signal
 /// handlers on the main thread only, inside `PyErr_CheckSignals` or the eval
 /// loop, and a thread that released the GIL runs neither, so the run takes
 /// the GIL back briefly, at most every [`SIGNAL_POLL`], to let them run.
