@@ -1422,9 +1422,9 @@ def _simulate(
     defaults and passes every argument; the dict becomes a
     ``ptc.SimulationResult``).
 
-    A run with native laws and disturbance releases the GIL and goes on a
-    worker thread while the calling thread checks for signals every 50 ms:
-    Ctrl-C cancels it (``KeyboardInterrupt``).
+    A run with native laws and disturbance releases the GIL and checks for
+    signals (taking the GIL back briefly) at most every 50 ms: Ctrl-C
+    cancels it (``KeyboardInterrupt``).
 
     ``divergence_bound`` (sampled mode only; ``ValueError`` with
     ``mode="continuous"``, or when not ``> 0``): a sampled run stops as
