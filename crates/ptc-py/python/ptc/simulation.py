@@ -553,7 +553,8 @@ def simulate(
     A run with a Python callable disturbance holds the GIL (an exception
     raised by it, ``KeyboardInterrupt`` included, propagates as itself);
     otherwise the run releases the GIL and Ctrl-C stops it with
-    ``KeyboardInterrupt`` within about 0.05 s (the run takes the GIL back briefly to check for signals, at most every 0.05 s).
+    ``KeyboardInterrupt`` within about 0.05 s (the run takes the GIL back
+    briefly to check for signals, at most every 0.05 s).
 
     Parameters
     ----------
