@@ -166,17 +166,22 @@ impl<T: Real, const N: usize> AldanaLopezLaw<T, N> {
         let c_sigma = T::of_f64(2.0 * g1 * g1 / (t1 * t1));
         let c_reach = T::of_f64(g2 / t2);
         let c_z1 = T::of_f64(g1 * g1 / (2.0 * t1 * t1));
+        // γ1 and γ2 are products of powers of the parameters: with each
+        // parameter finite and > 0 they overflow or vanish only for an
+        // extreme parameter, the one of the pair farthest from 1 (the user's
+        // name, not the derived constant's).
         for (name, v) in [
-            ("gamma1", gamma1),
-            ("gamma2", gamma2),
+            (extreme("alpha1", a1, "beta1", b1), gamma1),
+            (extreme("alpha2", a2, "beta2", b2), gamma2),
             ("tc1", c_sigma),
             ("tc2", c_reach),
             ("tc1", c_z1),
+            ("beta1", T::of_f64(3.0) * beta1),
         ] {
             if !(v.finite() && v > T::zero()) {
                 return Err(Error::OutOfRange {
                     name,
-                    range: "values with finite, nonzero gamma1, gamma2 and gains",
+                    range: "values for which gamma1, gamma2 and the gains are finite and nonzero",
                 });
             }
         }
@@ -275,6 +280,16 @@ impl<T: Real, const N: usize> AldanaLopezLaw<T, N> {
     }
 }
 
+/// The name of whichever of `a` and `b` is farther from 1 in magnitude
+/// (`|ln a|` against `|ln b|`; `a`'s on a tie).
+fn extreme(name_a: &'static str, a: f64, name_b: &'static str, b: f64) -> &'static str {
+    if libm::fabs(libm::log(b)) > libm::fabs(libm::log(a)) {
+        name_b
+    } else {
+        name_a
+    }
+}
+
 /// `γ1` in `f64`.
 fn gamma1_f64(alpha1: f64, beta1: f64) -> f64 {
     let g14 = libm::tgamma(0.25);
@@ -314,6 +329,50 @@ impl<T: Real, const N: usize> Law<T, N> for AldanaLopezLaw<T, N> {
 #[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
+
+    /// An extreme `alpha1`, `beta1`, `alpha2` or `beta2` (which makes `γ1`
+    /// or `γ2` overflow or vanish) is blamed on itself, not on `γ`.
+    #[test]
+    fn an_extreme_parameter_is_named() {
+        let base = AldanaLopezParams {
+            alpha1: 4.0,
+            beta1: 0.25,
+            alpha2: 4.0,
+            beta2: 0.25,
+            p: 0.5,
+            q: 3.0,
+            k: 1.5,
+            tc1: 5.0,
+            tc2: 5.0,
+            l: 1.0,
+        };
+        type Set = fn(&mut AldanaLopezParams<f64>, f64);
+        let cases: [(&str, Set); 4] = [
+            ("alpha1", |p, v| p.alpha1 = v),
+            ("beta1", |p, v| p.beta1 = v),
+            ("alpha2", |p, v| p.alpha2 = v),
+            ("beta2", |p, v| p.beta2 = v),
+        ];
+        let mut rejected = 0;
+        for (name, set) in cases {
+            for v in [1e308, 1e-308] {
+                let mut p = base;
+                set(&mut p, v);
+                // Some extreme values still give finite constants (then
+                // the law is accepted); those that do not name themselves.
+                match AldanaLopezLaw::<f64>::new(p) {
+                    Err(Error::OutOfRange { name: got, .. }) => {
+                        assert_eq!(got, name, "{name} = {v:e}");
+                        rejected += 1;
+                    }
+                    Ok(_) => {}
+                    Err(e) => panic!("{name} = {v:e}: {e:?}"),
+                }
+            }
+        }
+        // alpha1 = 1e308 (γ1 = ∞), beta1 = 1e308 (3 β1 = ∞), alpha2 = 1e308.
+        assert!(rejected >= 3, "{rejected}");
+    }
 
     /// `z_1` over `±{0, subnormal, 1e-300 … 1e100}` (`z_1³` finite).
     fn z1_range() -> impl Iterator<Item = f64> {

@@ -140,7 +140,13 @@ impl<T: Real, const N: usize> BasinLaw<T, N> {
             }
             s *= rho_inv;
         }
-        if !crate::real::all_finite(&self.coef) || !crate::real::all_finite(&self.p_high) {
+        if !crate::real::all_finite(&self.p_high) {
+            return Err(Error::OutOfRange {
+                name: "eps2",
+                range: "values with n*(1 + eps2) finite",
+            });
+        }
+        if !crate::real::all_finite(&self.coef) {
             return Err(Error::OutOfRange {
                 name: "k",
                 range: "values with k*rho^n finite",
@@ -195,6 +201,17 @@ mod tests {
     use crate::real::Real;
     use crate::real::{sig, sig_pair};
     use std::eprintln;
+
+    /// `eps2 = 1e308` makes `p_high` non-finite: the error names `eps2`,
+    /// not the gains.
+    #[test]
+    fn an_overflowing_eps2_is_named() {
+        let r = super::BasinLaw::<f64, 3>::new([3.0, 3.0, 1.0], 3.0 / 22.0, 1e308);
+        assert!(
+            matches!(r, Err(crate::Error::OutOfRange { name: "eps2", .. })),
+            "{r:?}"
+        );
+    }
 
     /// Exponent pairs spanning the Basin exponents' range: `p_low` in
     /// `(0, 1]`, `p_high` in `[1, n]` (here up to 2.3), Ex:Basin1's included.
