@@ -35,4 +35,5 @@ pub mod disturbance;
 pub mod dynamic;
 pub mod ode;
 pub mod plant;
+pub mod readable;
 pub mod sweep;

@@ -38,7 +38,8 @@ use super::sliding::{
     equivalent_control, from_sliding_coords, sliding_field, sqrt_finish, to_sliding_coords,
 };
 use crate::disturbance::Disturbance;
-use crate::ode::{Control, Dopri5, Options, Outcome, StepView};
+use crate::ode::{Control, Dopri5, NonFiniteKind, OdeError, Options, Outcome, StepView};
+use crate::readable;
 use nalgebra::SVector;
 use ptc_core::SwitchingController;
 use std::cell::Cell;
@@ -471,9 +472,22 @@ where
         drop(events);
         match outcome {
             Err(e) => {
+                let at = e.time().zip(e.state().copied());
+                let overflow =
+                    matches!(e, OdeError::NonFinite { kind, .. } if kind != NonFiniteKind::State);
+                let underflow = matches!(e, OdeError::StepSizeUnderflow { .. });
                 let mut err = SimError::from(e);
-                if let SimError::Integrator { message, .. } = &mut err {
-                    if opts.origin_cutoff.is_none() {
+                if let (SimError::Integrator { message, .. }, Some((t, y))) = (&mut err, at) {
+                    let (x, u) = state_u(t, &y);
+                    if overflow {
+                        let delta = if run.dist_zero { 0.0 } else { run.dist.eval(t) };
+                        *message = non_finite_rhs(&x, u, delta);
+                    } else if underflow
+                        && opts.origin_cutoff.is_none()
+                        && opts.settle_eps.iter().any(|eps| readable::norm(&x) <= *eps)
+                    {
+                        // Only a state within a settling threshold had
+                        // converged; elsewhere the hint would mislead.
                         message.push_str(
                             " (if the state had converged, set origin_cutoff to end the run there)",
                         );
@@ -511,8 +525,9 @@ where
                     });
                 };
                 notes.push(format!(
-                    "t = {t}: step size collapsed (h = {h:e}, |x| = {:e}) {:e} before the switch at {sw}; the phase ends there",
-                    xc.norm(),
+                    "t = {}: step size collapsed (h = {h:e}, |x| = {:e}) {:e} before the switch at {sw}; the phase ends there",
+                    readable::num(t),
+                    readable::norm(&xc),
                     sw - t
                 ));
                 t_now = sw;
@@ -624,4 +639,24 @@ where
         Mode::AtOrigin => -run.chain_disturbance(t, x),
         _ => run.control(t, x, side),
     }
+}
+
+/// The message of a run whose right-hand side at `x` is not finite or
+/// overflows every trial step: the largest of the law's output `u`, the
+/// disturbance `delta` and the state is named (a non-finite `u` was
+/// clamped to `±u_max` by the controller). Starts with `non-finite`, the
+/// integrator's wording ([`FailureKind::of_error`](crate::sweep::FailureKind::of_error)).
+fn non_finite_rhs<const N: usize>(x: &SVector<f64, N>, u: f64, delta: f64) -> String {
+    let x_max = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let at = readable::state(x.as_slice());
+    let what = if !u.is_finite() || u.abs() >= f64::MAX {
+        "the law returned inf or NaN".to_string()
+    } else if !delta.is_finite() || (delta.abs() >= u.abs() && delta.abs() >= x_max) {
+        format!("the disturbance returned {}", readable::num(delta))
+    } else if u.abs() >= x_max {
+        format!("the law returned u = {}", readable::num(u))
+    } else {
+        "the state grows too large for f64".to_string()
+    };
+    format!("non-finite right-hand side: {what} at x = {at}")
 }

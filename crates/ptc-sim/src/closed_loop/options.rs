@@ -92,40 +92,77 @@ impl SimOptions {
         }
     }
 
-    /// Checks the options; the message names the bad field.
+    /// Checks the options; the message names the bad field and its value.
     pub fn validate(&self) -> Result<(), String> {
+        use crate::readable::num;
         let pos = |v: f64| v.is_finite() && v > 0.0;
-        if !self.t_start.is_finite() || !self.t_end.is_finite() || self.t_end < self.t_start {
-            return Err("t_start and t_end must be finite with t_end >= t_start".into());
+        for (name, v) in [("t_start", self.t_start), ("t_end", self.t_end)] {
+            if !v.is_finite() {
+                return Err(format!("{name} = {}: must be finite", num(v)));
+            }
         }
-        if !pos(self.rtol) || !pos(self.atol) {
-            return Err("rtol and atol must be finite and > 0".into());
+        if self.t_end < self.t_start {
+            return Err(format!(
+                "t_end = {} is before t_start = {}",
+                num(self.t_end),
+                num(self.t_start)
+            ));
+        }
+        if !(self.t_end - self.t_start).is_finite() {
+            return Err(format!(
+                "t_end - t_start = {} - ({}) overflows: the span must be finite",
+                num(self.t_end),
+                num(self.t_start)
+            ));
+        }
+        for (name, v) in [("rtol", self.rtol), ("atol", self.atol)] {
+            if !pos(v) {
+                return Err(format!("{name} = {}: must be finite and > 0", num(v)));
+            }
         }
         if self.h_max.is_nan() || self.h_max <= 0.0 {
-            return Err("h_max must be > 0".into());
+            return Err(format!("h_max = {}: must be > 0", num(self.h_max)));
         }
-        if self.settle_eps.iter().any(|&e| !pos(e)) {
-            return Err("every settle_eps must be finite and > 0".into());
+        if self.max_steps == 0 {
+            return Err("max_steps = 0: must be >= 1".into());
+        }
+        if let Some(e) = self.settle_eps.iter().find(|&&e| !pos(e)) {
+            return Err(format!(
+                "settle_eps: every threshold must be finite and > 0, got {}",
+                num(*e)
+            ));
         }
         if let Some(c) = self.origin_cutoff {
             if !pos(c) {
-                return Err("origin_cutoff must be finite and > 0".into());
+                return Err(format!(
+                    "origin_cutoff = {}: must be finite and > 0",
+                    num(c)
+                ));
             }
         }
         if let Some(b) = self.divergence_bound {
             if b.is_nan() || b <= 0.0 {
-                return Err("divergence_bound must be > 0 (inf: only non-finite values)".into());
+                return Err(format!(
+                    "divergence_bound = {}: must be > 0 (inf: only non-finite values)",
+                    num(b)
+                ));
             }
         }
         if !(0.0..1.0).contains(&self.collapse_window) {
-            return Err("collapse_window must lie in [0, 1)".into());
+            return Err(format!(
+                "collapse_window = {}: must lie in [0, 1)",
+                num(self.collapse_window)
+            ));
         }
         if let Some(dt) = self.grid_dt {
             if !pos(dt) {
-                return Err("grid_dt must be finite and > 0".into());
+                return Err(format!("grid_dt = {}: must be finite and > 0", num(dt)));
             }
             if (self.t_end - self.t_start) / dt > 1e8 {
-                return Err("grid_dt is too small: more than 1e8 grid points".into());
+                return Err(format!(
+                    "grid_dt = {} is too small: more than 1e8 grid points",
+                    num(dt)
+                ));
             }
         }
         Ok(())

@@ -2,6 +2,7 @@
 
 use super::divergence::Divergence;
 use crate::ode::Stats;
+use crate::readable;
 use nalgebra::SVector;
 use ptc_core::Phase;
 use std::fmt;
@@ -196,9 +197,13 @@ impl fmt::Display for SimError {
         match self {
             SimError::InvalidInput(m) => write!(f, "invalid input: {m}"),
             SimError::Integrator { t, message } => {
-                write!(f, "integration failed at t = {t}: {message}")
+                write!(
+                    f,
+                    "integration failed at t = {}: {message}",
+                    readable::num(*t)
+                )
             }
-            SimError::Cancelled { t } => write!(f, "cancelled at t = {t}"),
+            SimError::Cancelled { t } => write!(f, "cancelled at t = {}", readable::num(*t)),
         }
     }
 }
@@ -209,6 +214,8 @@ impl<const N: usize> From<crate::ode::OdeError<N>> for SimError {
     fn from(e: crate::ode::OdeError<N>) -> Self {
         match e {
             crate::ode::OdeError::Cancelled { t, .. } => SimError::Cancelled { t },
+            // Not a failure of the integration: there is no time to report.
+            crate::ode::OdeError::InvalidInput(what) => SimError::InvalidInput(what.to_string()),
             e => SimError::Integrator {
                 t: e.time().unwrap_or(f64::NAN),
                 message: e.to_string(),

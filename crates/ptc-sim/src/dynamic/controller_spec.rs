@@ -12,9 +12,11 @@ use std::sync::Arc;
 /// `η`: a value in `(0, 1]`, or `Auto`: `η = 1 − exp(−α T_f)` from the law's
 /// settling bound `T_f` (Corollary 2; `1` when the bound is unknown).
 ///
-/// Serde reads a number or the word `"auto"`.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
-#[serde(try_from = "EtaRepr", into = "EtaRepr")]
+/// Serde reads a number or the word `"auto"`; anything else is an error
+/// that says so (`invalid type: sequence, expected a number in (0, 1] or
+/// "auto"`).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+#[serde(into = "EtaRepr")]
 pub enum EtaSpec {
     /// The least `η` the law's settling bound admits.
     #[default]
@@ -24,24 +26,11 @@ pub enum EtaSpec {
 }
 
 /// How `η` is written in a table.
-#[derive(Serialize, Deserialize)]
+#[derive(Serialize)]
 #[serde(untagged)]
 enum EtaRepr {
     Value(f64),
     Word(String),
-}
-
-impl TryFrom<EtaRepr> for EtaSpec {
-    type Error = String;
-    fn try_from(r: EtaRepr) -> Result<Self, String> {
-        match r {
-            EtaRepr::Value(v) => Ok(EtaSpec::Value(v)),
-            EtaRepr::Word(w) if w == "auto" => Ok(EtaSpec::Auto),
-            EtaRepr::Word(w) => Err(format!(
-                "eta = {w:?}: must be a number in (0, 1] or \"auto\""
-            )),
-        }
-    }
 }
 
 impl From<EtaSpec> for EtaRepr {
@@ -50,6 +39,38 @@ impl From<EtaSpec> for EtaRepr {
             EtaSpec::Auto => EtaRepr::Word("auto".into()),
             EtaSpec::Value(v) => EtaRepr::Value(v),
         }
+    }
+}
+
+impl<'de> Deserialize<'de> for EtaSpec {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct Visitor;
+        impl serde::de::Visitor<'_> for Visitor {
+            type Value = EtaSpec;
+            fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                f.write_str("a number in (0, 1] or \"auto\"")
+            }
+            fn visit_f64<E: serde::de::Error>(self, v: f64) -> Result<EtaSpec, E> {
+                Ok(EtaSpec::Value(v))
+            }
+            fn visit_i64<E: serde::de::Error>(self, v: i64) -> Result<EtaSpec, E> {
+                // An integer `eta = 1` is the number 1 (exact below 2^53).
+                Ok(EtaSpec::Value(v as f64))
+            }
+            fn visit_u64<E: serde::de::Error>(self, v: u64) -> Result<EtaSpec, E> {
+                Ok(EtaSpec::Value(v as f64))
+            }
+            fn visit_str<E: serde::de::Error>(self, w: &str) -> Result<EtaSpec, E> {
+                if w == "auto" {
+                    Ok(EtaSpec::Auto)
+                } else {
+                    Err(E::custom(format!(
+                        "eta = {w:?}: must be a number in (0, 1] or \"auto\""
+                    )))
+                }
+            }
+        }
+        d.deserialize_any(Visitor)
     }
 }
 
@@ -115,8 +136,11 @@ impl GainSpec {
 
 /// `w_L`, the `ptc` command's `w_l`: a list of linear gains, or `"same"`
 /// (`w_L0` used autonomously).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(try_from = "PostLawRepr", into = "PostLawRepr")]
+///
+/// Serde reads a list of numbers or the word `"same"`; anything else is an
+/// error that says so.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(into = "PostLawRepr")]
 pub enum PostLawSpec {
     /// [`LinearLaw`](ptc_core::LinearLaw) with these gains `(k_1, …, k_n)`.
     Gains(Vec<f64>),
@@ -125,24 +149,11 @@ pub enum PostLawSpec {
 }
 
 /// How `w_l` is written in a table.
-#[derive(Serialize, Deserialize)]
+#[derive(Serialize)]
 #[serde(untagged)]
 enum PostLawRepr {
     Gains(Vec<f64>),
     Word(String),
-}
-
-impl TryFrom<PostLawRepr> for PostLawSpec {
-    type Error = String;
-    fn try_from(r: PostLawRepr) -> Result<Self, String> {
-        match r {
-            PostLawRepr::Gains(k) => Ok(PostLawSpec::Gains(k)),
-            PostLawRepr::Word(w) if w == "same" => Ok(PostLawSpec::Same),
-            PostLawRepr::Word(w) => {
-                Err(format!("w_l = {w:?}: must be a list of gains or \"same\""))
-            }
-        }
-    }
 }
 
 impl From<PostLawSpec> for PostLawRepr {
@@ -151,6 +162,38 @@ impl From<PostLawSpec> for PostLawRepr {
             PostLawSpec::Gains(k) => PostLawRepr::Gains(k),
             PostLawSpec::Same => PostLawRepr::Word("same".into()),
         }
+    }
+}
+
+impl<'de> Deserialize<'de> for PostLawSpec {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct Visitor;
+        impl<'de> serde::de::Visitor<'de> for Visitor {
+            type Value = PostLawSpec;
+            fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                f.write_str("a list of gains or \"same\"")
+            }
+            fn visit_seq<A: serde::de::SeqAccess<'de>>(
+                self,
+                mut seq: A,
+            ) -> Result<PostLawSpec, A::Error> {
+                let mut k = Vec::new();
+                while let Some(v) = seq.next_element::<f64>()? {
+                    k.push(v);
+                }
+                Ok(PostLawSpec::Gains(k))
+            }
+            fn visit_str<E: serde::de::Error>(self, w: &str) -> Result<PostLawSpec, E> {
+                if w == "same" {
+                    Ok(PostLawSpec::Same)
+                } else {
+                    Err(E::custom(format!(
+                        "w_l = {w:?}: must be a list of gains or \"same\""
+                    )))
+                }
+            }
+        }
+        d.deserialize_any(Visitor)
     }
 }
 

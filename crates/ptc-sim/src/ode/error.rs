@@ -14,6 +14,11 @@ pub enum NonFiniteKind {
     /// A trial step produced a non-finite state or stage in fixed-step mode
     /// (where no step can be rejected).
     Step,
+    /// Every trial step overflowed (its state, its stages or its error
+    /// estimate) down to the least step size, from a derivative within a
+    /// factor 1024 of the largest `f64`: the right-hand side is too large
+    /// for `f64` (an adaptive step is rejected, not reported, until then).
+    Overflow,
 }
 
 impl fmt::Display for NonFiniteKind {
@@ -22,6 +27,7 @@ impl fmt::Display for NonFiniteKind {
             Self::State => f.write_str("state"),
             Self::Derivative => f.write_str("derivative"),
             Self::Step => f.write_str("fixed-step trial state"),
+            Self::Overflow => f.write_str("trial state (the right-hand side overflows)"),
         }
     }
 }

@@ -75,6 +75,9 @@ pub struct Dopri5<const N: usize> {
     y: SVector<f64, N>,
     f: SVector<f64, N>,
     f_valid: bool,
+    /// The last rejected trial step was non-finite (its state, its stages
+    /// or its error estimate overflowed), with no accepted step since.
+    overflowed: bool,
     h: f64,
     need_h: bool,
     first_start: bool,
@@ -123,6 +126,7 @@ impl<const N: usize> Dopri5<N> {
             y: y0,
             f: SVector::zeros(),
             f_valid: false,
+            overflowed: false,
             h: 0.0,
             need_h: true,
             first_start: true,
@@ -244,6 +248,19 @@ impl<const N: usize> Dopri5<N> {
     fn underflow(&self, h: f64) -> Result<Outcome<N>, OdeError<N>> {
         match self.options.underflow_ok_after {
             Some(t_ok) if self.t >= t_ok => Ok(Outcome::StepSizeCollapse { t: self.t, h }),
+            // The steps shrank because every trial overflowed from a
+            // derivative within a factor 1024 of the largest f64 (or the
+            // starting step came out 0 from such a derivative): the
+            // right-hand side, not the step size, is what failed. A trial
+            // that overflows only near a singularity ahead (a moderate
+            // derivative at the last good point) stays an underflow.
+            _ if (self.overflowed && self.f.amax() >= f64::MAX / 1024.0) || h == 0.0 => {
+                Err(OdeError::NonFinite {
+                    t: self.t,
+                    y: self.y,
+                    kind: NonFiniteKind::Overflow,
+                })
+            }
             _ => Err(OdeError::StepSizeUnderflow {
                 t: self.t,
                 y: self.y,
@@ -516,6 +533,7 @@ impl<const N: usize> Dopri5<N> {
                 let (accepted, h_new) = self.step_size.decide(h, err, self.options.h_max);
                 if !accepted {
                     self.stats.rejected = self.stats.rejected.saturating_add(1);
+                    self.overflowed = !(finite && err.is_finite());
                     self.h = h_new;
                     if h_new < self.h_min_eff() {
                         return self.underflow(h_new);
@@ -531,6 +549,7 @@ impl<const N: usize> Dopri5<N> {
                 };
             }
             self.stats.accepted = self.stats.accepted.saturating_add(1);
+            self.overflowed = false;
             let trial_y_new = attempt.y_new;
             let trial_f_new = attempt.f_new;
 

@@ -75,22 +75,23 @@ impl fmt::Display for PlantError {
                 expected,
             } => write!(f, "{what} has {have} values but {expected} are needed"),
             PlantError::Parameter { name, value, must } => {
-                write!(f, "plant parameter {name} = {value} must be {must}")
+                write!(f, "plant parameter {name} = {} must be {must}", crate::readable::num(*value))
             }
             PlantError::Core(e) => e.fmt(f),
             PlantError::ReferenceOutput => f.write_str(
                 "reference: the linear plant's x1 does not have relative degree n, so a reference on x1 is not a chain reference",
             ),
             PlantError::NonFiniteReference { t } => {
-                write!(f, "reference: not finite at t = {t}")
+                write!(f, "reference: not finite at t = {}", crate::readable::num(*t))
             }
             PlantError::GainBelowMin { t, g } => write!(
                 f,
-                "plant: |g| = {} fell below g_min at t = {t}: the feedback u = (v - f)/g is undefined",
-                g.abs()
+                "plant: |g| = {} fell below g_min at t = {}: the feedback u = (v - f)/g is undefined",
+                crate::readable::num(g.abs()),
+                crate::readable::num(*t)
             ),
             PlantError::SingularDecoupling { t } => {
-                write!(f, "plant: the decoupling matrix is singular at t = {t}")
+                write!(f, "plant: the decoupling matrix is singular at t = {}", crate::readable::num(*t))
             }
             PlantError::MultiChainSwitchingLaw => f.write_str(
                 "plant: several chains under a law with a switching function (sign law) are simulated in sampled mode only",

@@ -280,3 +280,37 @@ fn invalid_input_is_an_error_not_a_panic() {
     );
     assert!(matches!(r, Err(SimError::Integrator { .. })), "{r:?}");
 }
+
+/// A law returning ∞, or a disturbance of 1e308 (whose state overflows in
+/// one step), is reported as what it is, with the time and state, not as a
+/// step-size underflow with a hint about `origin_cutoff`.
+#[test]
+fn a_non_finite_right_hand_side_is_named() {
+    use ptc_core::{AutonomousController, FnLaw};
+    let x0 = SVector::from([1.0, 0.0]);
+    let opts = SimOptions::new(0.0, 1.0);
+    let inf_law =
+        AutonomousController::new(FnLaw::new(|_: &SVector<f64, 2>, _: f64| f64::INFINITY));
+    let big = BuiltinDisturbance::Constant { value: 1e308 };
+    let zero_law = AutonomousController::new(FnLaw::new(|_: &SVector<f64, 2>, _: f64| 0.0));
+    for (what, r) in [
+        (
+            "law",
+            simulate(&inf_law, &BuiltinDisturbance::Zero, x0, &opts),
+        ),
+        ("disturbance", simulate(&zero_law, &big, x0, &opts)),
+    ] {
+        let msg = match r {
+            Err(e) => e.to_string(),
+            Ok(_) => panic!("{what}: the run succeeded"),
+        };
+        eprintln!("{what}: {msg}");
+        assert!(!msg.contains("underflow"), "{what}: {msg}");
+        assert!(!msg.contains("origin_cutoff"), "{what}: {msg}");
+        assert!(
+            msg.contains("non-finite") || msg.contains("overflow"),
+            "{what}: {msg}"
+        );
+        assert!(msg.contains("x = ["), "{what}: {msg}");
+    }
+}
