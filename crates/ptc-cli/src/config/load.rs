@@ -17,7 +17,10 @@ pub fn load(path: &Path) -> Result<Config, String> {
     let cfg: Config = toml::from_str(&text).map_err(|e| {
         let file = path.display();
         match e.span() {
-            Some(s) => format!("{file}: {}", located(&text, s.start, e.message())),
+            Some(s) => {
+                let at = key_in_table(&text, s.start, e.message()).unwrap_or(s.start);
+                format!("{file}: {}", located(&text, at, e.message()))
+            }
             None => format!("{file}: {}", e.message()),
         }
     })?;
@@ -54,6 +57,80 @@ fn located(text: &str, start: usize, message: &str) -> String {
     }
 }
 
+/// Where the key a message is about starts, when the parser's span is a
+/// whole table's (its header): the tables of a `kind = ...` enum (`[law]`,
+/// `[mode]`, `[plant]`, ...) are read through a buffer that keeps no
+/// position of their keys. The key is found in the table's lines by the
+/// message: `unknown field `foo`` names it; `invalid type: string "x"`,
+/// `integer `3``, `floating point `1.5``, `boolean `true``, `sequence` and
+/// `invalid value: ...` give its value, matched against the text after
+/// `=`. `None` when the span is not a header or no line of the table matches
+/// (the first one if several do).
+fn key_in_table(text: &str, start: usize, message: &str) -> Option<usize> {
+    let before = text.get(..start)?;
+    let line_start = before.rfind('\n').map_or(0, |i| i + 1);
+    let rest = text.get(line_start..)?;
+    let mut lines = rest.split_inclusive('\n');
+    header(lines.next()?)?;
+    let unknown = message
+        .strip_prefix("unknown field `")
+        .and_then(|m| m.split('`').next());
+    let value = value_in(message);
+    let mut at = line_start + rest.lines().next().map_or(0, |l| l.len() + 1);
+    for line in lines {
+        if header(line).is_some() {
+            break;
+        }
+        if let Some(k) = key(line) {
+            let v = code(line).split_once('=').map(|(_, v)| v.trim());
+            let hit = unknown.is_some_and(|u| u == k)
+                || (unknown.is_none()
+                    && value
+                        .as_ref()
+                        .is_some_and(|want| v.is_some_and(|v| want(v))));
+            if hit {
+                return Some(at + line.len() - line.trim_start().len());
+            }
+        }
+        at += line.len();
+    }
+    None
+}
+
+/// A test of a value's text for the value a serde message quotes.
+type ValueTest = Box<dyn Fn(&str) -> bool>;
+
+/// The value an `invalid type` / `invalid value` message is about.
+fn value_in(message: &str) -> Option<ValueTest> {
+    let m = message
+        .strip_prefix("invalid type: ")
+        .or_else(|| message.strip_prefix("invalid value: "))?;
+    let (what, _) = m.split_once(", expected").unwrap_or((m, ""));
+    if let Some(s) = what.strip_prefix("string ") {
+        let s = s.to_string();
+        return Some(Box::new(move |v: &str| {
+            v == s || v.trim_matches('\'') == s.trim_matches('"')
+        }));
+    }
+    for kind in ["integer ", "floating point ", "boolean "] {
+        if let Some(lit) = what.strip_prefix(kind) {
+            let lit = lit.trim_matches('`').to_string();
+            return Some(Box::new(move |v: &str| {
+                v == lit
+                    || (v
+                        .parse::<f64>()
+                        .ok()
+                        .is_some_and(|a| Some(a) == lit.parse::<f64>().ok()))
+            }));
+        }
+    }
+    match what {
+        "sequence" => Some(Box::new(|v: &str| v.starts_with('['))),
+        "map" => Some(Box::new(|v: &str| v.starts_with('{'))),
+        _ => None,
+    }
+}
+
 /// The part of a line before its comment.
 fn code(line: &str) -> &str {
     line.split('#').next().unwrap_or_default().trim()
@@ -75,7 +152,7 @@ fn key(line: &str) -> Option<&str> {
 
 #[cfg(test)]
 mod tests {
-    use super::located;
+    use super::{key_in_table, located};
 
     const TEXT: &str = "n = 2\n[law]\nkind = \"x\"\n[gain] # the gain\neta = \"sometimes\"\n";
 
@@ -95,6 +172,44 @@ mod tests {
             "line 4, in [gain]: missing field `tc`"
         );
         assert_eq!(located(TEXT, at("2"), "bad"), "line 1, n: bad");
+    }
+
+    /// A table read through a buffer (`[law]`, `[mode]`, ...) has its
+    /// errors' spans at its header: the key is found by the message.
+    #[test]
+    fn an_error_at_a_table_header_points_at_its_key() {
+        let text = "n = 3\n[law]\nkind = \"linear\"\nk = \"abc\"\nfoo = 1\n[gain]\ntc = 1.0\n";
+        let head = text.find("[law]").unwrap_or(0);
+        let msg = |m: &str| {
+            let at = key_in_table(text, head, m).unwrap_or(head);
+            located(text, at, m)
+        };
+        assert_eq!(
+            msg("invalid type: string \"abc\", expected a sequence"),
+            "line 4, law.k: invalid type: string \"abc\", expected a sequence"
+        );
+        assert_eq!(
+            msg("unknown field `foo`, expected `k`"),
+            "line 5, law.foo: unknown field `foo`, expected `k`"
+        );
+        assert_eq!(
+            msg("invalid type: integer `1`, expected a string"),
+            "line 5, law.foo: invalid type: integer `1`, expected a string"
+        );
+        // No key of the table holds the value, or no key is named: the header.
+        assert_eq!(
+            msg("missing field `k`"),
+            "line 2, in [law]: missing field `k`"
+        );
+        assert_eq!(
+            key_in_table(text, head, "invalid type: map, expected f64"),
+            None
+        );
+        // A span that is not a header is left alone.
+        assert_eq!(
+            key_in_table(text, text.find("1.0").unwrap_or(0), "unknown field `tc`"),
+            None
+        );
         assert_eq!(located("= =", 0, "bad"), "line 1: bad");
     }
 }

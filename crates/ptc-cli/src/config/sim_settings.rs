@@ -75,7 +75,9 @@ impl SimSettings {
         o.atol = self.atol;
         o.origin_cutoff = self.origin_cutoff;
         o.settle_eps = self.settle_eps.clone();
-        o.grid_dt = (span > 0.0).then(|| self.grid_dt.unwrap_or(span / 2000.0));
+        // The default grid only for a span it can divide (an infinite span
+        // is the error `validate` reports, not the grid's).
+        o.grid_dt = (span > 0.0 && span.is_finite()).then(|| self.grid_dt.unwrap_or(span / 2000.0));
         if let Some(h) = self.h_max {
             o.h_max = h;
         }

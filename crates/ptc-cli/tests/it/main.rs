@@ -11,6 +11,7 @@ mod common;
 
 mod arguments;
 mod design;
+mod messages;
 mod plants;
 mod reproduce;
 mod simulate;
