@@ -312,5 +312,46 @@ fn a_non_finite_right_hand_side_is_named() {
             "{what}: {msg}"
         );
         assert!(msg.contains("x = ["), "{what}: {msg}");
+        assert!(msg.len() <= 200 && !msg.contains('\n'), "{what}: {msg}");
+    }
+}
+
+/// Invalid options are named with their value, on one short line: an
+/// infinite span is not blamed on the grid, `max_steps = 0` is not an
+/// integration failure at `t = NaN`, and a time of `-1e308` is not printed
+/// in 310 digits.
+#[test]
+fn invalid_options_are_named_on_one_short_line() {
+    let x0 = SVector::from([1.0, 0.0]);
+    let law = ptc_core::AutonomousController::new(
+        ptc_core::LinearLaw::<f64, 2>::new([3.0, 2.0]).unwrap(),
+    );
+    let span = SimOptions {
+        grid_dt: Some(1.0),
+        ..SimOptions::new(-1e308, 1e308)
+    };
+    let steps = SimOptions {
+        max_steps: 0,
+        ..SimOptions::new(0.0, 1.0)
+    };
+    let far = SimOptions::new(-1e308, -9e307);
+    let big = BuiltinDisturbance::Constant { value: 1e308 };
+    for (opts, dist, want) in [
+        (
+            &span,
+            &BuiltinDisturbance::Zero,
+            "t_end - t_start = 1e308 - (-1e308)",
+        ),
+        (&steps, &BuiltinDisturbance::Zero, "max_steps = 0"),
+        (&far, &big, "at t = -1e308"),
+    ] {
+        let msg = match simulate(&law, dist, x0, opts) {
+            Err(e) => e.to_string(),
+            Ok(_) => panic!("{want}: the run succeeded"),
+        };
+        eprintln!("{msg}");
+        assert!(msg.contains(want), "{want}: {msg}");
+        assert!(!msg.contains("NaN") && !msg.contains("grid_dt"), "{msg}");
+        assert!(msg.len() <= 200 && !msg.contains('\n'), "{msg}");
     }
 }
