@@ -84,10 +84,7 @@ fn key_in_table(text: &str, start: usize, message: &str) -> Option<usize> {
         if let Some(k) = key(line) {
             let v = code(line).split_once('=').map(|(_, v)| v.trim());
             let hit = unknown.is_some_and(|u| u == k)
-                || (unknown.is_none()
-                    && value
-                        .as_ref()
-                        .is_some_and(|want| v.is_some_and(|v| want(v))));
+                || (unknown.is_none() && value.as_ref().is_some_and(|want| v.is_some_and(want)));
             if hit {
                 return Some(at + line.len() - line.trim_start().len());
             }

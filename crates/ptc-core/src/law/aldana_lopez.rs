@@ -366,7 +366,7 @@ mod tests {
                         rejected += 1;
                     }
                     Ok(_) => {}
-                    Err(e) => panic!("{name} = {v:e}: {e:?}"),
+                    Err(e) => unreachable!("{name} = {v:e}: {e:?}"),
                 }
             }
         }
