@@ -6,7 +6,7 @@ use ptc_core::Error;
 use ptc_sim::closed_loop::SimError;
 use ptc_sim::dynamic::{BuildError, LawError};
 use pyo3::exceptions::{PyKeyboardInterrupt, PyRuntimeError, PyTypeError, PyValueError};
-use pyo3::PyErr;
+use pyo3::{PyErr, PyResult};
 
 /// The order range the bindings support, in the words of
 /// [`Error::UnsupportedDimension`].
@@ -15,6 +15,38 @@ pub const SUPPORTED: &str = "1 <= n <= 8";
 /// A ptc-core error as `ValueError`, with the core's `Display` message.
 pub fn core_err(e: Error) -> PyErr {
     PyValueError::new_err(e.to_string())
+}
+
+/// A ptc-core error about a parameter the bindings call by another name
+/// (`renames`: pairs `(core's name, the argument's name)`), as `ValueError`.
+pub fn core_err_renamed(e: Error, renames: &[(&'static str, &'static str)]) -> PyErr {
+    let rename = |name: &'static str| {
+        renames
+            .iter()
+            .find(|(from, _)| *from == name)
+            .map_or(name, |(_, to)| *to)
+    };
+    core_err(match e {
+        Error::NonFinite { name } => Error::NonFinite { name: rename(name) },
+        Error::NotPositive { name } => Error::NotPositive { name: rename(name) },
+        Error::OutOfRange { name, range } => Error::OutOfRange {
+            name: rename(name),
+            range,
+        },
+        e => e,
+    })
+}
+
+/// `v` if it is finite and `> 0`, else a `ValueError` naming argument `name`.
+pub fn positive(name: &str, v: f64) -> PyResult<f64> {
+    if v.is_finite() && v > 0.0 {
+        Ok(v)
+    } else {
+        Err(value_err(
+            name,
+            format!("must be finite and > 0, got {}", ptc_sim::readable::num(v)),
+        ))
+    }
 }
 
 /// ptc-core's `UnsupportedDimension` error for an order outside `1..=8`.

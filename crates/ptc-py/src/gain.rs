@@ -46,7 +46,13 @@ impl PyTimeBaseGenerator {
 impl PyTimeBaseGenerator {
     #[new]
     #[pyo3(signature = (tc, alpha, eta, t0 = 0.0, kappa_max = None))]
-    fn new(tc: f64, alpha: f64, eta: f64, t0: f64, kappa_max: Option<f64>) -> PyResult<Self> {
+    fn new(
+        #[pyo3(from_py_with = crate::args::name::tc)] tc: f64,
+        #[pyo3(from_py_with = crate::args::name::alpha)] alpha: f64,
+        #[pyo3(from_py_with = crate::args::name::eta)] eta: f64,
+        #[pyo3(from_py_with = crate::args::name::t0)] t0: f64,
+        #[pyo3(from_py_with = crate::args::name::kappa_max)] kappa_max: Option<f64>,
+    ) -> PyResult<Self> {
         Self::build(tc, alpha, eta, t0, kappa_max)
     }
 

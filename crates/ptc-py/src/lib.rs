@@ -58,6 +58,7 @@
 //!     arrays → errors; fmt; vectors
 //! ```
 
+pub mod args;
 pub mod arrays;
 pub mod controller;
 pub mod errors;

@@ -148,7 +148,7 @@ def test_python_law_errors_propagate() -> None:
         ptc.PythonLaw(lambda z, k: "not a float")([1.0])
     with pytest.raises(TypeError, match="argument `func`"):
         ptc.PythonLaw(3.0)  # type: ignore[arg-type]
-    with pytest.raises(ValueError, match=r"^parameter `t_f` must be > 0$"):
+    with pytest.raises(ValueError, match=r"^parameter `settling_bound` must be > 0$"):
         ptc.PythonLaw(lambda z, k: 0.0, settling_bound=-1.0)
     with pytest.raises(ValueError, match="plant order n = 9"):
         ptc.PythonLaw(lambda z, k: 0.0, n=9)

@@ -58,14 +58,15 @@ def test_each_runs_columns_are_its_own_simulation() -> None:
 
 
 def test_every_failure_is_counted_and_listed_with_its_reason() -> None:
-    # States near 1e150 make every run of Ex:Polyakov fail at t = 0.
+    # States near 1e150 make every run of Ex:Polyakov fail at t = 0: the
+    # law's value overflows (|z|^3 beyond the float range).
     x0s = np.random.default_rng(1).uniform(1e150, 1e151, size=(64, 2))
     s = ptc.sweep(examples.polyakov(), x0s, 20.0)
     assert s.n_failed == 64 and len(s.failures) == 64
-    assert s.failures.counts() == {"step_size_underflow": 64}
+    assert s.failures.counts() == {"non_finite": 64}
     np.testing.assert_array_equal(s.failures.run_index, np.arange(64))
-    assert s.failures[0].startswith("x0 = ") and "step size underflow" in s.failures[0]
-    assert "step_size_underflow" in s.failures[63] and s.failures[-1] == s.failures[63]
+    assert s.failures[0].startswith("x0 = ") and "non-finite right-hand side" in s.failures[0]
+    assert "non_finite" in s.failures[63] and s.failures[-1] == s.failures[63]
     assert len(s.failures[10:20]) == 10 and np.all(np.isnan(s.max_abs_u))
     with pytest.raises(IndexError):
         s.failures[64]
@@ -206,5 +207,5 @@ def test_progress_bar_and_failure_column(capsys: pytest.CaptureFixture[str]) -> 
     assert "3/3" in capsys.readouterr().err
     df = b.to_pandas()
     assert list(df["failure"].isna()) == [True, False, True]
-    assert df["failure"].iloc[1] == "step_size_underflow" and np.isnan(df["settle"].iloc[1])
+    assert df["failure"].iloc[1] == "non_finite" and np.isnan(df["settle"].iloc[1])
     assert b.failures == [b.failures[0]] and repr(b.failures).startswith("Failures(1")

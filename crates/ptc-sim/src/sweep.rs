@@ -306,7 +306,9 @@ where
                     if let Some(p) = progress {
                         p(n, total);
                     }
-                    RunRecord::of_run(&r, settle_eps, |e| format!("x0 = {:?}: {e}", x0.as_slice()))
+                    RunRecord::of_run(&r, settle_eps, |e| {
+                        format!("x0 = {}: {e}", crate::readable::state(x0.as_slice()))
+                    })
                 })
                 .collect::<Vec<_>>()
         };

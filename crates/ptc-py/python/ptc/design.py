@@ -25,6 +25,7 @@ from collections.abc import Sequence
 from typing import Literal, TypedDict, cast
 
 from . import _ptc
+from ._args import reals
 
 __all__ = [
     "SampledDesign",
@@ -95,7 +96,10 @@ def alpha_for_slack(tc: float, t_f: float, t_hat: float, target: float) -> float
 
 def critical_period_linear(g: Sequence[float]) -> float:
     """``Delta* = sup{Delta: rho(Phi(Delta) + Gamma(Delta) g^T) < 1 on (0, Delta]}`` for ``upsilon = g . y``."""
-    return _ptc.design_critical_period_linear(list(g))
+    gains = reals("g", g)
+    if not 1 <= len(gains) <= 8:
+        raise ValueError(f"argument `g`: expected 1 to 8 gains (one per state), got {len(gains)}")
+    return _ptc.design_critical_period_linear(gains)
 
 
 def kappa_cap(delta_star: float, h: float, safety: float = 0.5) -> float:

@@ -20,6 +20,7 @@ from dataclasses import dataclass
 from typing import Literal
 
 from . import _ptc
+from ._args import integer, pair, real, reals
 from ._ptc import Disturbance
 
 __all__ = [
@@ -47,12 +48,12 @@ def sine(amplitude: float, period: float, phase: float = 0.0) -> Disturbance:
 
     Requires finite parameters and ``period > 0`` (``ValueError`` otherwise).
     """
-    return Disturbance("sine", [float(amplitude), float(period), float(phase)])
+    return Disturbance("sine", [real("amplitude", amplitude), real("period", period), real("phase", phase)])
 
 
 def constant(value: float) -> Disturbance:
     """``delta = value`` (finite)."""
-    return Disturbance("constant", [float(value)])
+    return Disturbance("constant", [real("value", value)])
 
 
 def random(bound: float, interval: float, seed: int) -> Disturbance:
@@ -63,21 +64,21 @@ def random(bound: float, interval: float, seed: int) -> Disturbance:
     ``(seed, knot index)``: continuous, reproducible, and independent of the
     evaluation order (so safe for adaptive steps and threads).
     """
-    return Disturbance("random", [float(bound), float(interval)], int(seed))
+    return Disturbance("random", [real("bound", bound), real("interval", interval)], integer("seed", seed))
 
 
 def square(amplitude: float, period: float, phase: float = 0.0) -> Disturbance:
     """A square wave at the bound: ``delta = amplitude`` where
     ``sin(2 pi t / period + phase) >= 0`` and ``-amplitude`` where it is
     negative. Requires finite parameters and ``period > 0``."""
-    return Disturbance("square", [float(amplitude), float(period), float(phase)])
+    return Disturbance("square", [real("amplitude", amplitude), real("period", period), real("phase", phase)])
 
 
 def piecewise_constant(bound: float, interval: float, seed: int) -> Disturbance:
     """A seeded random piecewise-constant signal: constant on each
     ``[k interval, (k+1) interval)``, the value uniform in ``[-bound, bound)``
     from a counter-based hash of ``(seed, k)`` (reproducible)."""
-    return Disturbance("piecewise_constant", [float(bound), float(interval)], int(seed))
+    return Disturbance("piecewise_constant", [real("bound", bound), real("interval", interval)], integer("seed", seed))
 
 
 @dataclass(frozen=True)
@@ -110,21 +111,24 @@ class Family:
     def members(self, count: int, seed: int = 0) -> list[Disturbance]:
         """The first ``count`` members for ``seed`` (reproducible; a prefix is
         stable in ``count``)."""
-        return _ptc._family_members(self.kind, self.bound, self.range[0], self.range[1], int(count), int(seed))
+        count, seed = integer("count", count), integer("seed", seed)
+        return _ptc._family_members(self.kind, self.bound, self.range[0], self.range[1], count, seed)
 
     def at(self, points: Sequence[Sequence[float]]) -> list[Disturbance]:
         """The members at ``points`` (rows in the unit cube
         ``[0, 1]^dimension``, clamped): sines ``(a / bound, (f - f_lo) /
         (f_hi - f_lo), phi / 2 pi)``, square ``((P - P_lo) / (P_hi - P_lo),
         phi / 2 pi)``, piecewise-constant ``(seed / 2^32,)``."""
-        rows = [[float(v) for v in p] for p in points]
+        if isinstance(points, (str, bytes)) or not hasattr(points, "__iter__"):
+            raise TypeError(f"argument `points`: expected a sequence of rows, got {type(points).__name__}")
+        rows = [reals("points", p) for p in points]
         return _ptc._family_members(self.kind, self.bound, self.range[0], self.range[1], 0, 0, rows)
 
 
 def sine_family(bound: float, frequency: tuple[float, float] = (0.1, 2.0)) -> Family:
     """Sines with random amplitude ``<= bound``, frequency in ``frequency``
     and phase (:class:`Family`)."""
-    f = Family("sines", float(bound), (float(frequency[0]), float(frequency[1])))
+    f = Family("sines", real("bound", bound), pair("frequency", frequency))
     f.members(0)  # validates
     return f
 
@@ -132,7 +136,7 @@ def sine_family(bound: float, frequency: tuple[float, float] = (0.1, 2.0)) -> Fa
 def square_family(bound: float, period: tuple[float, float] = (1.0, 10.0)) -> Family:
     """Square waves at ``bound`` with random period in ``period`` and phase
     (:class:`Family`)."""
-    f = Family("square", float(bound), (float(period[0]), float(period[1])))
+    f = Family("square", real("bound", bound), pair("period", period))
     f.members(0)
     return f
 
@@ -140,6 +144,7 @@ def square_family(bound: float, period: tuple[float, float] = (1.0, 10.0)) -> Fa
 def piecewise_constant_family(bound: float, interval: float = 1.0) -> Family:
     """Random piecewise-constant signals ``|delta| <= bound`` with pieces of
     length ``interval`` (:class:`Family`)."""
-    f = Family("piecewise_constant", float(bound), (float(interval), float(interval)))
+    length = real("interval", interval)
+    f = Family("piecewise_constant", real("bound", bound), (length, length))
     f.members(0)
     return f

@@ -32,6 +32,7 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
+from ._args import array, integer, real, reals
 from ._ptc import N_MAX, Plant
 
 __all__ = ["Linear", "NormalForm", "PlantModel", "dc_motor", "pendulum", "two_link_arm"]
@@ -118,14 +119,17 @@ class Linear(PlantModel):
     """
 
     def __init__(self, A: npt.ArrayLike, B: npt.ArrayLike) -> None:
-        a = np.asarray(A, dtype=np.float64)
-        b = np.asarray(B, dtype=np.float64)
+        a = array("A", A)
+        b = array("B", B)
         if a.ndim != 2 or a.shape[0] != a.shape[1] or not 1 <= a.shape[0] <= N_MAX:
             raise ValueError(f"argument `A`: must be a square (n, n) array with 1 <= n <= {N_MAX}, got shape {a.shape}")
         n = a.shape[0]
         if b.shape not in ((n,), (n, 1)):
             raise ValueError(f"argument `B`: must have shape ({n},) or ({n}, 1), got {b.shape}")
         b = b.reshape(n)
+        for name, m in (("A", a), ("B", b)):
+            if not np.all(np.isfinite(m)):
+                raise ValueError(f"argument `{name}`: must be finite (no NaN or inf)")
         a.setflags(write=False)
         b.setflags(write=False)
         super().__init__(Plant.linear(a.tolist(), b.tolist()), (a, b))
@@ -172,7 +176,8 @@ class NormalForm(PlantModel):
         g_min: float,
         n: int,
     ) -> None:
-        super().__init__(Plant.normal_form(f, g, float(g_min), int(n)), (f, g, float(g_min), int(n)))
+        g_min, n = real("g_min", g_min), integer("n", n)
+        super().__init__(Plant.normal_form(f, g, g_min, n), (f, g, g_min, n))
 
 
 class _Builtin(PlantModel):
@@ -187,9 +192,12 @@ class _Builtin(PlantModel):
 
 
 def _checked(name: str, value: float | None) -> float | None:
-    if value is not None and not math.isfinite(float(value)):
+    if value is None:
+        return None
+    v = real(name, value)
+    if not math.isfinite(v):
         raise ValueError(f"argument `{name}`: must be finite, got {value!r}")
-    return None if value is None else float(value)
+    return v
 
 
 def dc_motor(
@@ -265,7 +273,7 @@ def two_link_arm(
         if v is None:
             checked.append(None)
             continue
-        vv = tuple(float(x) for x in v)
+        vv = tuple(reals(k, v))
         if len(vv) != 2 or not all(math.isfinite(x) for x in vv):
             raise ValueError(f"argument `{k}`: must be two finite values, got {v!r}")
         checked.append(vv)

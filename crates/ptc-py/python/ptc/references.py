@@ -16,13 +16,14 @@ from typing import Any
 
 import numpy as np
 
+from ._args import real, reals
 from ._ptc import Reference
 
 __all__ = ["Reference", "callable_reference", "per_chain", "polynomial", "sine"]
 
 
 def _finite(name: str, value: float) -> float:
-    v = float(value)
+    v = real(name, value)
     if not math.isfinite(v):
         raise ValueError(f"argument `{name}`: must be finite, got {value!r}")
     return v
@@ -37,7 +38,7 @@ def polynomial(coeffs: Sequence[float], t0: float = 0.0) -> Reference:
     """``r(t) = sum_j coeffs[j] (t - t0)^j`` (lowest degree first; one
     coefficient is a set-point). Raises ``ValueError`` for no coefficient or
     a non-finite one."""
-    cs = [float(c) for c in coeffs]
+    cs = reals("coeffs", coeffs)
     if not cs:
         raise ValueError("argument `coeffs`: needs at least one coefficient")
     if not all(math.isfinite(c) for c in cs):

@@ -17,6 +17,7 @@ import numpy as np
 import numpy.typing as npt
 
 from . import _ptc, plotting
+from ._args import array, integer
 from ._ptc import AutonomousController, Disturbance, Plant, PredefinedTimeController, Reference
 from .plant_result import PlantSimulationResult
 from .plants import PlantModel
@@ -424,10 +425,10 @@ def simulate(
             controller, x0, t_end, disturbance, mode, h, rtol, atol, t_start, origin_cutoff,
             grid_dt, noise, u_sat, divergence_bound, discretization, method, plant, reference
         )
-    eps = [float(settle_eps)] if isinstance(settle_eps, (int, float)) else [float(e) for e in settle_eps]
+    eps = [settle_eps] if isinstance(settle_eps, (int, float)) else settle_eps
     # Every argument, in the order of the parameters (`_simulate` has no defaults).
     data = _ptc._simulate(
-        controller, x0, float(t_end), disturbance, mode, h, rtol, atol, t_start, origin_cutoff,
+        controller, x0, t_end, disturbance, mode, h, rtol, atol, t_start, origin_cutoff,
         grid_dt, noise, u_sat, eps, divergence_bound, discretization, method
     )
     return SimulationResult(data, _tc_of(controller), disturbance)
@@ -527,12 +528,12 @@ def _simulate_plant(
     if origin_cutoff is not None:
         raise ValueError("argument `origin_cutoff`: does not apply to a run with a plant or a reference")
     native = Plant.chain() if plant is None else plant._native
-    x = np.asarray(x0, dtype=np.float64)
+    x = array("x0", x0)
     want = controller.n if plant is None else plant.state_len
     if x.shape != (want,):
         raise ValueError(f"argument `x0`: expected the plant's state of shape ({want},), got {x.shape}")
     data = _ptc._simulate_plant(
-        controller, native, as_reference(reference), x.tolist(), float(t_end), disturbance, mode, h,
+        controller, native, as_reference(reference), x.tolist(), t_end, disturbance, mode, h,
         rtol, atol, t_start, grid_dt, noise, u_sat, divergence_bound, discretization, method
     )
     return PlantSimulationResult(data, _tc_of(controller))
@@ -751,6 +752,8 @@ def sweep(
     """
     from . import parallel
 
+    processes = None if processes is None else integer("processes", processes, 1)
+    chunk_size = None if chunk_size is None else integer("chunk_size", chunk_size, 1)
     if plant is not None and not isinstance(plant, PlantModel):
         raise TypeError(f"argument `plant`: expected a ptc.plants model or None, got {type(plant).__name__}")
     if reference is not None and not isinstance(reference, Reference):
@@ -783,9 +786,9 @@ def sweep(
     def args(sc: dict[str, Any], rows: Any, part_threads: int | None, cb: Any) -> dict[str, Any]:
         # Every argument of `_sweep` (it has no defaults).
         return dict(
-            controller=controller, x0s=rows, t_end=float(t_end), disturbance=sc["disturbance"], eps=eps,
+            controller=controller, x0s=rows, t_end=t_end, disturbance=sc["disturbance"], eps=eps,
             ubst=ubst, threads=part_threads, rtol=rtol, atol=atol, origin_cutoff=origin_cutoff, mode=mode,
-            h=sc["h"], discretization=discretization, settle_eps=[float(e) for e in settle_eps],
+            h=sc["h"], discretization=discretization, settle_eps=settle_eps,
             noise=sc["noise"], u_sat=sc["u_sat"], divergence_bound=divergence_bound, progress=cb,
             **({"plant": native_plant, "reference": reference} if with_plant else {}),
         )

@@ -34,6 +34,7 @@ import numpy as np
 import numpy.typing as npt
 
 from . import _ptc
+from ._args import array, integer, real
 from ._ptc import AutonomousController, Disturbance, PredefinedTimeController
 from .disturbance import Family
 
@@ -108,18 +109,20 @@ def worst_case(
     """
     from scipy.optimize import differential_evolution  # type: ignore[import-untyped,unused-ignore]
 
-    lo = np.asarray(low, dtype=np.float64).ravel()
-    hi = np.asarray(high, dtype=np.float64).ravel()
+    lo = array("low", low).ravel()
+    hi = array("high", high).ravel()
     if lo.shape != hi.shape or np.any(~np.isfinite(lo)) or np.any(~np.isfinite(hi)) or np.any(lo > hi):
         raise ValueError("low, high: the box must have finite bounds of equal length with low <= high")
     n = lo.shape[0]
     d = 0 if disturbances is None else disturbances.dimension
     dim = n + d
-    budget = int(budget)
+    budget = integer("budget", budget)
+    seed = integer("seed", seed)
+    t_end = real("t_end", t_end)
     pop = max(5, min(15, budget // 20)) * dim
     if budget < 2 * pop:
         raise ValueError(f"budget = {budget}: too small for a search in {dim} dimensions (>= {2 * pop})")
-    penalty = 2.0 * float(t_end)
+    penalty = 2.0 * t_end
     used = 0
 
     def evaluate(points: _Array) -> _Array:
@@ -129,7 +132,7 @@ def worst_case(
         x0s = np.ascontiguousarray(points[:, :n])
         dists = [] if disturbances is None else disturbances.at(points[:, n:].tolist())
         common: dict[str, Any] = dict(
-            controller=controller, t_end=float(t_end), eps=eps, rtol=rtol, atol=atol,
+            controller=controller, t_end=t_end, eps=eps, rtol=rtol, atol=atol,
             origin_cutoff=origin_cutoff, mode="continuous", h=None, discretization="explicit",
         )
         if client is None:

@@ -32,7 +32,11 @@ impl PyAutonomousController {
 impl PyAutonomousController {
     #[new]
     #[pyo3(signature = (law, u_max = None, n = None))]
-    fn new(law: &Bound<'_, PyAny>, u_max: Option<f64>, n: Option<i64>) -> PyResult<Self> {
+    fn new(
+        law: &Bound<'_, PyAny>,
+        #[pyo3(from_py_with = crate::args::name::u_max)] u_max: Option<f64>,
+        #[pyo3(from_py_with = crate::args::name::n)] n: Option<i64>,
+    ) -> PyResult<Self> {
         let w = extract_law(law, "law")?;
         let inner = build(&autonomous(w, u_max), n)?;
         Ok(Self {

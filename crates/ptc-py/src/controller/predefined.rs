@@ -41,8 +41,8 @@ impl PyPredefinedTimeController {
         gain: &Bound<'_, PyTimeBaseGenerator>,
         law: &Bound<'_, PyAny>,
         post_law: &Bound<'_, PyAny>,
-        u_max: Option<f64>,
-        n: Option<i64>,
+        #[pyo3(from_py_with = crate::args::name::u_max)] u_max: Option<f64>,
+        #[pyo3(from_py_with = crate::args::name::n)] n: Option<i64>,
     ) -> PyResult<Self> {
         let w0 = extract_law(law, "law")?;
         let wl = extract_law(post_law, "post_law")?;

@@ -10,7 +10,11 @@ use pyo3::prelude::*;
 /// `(a_1, ..., a_n)`, the coefficients of `prod_{i=1..n} (s + alpha (i-1))`.
 #[pyfunction]
 #[pyo3(signature = (n, alpha))]
-fn aux_coefficients<'py>(py: Python<'py>, n: i64, alpha: f64) -> PyResult<Bound<'py, PyAny>> {
+fn aux_coefficients<'py>(
+    py: Python<'py>,
+    #[pyo3(from_py_with = crate::args::name::n)] n: i64,
+    #[pyo3(from_py_with = crate::args::name::alpha)] alpha: f64,
+) -> PyResult<Bound<'py, PyAny>> {
     let n = check_order(n)?;
     let v: Vec<f64> = with_n!(n, N => {
         let aux = AuxiliarySystem::<f64, N>::new(alpha).map_err(core_err)?;
@@ -27,7 +31,11 @@ fn row_major<const N: usize>(m: &ptc_core::nalgebra::SMatrix<f64, N, N>) -> Vec<
 /// `Q = C V` (`y = Q z`), shape `(n, n)`.
 #[pyfunction]
 #[pyo3(signature = (n, alpha))]
-fn q_matrix<'py>(py: Python<'py>, n: i64, alpha: f64) -> PyResult<Bound<'py, PyAny>> {
+fn q_matrix<'py>(
+    py: Python<'py>,
+    #[pyo3(from_py_with = crate::args::name::n)] n: i64,
+    #[pyo3(from_py_with = crate::args::name::alpha)] alpha: f64,
+) -> PyResult<Bound<'py, PyAny>> {
     let n = check_order(n)?;
     let v: Vec<f64> = with_n!(n, N => {
         let aux = AuxiliarySystem::<f64, N>::new(alpha).map_err(core_err)?;
@@ -39,7 +47,11 @@ fn q_matrix<'py>(py: Python<'py>, n: i64, alpha: f64) -> PyResult<Bound<'py, PyA
 /// `Q^-1` (`z = Q^-1 y`), shape `(n, n)`.
 #[pyfunction]
 #[pyo3(signature = (n, alpha))]
-fn q_inverse<'py>(py: Python<'py>, n: i64, alpha: f64) -> PyResult<Bound<'py, PyAny>> {
+fn q_inverse<'py>(
+    py: Python<'py>,
+    #[pyo3(from_py_with = crate::args::name::n)] n: i64,
+    #[pyo3(from_py_with = crate::args::name::alpha)] alpha: f64,
+) -> PyResult<Bound<'py, PyAny>> {
     let n = check_order(n)?;
     let v: Vec<f64> = with_n!(n, N => {
         let aux = AuxiliarySystem::<f64, N>::new(alpha).map_err(core_err)?;

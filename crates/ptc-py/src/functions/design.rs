@@ -13,42 +13,68 @@ use pyo3::types::PyDict;
 /// `eta = 1 - exp(-alpha t_f)`.
 #[pyfunction]
 #[pyo3(signature = (alpha, t_f))]
-fn design_eta(alpha: f64, t_f: f64) -> PyResult<f64> {
+fn design_eta(
+    #[pyo3(from_py_with = crate::args::name::alpha)] alpha: f64,
+    #[pyo3(from_py_with = crate::args::name::t_f)] t_f: f64,
+) -> PyResult<f64> {
     design::eta(alpha, t_f).map_err(core_err)
 }
 
 /// `(exp(alpha t_f) - 1) / (alpha tc)`, or `None` for `t_f = inf`.
 #[pyfunction]
 #[pyo3(signature = (tc, alpha, t_f))]
-fn design_gain_bound(tc: f64, alpha: f64, t_f: f64) -> PyResult<Option<f64>> {
+fn design_gain_bound(
+    #[pyo3(from_py_with = crate::args::name::tc)] tc: f64,
+    #[pyo3(from_py_with = crate::args::name::alpha)] alpha: f64,
+    #[pyo3(from_py_with = crate::args::name::t_f)] t_f: f64,
+) -> PyResult<Option<f64>> {
     design::gain_bound(tc, alpha, t_f).map_err(core_err)
 }
 
 /// `(tc / eta)(1 - exp(-alpha t_hat))`.
 #[pyfunction]
 #[pyo3(signature = (tc, alpha, t_f, t_hat))]
-fn design_least_ubst(tc: f64, alpha: f64, t_f: f64, t_hat: f64) -> PyResult<f64> {
+fn design_least_ubst(
+    #[pyo3(from_py_with = crate::args::name::tc)] tc: f64,
+    #[pyo3(from_py_with = crate::args::name::alpha)] alpha: f64,
+    #[pyo3(from_py_with = crate::args::name::t_f)] t_f: f64,
+    #[pyo3(from_py_with = crate::args::name::t_hat)] t_hat: f64,
+) -> PyResult<f64> {
     design::least_ubst(tc, alpha, t_f, t_hat).map_err(core_err)
 }
 
 /// `tc - least_ubst(tc, alpha, t_f, t_hat)`.
 #[pyfunction]
 #[pyo3(signature = (tc, alpha, t_f, t_hat))]
-fn design_slack(tc: f64, alpha: f64, t_f: f64, t_hat: f64) -> PyResult<f64> {
+fn design_slack(
+    #[pyo3(from_py_with = crate::args::name::tc)] tc: f64,
+    #[pyo3(from_py_with = crate::args::name::alpha)] alpha: f64,
+    #[pyo3(from_py_with = crate::args::name::t_f)] t_f: f64,
+    #[pyo3(from_py_with = crate::args::name::t_hat)] t_hat: f64,
+) -> PyResult<f64> {
     design::slack(tc, alpha, t_f, t_hat).map_err(core_err)
 }
 
 /// The largest `alpha` whose gain bound stays within `budget`.
 #[pyfunction]
 #[pyo3(signature = (tc, t_f, budget))]
-fn design_alpha_for_gain_budget(tc: f64, t_f: f64, budget: f64) -> PyResult<f64> {
+fn design_alpha_for_gain_budget(
+    #[pyo3(from_py_with = crate::args::name::tc)] tc: f64,
+    #[pyo3(from_py_with = crate::args::name::t_f)] t_f: f64,
+    #[pyo3(from_py_with = crate::args::name::budget)] budget: f64,
+) -> PyResult<f64> {
     design::alpha_for_gain_budget(tc, t_f, budget).map_err(core_err)
 }
 
 /// The smallest `alpha` whose slack is at most `target`.
 #[pyfunction]
 #[pyo3(signature = (tc, t_f, t_hat, target))]
-fn design_alpha_for_slack(tc: f64, t_f: f64, t_hat: f64, target: f64) -> PyResult<f64> {
+fn design_alpha_for_slack(
+    #[pyo3(from_py_with = crate::args::name::tc)] tc: f64,
+    #[pyo3(from_py_with = crate::args::name::t_f)] t_f: f64,
+    #[pyo3(from_py_with = crate::args::name::t_hat)] t_hat: f64,
+    #[pyo3(from_py_with = crate::args::name::target)] target: f64,
+) -> PyResult<f64> {
     design::alpha_for_slack(tc, t_f, t_hat, target).map_err(core_err)
 }
 
@@ -56,7 +82,9 @@ fn design_alpha_for_slack(tc: f64, t_f: f64, t_hat: f64, target: f64) -> PyResul
 /// `υ = g · y` (`∞`: stable on the whole grid).
 #[pyfunction]
 #[pyo3(signature = (g))]
-fn design_critical_period_linear(g: Vec<f64>) -> PyResult<f64> {
+fn design_critical_period_linear(
+    #[pyo3(from_py_with = crate::args::name::g)] g: Vec<f64>,
+) -> PyResult<f64> {
     macro_rules! go {
         ($($n:literal),*) => {
             match g.len() {
@@ -71,7 +99,11 @@ fn design_critical_period_linear(g: Vec<f64>) -> PyResult<f64> {
 /// `K = safety · Δ* / h`.
 #[pyfunction]
 #[pyo3(signature = (delta_star, h, safety))]
-fn design_kappa_cap(delta_star: f64, h: f64, safety: f64) -> PyResult<f64> {
+fn design_kappa_cap(
+    #[pyo3(from_py_with = crate::args::name::delta_star)] delta_star: f64,
+    #[pyo3(from_py_with = crate::args::name::h)] h: f64,
+    #[pyo3(from_py_with = crate::args::name::safety)] safety: f64,
+) -> PyResult<f64> {
     design::sampled::kappa_cap(delta_star, h, safety).map_err(core_err)
 }
 
@@ -96,16 +128,17 @@ fn design_dict<'py>(py: Python<'py>, d: &SampledDesign) -> PyResult<Bound<'py, P
 #[allow(clippy::too_many_arguments)]
 fn design_sampled<'py>(
     py: Python<'py>,
-    example: &str,
-    h: f64,
-    safety: f64,
-    noise: f64,
-    ball: f64,
-    radius: f64,
-    disturbance: f64,
-    horizon: f64,
-    max_samples: u32,
+    #[pyo3(from_py_with = crate::args::name::example)] example: String,
+    #[pyo3(from_py_with = crate::args::name::h)] h: f64,
+    #[pyo3(from_py_with = crate::args::name::safety)] safety: f64,
+    #[pyo3(from_py_with = crate::args::name::noise)] noise: f64,
+    #[pyo3(from_py_with = crate::args::name::ball)] ball: f64,
+    #[pyo3(from_py_with = crate::args::name::radius)] radius: f64,
+    #[pyo3(from_py_with = crate::args::name::disturbance)] disturbance: f64,
+    #[pyo3(from_py_with = crate::args::name::horizon)] horizon: f64,
+    #[pyo3(from_py_with = crate::args::name::max_samples)] max_samples: u32,
 ) -> PyResult<Bound<'py, PyDict>> {
+    let example = example.as_str();
     let spec = SampledSpec {
         h,
         safety,

@@ -31,16 +31,16 @@ impl PyAldanaLopezLaw {
     #[pyo3(signature = (alpha1, beta1, alpha2, beta2, p, q, k, tc1, tc2, l = 0.0))]
     #[allow(clippy::too_many_arguments)]
     fn new(
-        alpha1: f64,
-        beta1: f64,
-        alpha2: f64,
-        beta2: f64,
-        p: f64,
-        q: f64,
-        k: f64,
-        tc1: f64,
-        tc2: f64,
-        l: f64,
+        #[pyo3(from_py_with = crate::args::name::alpha1)] alpha1: f64,
+        #[pyo3(from_py_with = crate::args::name::beta1)] beta1: f64,
+        #[pyo3(from_py_with = crate::args::name::alpha2)] alpha2: f64,
+        #[pyo3(from_py_with = crate::args::name::beta2)] beta2: f64,
+        #[pyo3(from_py_with = crate::args::name::p)] p: f64,
+        #[pyo3(from_py_with = crate::args::name::q)] q: f64,
+        #[pyo3(from_py_with = crate::args::name::k)] k: f64,
+        #[pyo3(from_py_with = crate::args::name::tc1)] tc1: f64,
+        #[pyo3(from_py_with = crate::args::name::tc2)] tc2: f64,
+        #[pyo3(from_py_with = crate::args::name::l)] l: f64,
     ) -> PyResult<Self> {
         let params = AldanaLopezParams {
             alpha1,

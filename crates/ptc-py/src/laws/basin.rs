@@ -32,10 +32,10 @@ impl PyBasinLaw {
     #[pyo3(signature = (k, eps1, eps2, rho = 1.0, t_bbf = None))]
     fn new(
         k: &Bound<'_, PyAny>,
-        eps1: f64,
-        eps2: f64,
-        rho: f64,
-        t_bbf: Option<f64>,
+        #[pyo3(from_py_with = crate::args::name::eps1)] eps1: f64,
+        #[pyo3(from_py_with = crate::args::name::eps2)] eps2: f64,
+        #[pyo3(from_py_with = crate::args::name::rho)] rho: f64,
+        #[pyo3(from_py_with = crate::args::name::t_bbf)] t_bbf: Option<f64>,
     ) -> PyResult<Self> {
         let k = vector(k, "k")?;
         let law = BuiltinLaw::new(LawSpec::Basin {

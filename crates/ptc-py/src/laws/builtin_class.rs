@@ -35,7 +35,11 @@ impl LawClass for PyBuiltinLaw {
 impl PyBuiltinLaw {
     #[new]
     #[pyo3(signature = (kind, /, **params))]
-    fn new(kind: &str, params: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
+    fn new(
+        #[pyo3(from_py_with = crate::args::name::kind)] kind: String,
+        params: Option<&Bound<'_, PyDict>>,
+    ) -> PyResult<Self> {
+        let kind = kind.as_str();
         let mut given = Vec::new();
         if let Some(d) = params {
             for (k, v) in d.iter() {

@@ -1,7 +1,7 @@
 //! `ptc.PythonLaw`: a user law, a Python callable `func(z, kappa)`.
 
 use crate::arrays::{floats_out, States};
-use crate::errors::{core_err, type_err};
+use crate::errors::{core_err_renamed, type_err};
 use crate::fmt::fmt_opt;
 use crate::laws::law_class::LawClass;
 use crate::order::check_order;
@@ -33,7 +33,11 @@ impl LawClass for PyPythonLaw {
 impl PyPythonLaw {
     #[new]
     #[pyo3(signature = (func, settling_bound = None, n = None))]
-    fn new(func: &Bound<'_, PyAny>, settling_bound: Option<f64>, n: Option<i64>) -> PyResult<Self> {
+    fn new(
+        func: &Bound<'_, PyAny>,
+        #[pyo3(from_py_with = crate::args::name::settling_bound)] settling_bound: Option<f64>,
+        #[pyo3(from_py_with = crate::args::name::n)] n: Option<i64>,
+    ) -> PyResult<Self> {
         if !func.is_callable() {
             return Err(type_err("func", "expected a callable f(z, kappa) -> float"));
         }
@@ -41,7 +45,7 @@ impl PyPythonLaw {
             // The core's check (and message) for a declared settling bound.
             FnLaw::<_, f64>::new(|_: &SVector<f64, 1>, _: f64| 0.0)
                 .with_settling_bound(t)
-                .map_err(core_err)?;
+                .map_err(|e| core_err_renamed(e, &[("t_f", "settling_bound")]))?;
         }
         let n = n.map(check_order).transpose()?;
         let law = Arc::new(PyFnLaw::new(func, settling_bound, n));

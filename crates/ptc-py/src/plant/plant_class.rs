@@ -44,7 +44,10 @@ impl PyPlant {
     /// `x' = A x + b (u + delta)`; `a` is `n` rows of `n` values, `b` has `n`;
     /// the pair must be controllable and well conditioned.
     #[staticmethod]
-    fn linear(a: Vec<Vec<f64>>, b: Vec<f64>) -> PyResult<Self> {
+    fn linear(
+        #[pyo3(from_py_with = crate::args::name::a)] a: Vec<Vec<f64>>,
+        #[pyo3(from_py_with = crate::args::name::b)] b: Vec<f64>,
+    ) -> PyResult<Self> {
         Ok(Self {
             built: PlantSpec::Linear { a, b }.build().map_err(plant_err)?,
         })
@@ -55,12 +58,12 @@ impl PyPlant {
     #[pyo3(signature = (resistance=None, inductance=None, inertia=None, friction=None,
         torque_constant=None, back_emf_constant=None))]
     fn dc_motor(
-        resistance: Option<f64>,
-        inductance: Option<f64>,
-        inertia: Option<f64>,
-        friction: Option<f64>,
-        torque_constant: Option<f64>,
-        back_emf_constant: Option<f64>,
+        #[pyo3(from_py_with = crate::args::name::resistance)] resistance: Option<f64>,
+        #[pyo3(from_py_with = crate::args::name::inductance)] inductance: Option<f64>,
+        #[pyo3(from_py_with = crate::args::name::inertia)] inertia: Option<f64>,
+        #[pyo3(from_py_with = crate::args::name::friction)] friction: Option<f64>,
+        #[pyo3(from_py_with = crate::args::name::torque_constant)] torque_constant: Option<f64>,
+        #[pyo3(from_py_with = crate::args::name::back_emf_constant)] back_emf_constant: Option<f64>,
     ) -> PyResult<Self> {
         let d = DcMotorTable::default();
         let t = DcMotorTable {
@@ -80,10 +83,10 @@ impl PyPlant {
     #[staticmethod]
     #[pyo3(signature = (mass=None, length=None, damping=None, gravity=None))]
     fn pendulum(
-        mass: Option<f64>,
-        length: Option<f64>,
-        damping: Option<f64>,
-        gravity: Option<f64>,
+        #[pyo3(from_py_with = crate::args::name::mass)] mass: Option<f64>,
+        #[pyo3(from_py_with = crate::args::name::length)] length: Option<f64>,
+        #[pyo3(from_py_with = crate::args::name::damping)] damping: Option<f64>,
+        #[pyo3(from_py_with = crate::args::name::gravity)] gravity: Option<f64>,
     ) -> PyResult<Self> {
         let d = PendulumTable::default();
         let t = PendulumTable {
@@ -102,11 +105,11 @@ impl PyPlant {
     #[staticmethod]
     #[pyo3(signature = (masses=None, lengths=None, centers=None, inertias=None, gravity=None))]
     fn two_link_arm(
-        masses: Option<[f64; 2]>,
-        lengths: Option<[f64; 2]>,
-        centers: Option<[f64; 2]>,
-        inertias: Option<[f64; 2]>,
-        gravity: Option<f64>,
+        #[pyo3(from_py_with = crate::args::name::masses)] masses: Option<[f64; 2]>,
+        #[pyo3(from_py_with = crate::args::name::lengths)] lengths: Option<[f64; 2]>,
+        #[pyo3(from_py_with = crate::args::name::centers)] centers: Option<[f64; 2]>,
+        #[pyo3(from_py_with = crate::args::name::inertias)] inertias: Option<[f64; 2]>,
+        #[pyo3(from_py_with = crate::args::name::gravity)] gravity: Option<f64>,
     ) -> PyResult<Self> {
         let d = TwoLinkArmTable::default();
         let t = TwoLinkArmTable {
@@ -127,8 +130,8 @@ impl PyPlant {
     fn normal_form(
         f: &Bound<'_, PyAny>,
         g: &Bound<'_, PyAny>,
-        g_min: f64,
-        n: usize,
+        #[pyo3(from_py_with = crate::args::name::g_min)] g_min: f64,
+        #[pyo3(from_py_with = crate::args::name::n)] n: usize,
     ) -> PyResult<Self> {
         for (name, func) in [("f", f), ("g", g)] {
             if !func.is_callable() {

@@ -20,7 +20,11 @@ impl PyReference {
     /// `r = amplitude sin(omega t + phase)`.
     #[staticmethod]
     #[pyo3(signature = (amplitude, omega, phase=0.0))]
-    fn sine(amplitude: f64, omega: f64, phase: f64) -> PyResult<Self> {
+    fn sine(
+        #[pyo3(from_py_with = crate::args::name::amplitude)] amplitude: f64,
+        #[pyo3(from_py_with = crate::args::name::omega)] omega: f64,
+        #[pyo3(from_py_with = crate::args::name::phase)] phase: f64,
+    ) -> PyResult<Self> {
         let spec = ReferenceSpec::Sine {
             amplitude,
             omega,
@@ -34,7 +38,10 @@ impl PyReference {
     /// `r = sum_j coeffs[j] (t - t0)^j`.
     #[staticmethod]
     #[pyo3(signature = (coeffs, t0=0.0))]
-    fn polynomial(coeffs: Vec<f64>, t0: f64) -> PyResult<Self> {
+    fn polynomial(
+        #[pyo3(from_py_with = crate::args::name::coeffs)] coeffs: Vec<f64>,
+        #[pyo3(from_py_with = crate::args::name::t0)] t0: f64,
+    ) -> PyResult<Self> {
         let spec = ReferenceSpec::Polynomial { coeffs, t0 };
         Ok(Self {
             built: spec.build().map_err(plant_err)?,

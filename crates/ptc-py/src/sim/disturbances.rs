@@ -56,7 +56,12 @@ impl PyDisturbance {
     /// functions.
     #[new]
     #[pyo3(signature = (kind, params, seed = 0))]
-    fn new(kind: &str, params: Vec<f64>, seed: u64) -> PyResult<Self> {
+    fn new(
+        #[pyo3(from_py_with = crate::args::name::kind)] kind: String,
+        #[pyo3(from_py_with = crate::args::name::params)] params: Vec<f64>,
+        #[pyo3(from_py_with = crate::args::name::seed)] seed: u64,
+    ) -> PyResult<Self> {
+        let kind = kind.as_str();
         let inner = match (kind, params.as_slice()) {
             ("zero", []) => BuiltinDisturbance::Zero,
             ("sine", [a, p]) => BuiltinDisturbance::Sine {
@@ -91,14 +96,24 @@ impl PyDisturbance {
                 seed,
             },
             _ => {
-                return Err(value_err(
-                    "kind",
-                    format!(
-                        "unknown disturbance {kind:?} with {} parameters \
-                         (zero: 0; sine, square: 2 or 3; constant: 1; random, piecewise_constant: 2 and a seed)",
-                        params.len()
-                    ),
-                ))
+                let counts = "zero: 0; sine, square: 2 or 3; constant: 1; random, piecewise_constant: 2 and a seed";
+                let known = [
+                    "zero",
+                    "sine",
+                    "square",
+                    "constant",
+                    "random",
+                    "piecewise_constant",
+                ];
+                // A known kind with the wrong count is the parameters' fault.
+                return Err(if known.contains(&kind) {
+                    value_err(
+                        "params",
+                        format!("{} values for {kind:?} ({counts})", params.len()),
+                    )
+                } else {
+                    value_err("kind", format!("unknown disturbance {kind:?} ({counts})"))
+                });
             }
         };
         inner.validate().map_err(PyValueError::new_err)?;
@@ -225,14 +240,15 @@ pub fn disturbance_of(obj: Option<&Bound<'_, PyAny>>) -> PyResult<SimDisturbance
 #[pyfunction]
 #[pyo3(signature = (kind, bound, a, b, count, seed, points=None))]
 fn _family_members(
-    kind: &str,
-    bound: f64,
-    a: f64,
-    b: f64,
-    count: usize,
-    seed: u64,
-    points: Option<Vec<Vec<f64>>>,
+    #[pyo3(from_py_with = crate::args::name::kind)] kind: String,
+    #[pyo3(from_py_with = crate::args::name::bound)] bound: f64,
+    #[pyo3(from_py_with = crate::args::name::a)] a: f64,
+    #[pyo3(from_py_with = crate::args::name::b)] b: f64,
+    #[pyo3(from_py_with = crate::args::name::count)] count: usize,
+    #[pyo3(from_py_with = crate::args::name::seed)] seed: u64,
+    #[pyo3(from_py_with = crate::args::name::points)] points: Option<Vec<Vec<f64>>>,
 ) -> PyResult<Vec<PyDisturbance>> {
+    let kind = kind.as_str();
     let fam = match kind {
         "sines" => DisturbanceFamily::Sines {
             bound,

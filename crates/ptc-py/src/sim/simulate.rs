@@ -55,22 +55,25 @@ fn _simulate<'py>(
     py: Python<'py>,
     controller: &Bound<'py, PyAny>,
     x0: &Bound<'py, PyAny>,
-    t_end: f64,
+    #[pyo3(from_py_with = crate::args::name::t_end)] t_end: f64,
     disturbance: Option<&Bound<'py, PyAny>>,
-    mode: &str,
-    h: Option<f64>,
-    rtol: f64,
-    atol: f64,
-    t_start: f64,
-    origin_cutoff: Option<f64>,
-    grid_dt: Option<f64>,
-    noise: Option<(f64, u64)>,
-    u_sat: Option<f64>,
-    settle_eps: Vec<f64>,
-    divergence_bound: Option<f64>,
-    discretization: &str,
-    method: &str,
+    #[pyo3(from_py_with = crate::args::name::mode)] mode: String,
+    #[pyo3(from_py_with = crate::args::name::h)] h: Option<f64>,
+    #[pyo3(from_py_with = crate::args::name::rtol)] rtol: f64,
+    #[pyo3(from_py_with = crate::args::name::atol)] atol: f64,
+    #[pyo3(from_py_with = crate::args::name::t_start)] t_start: f64,
+    #[pyo3(from_py_with = crate::args::name::origin_cutoff)] origin_cutoff: Option<f64>,
+    #[pyo3(from_py_with = crate::args::name::grid_dt)] grid_dt: Option<f64>,
+    #[pyo3(from_py_with = crate::args::name::noise)] noise: Option<(f64, u64)>,
+    #[pyo3(from_py_with = crate::args::name::u_sat)] u_sat: Option<f64>,
+    #[pyo3(from_py_with = crate::args::name::settle_eps)] settle_eps: Vec<f64>,
+    #[pyo3(from_py_with = crate::args::name::divergence_bound)] divergence_bound: Option<f64>,
+    #[pyo3(from_py_with = crate::args::name::discretization)] discretization: String,
+    #[pyo3(from_py_with = crate::args::name::method)] method: String,
 ) -> PyResult<Bound<'py, PyDict>> {
+    let mode = mode.as_str();
+    let discretization = discretization.as_str();
+    let method = method.as_str();
     let method = method_of(method)?;
     let (ctrl, py_law) = controller_of(controller)?;
     let x0 = state_arg(x0, "x0", ctrl.n())?;

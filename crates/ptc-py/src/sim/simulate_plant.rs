@@ -74,21 +74,24 @@ fn _simulate_plant<'py>(
     controller: &Bound<'py, PyAny>,
     plant: &Bound<'py, PyPlant>,
     reference: Option<&Bound<'py, PyReference>>,
-    x0: Vec<f64>,
-    t_end: f64,
+    #[pyo3(from_py_with = crate::args::name::x0)] x0: Vec<f64>,
+    #[pyo3(from_py_with = crate::args::name::t_end)] t_end: f64,
     disturbance: Option<&Bound<'py, PyAny>>,
-    mode: &str,
-    h: Option<f64>,
-    rtol: f64,
-    atol: f64,
-    t_start: f64,
-    grid_dt: Option<f64>,
-    noise: Option<(f64, u64)>,
-    u_sat: Option<f64>,
-    divergence_bound: Option<f64>,
-    discretization: &str,
-    method: &str,
+    #[pyo3(from_py_with = crate::args::name::mode)] mode: String,
+    #[pyo3(from_py_with = crate::args::name::h)] h: Option<f64>,
+    #[pyo3(from_py_with = crate::args::name::rtol)] rtol: f64,
+    #[pyo3(from_py_with = crate::args::name::atol)] atol: f64,
+    #[pyo3(from_py_with = crate::args::name::t_start)] t_start: f64,
+    #[pyo3(from_py_with = crate::args::name::grid_dt)] grid_dt: Option<f64>,
+    #[pyo3(from_py_with = crate::args::name::noise)] noise: Option<(f64, u64)>,
+    #[pyo3(from_py_with = crate::args::name::u_sat)] u_sat: Option<f64>,
+    #[pyo3(from_py_with = crate::args::name::divergence_bound)] divergence_bound: Option<f64>,
+    #[pyo3(from_py_with = crate::args::name::discretization)] discretization: String,
+    #[pyo3(from_py_with = crate::args::name::method)] method: String,
 ) -> PyResult<Bound<'py, PyDict>> {
+    let mode = mode.as_str();
+    let discretization = discretization.as_str();
+    let method = method.as_str();
     let (ctrl, py_law) = controller_of(controller)?;
     if x0.iter().any(|v| !v.is_finite()) {
         return Err(value_err("x0", "must be finite (no NaN or inf)"));

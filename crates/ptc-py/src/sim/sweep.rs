@@ -5,7 +5,7 @@
 
 use crate::arrays::{array_out, States};
 use crate::controller::controller_of;
-use crate::errors::value_err;
+use crate::errors::{positive, value_err};
 use crate::pending;
 use crate::plant::plant_class::PyPlant;
 use crate::plant::reference_class::PyReference;
@@ -35,25 +35,27 @@ fn _sweep<'py>(
     py: Python<'py>,
     controller: &Bound<'py, PyAny>,
     x0s: &Bound<'py, PyAny>,
-    t_end: f64,
+    #[pyo3(from_py_with = crate::args::name::t_end)] t_end: f64,
     disturbance: Option<&Bound<'py, PyAny>>,
-    eps: f64,
-    ubst: Option<f64>,
-    threads: Option<usize>,
-    rtol: f64,
-    atol: f64,
-    origin_cutoff: Option<f64>,
-    mode: &str,
-    h: Option<f64>,
-    discretization: &str,
-    settle_eps: Vec<f64>,
-    noise: Option<(f64, u64)>,
-    u_sat: Option<f64>,
-    divergence_bound: Option<f64>,
+    #[pyo3(from_py_with = crate::args::name::eps)] eps: f64,
+    #[pyo3(from_py_with = crate::args::name::ubst)] ubst: Option<f64>,
+    #[pyo3(from_py_with = crate::args::name::threads)] threads: Option<usize>,
+    #[pyo3(from_py_with = crate::args::name::rtol)] rtol: f64,
+    #[pyo3(from_py_with = crate::args::name::atol)] atol: f64,
+    #[pyo3(from_py_with = crate::args::name::origin_cutoff)] origin_cutoff: Option<f64>,
+    #[pyo3(from_py_with = crate::args::name::mode)] mode: String,
+    #[pyo3(from_py_with = crate::args::name::h)] h: Option<f64>,
+    #[pyo3(from_py_with = crate::args::name::discretization)] discretization: String,
+    #[pyo3(from_py_with = crate::args::name::settle_eps)] settle_eps: Vec<f64>,
+    #[pyo3(from_py_with = crate::args::name::noise)] noise: Option<(f64, u64)>,
+    #[pyo3(from_py_with = crate::args::name::u_sat)] u_sat: Option<f64>,
+    #[pyo3(from_py_with = crate::args::name::divergence_bound)] divergence_bound: Option<f64>,
     progress: Option<&Bound<'py, PyAny>>,
     plant: Option<&Bound<'py, PyPlant>>,
     reference: Option<&Bound<'py, PyReference>>,
 ) -> PyResult<Bound<'py, PyDict>> {
+    let mode = mode.as_str();
+    let discretization = discretization.as_str();
     let (ctrl, py_law) = controller_of(controller)?;
     let plant = match (plant, reference) {
         (None, None) => None,
@@ -62,6 +64,7 @@ fn _sweep<'py>(
             r.map(|r| r.get().built.clone()).unwrap_or_default(),
         )),
     };
+    positive("eps", eps)?;
     let n = ctrl.n();
     let states = States::parse(x0s, "x0s", Some(n))?;
     let flat: Vec<f64> = states.view()?.iter().copied().collect();
@@ -284,7 +287,9 @@ fn serial_sweep(job: &SweepJob<'_>) -> PyResult<SweepOutput> {
         if let Some(e) = pending::take() {
             return Err(e);
         }
-        let rec = record_of_output(&r, &opts.settle_eps, |e| format!("x0 = {x0:?}: {e}"));
+        let rec = record_of_output(&r, &opts.settle_eps, |e| {
+            format!("x0 = {}: {e}", ptc_sim::readable::state(x0))
+        });
         let ts = rec.settle_time(&opts.settle_eps, job.eps);
         match &rec.failure {
             None => {
@@ -326,16 +331,19 @@ fn _run_cases<'py>(
     controller: &Bound<'py, PyAny>,
     x0s: &Bound<'py, PyAny>,
     disturbances: Vec<Bound<'py, PyDisturbance>>,
-    t_end: f64,
-    eps: f64,
-    threads: Option<usize>,
-    rtol: f64,
-    atol: f64,
-    origin_cutoff: Option<f64>,
-    mode: &str,
-    h: Option<f64>,
-    discretization: &str,
+    #[pyo3(from_py_with = crate::args::name::t_end)] t_end: f64,
+    #[pyo3(from_py_with = crate::args::name::eps)] eps: f64,
+    #[pyo3(from_py_with = crate::args::name::threads)] threads: Option<usize>,
+    #[pyo3(from_py_with = crate::args::name::rtol)] rtol: f64,
+    #[pyo3(from_py_with = crate::args::name::atol)] atol: f64,
+    #[pyo3(from_py_with = crate::args::name::origin_cutoff)] origin_cutoff: Option<f64>,
+    #[pyo3(from_py_with = crate::args::name::mode)] mode: String,
+    #[pyo3(from_py_with = crate::args::name::h)] h: Option<f64>,
+    #[pyo3(from_py_with = crate::args::name::discretization)] discretization: String,
 ) -> PyResult<Bound<'py, PyDict>> {
+    let mode = mode.as_str();
+    let discretization = discretization.as_str();
+    positive("eps", eps)?;
     let (ctrl, py_law) = controller_of(controller)?;
     let n = ctrl.n();
     let states = States::parse(x0s, "x0s", Some(n))?;

@@ -53,7 +53,9 @@ pub fn run_cases(
                     many => many.get(i).copied().unwrap_or(&zero),
                 };
                 let r = ctrl.simulate(d, x0, &opts, mode);
-                record_of_output(&r, &eps, |e| format!("x0 = {x0:?}: {e}"))
+                record_of_output(&r, &eps, |e| {
+                    format!("x0 = {}: {e}", crate::readable::state(x0))
+                })
             })
             .collect::<Vec<_>>()
     };
