@@ -25,6 +25,7 @@ from collections.abc import Sequence
 from typing import Literal, NamedTuple, TypedDict, cast
 
 from . import _ptc
+from ._args import reals
 
 __all__ = [
     "AlphaChoice",
@@ -424,7 +425,10 @@ def critical_period_linear(g: Sequence[float]) -> float:
     >>> 0.0 < design.critical_period_linear([-1.0]) < 10.0
     True
     """
-    return _ptc.design_critical_period_linear(list(g))
+    gains = reals("g", g)
+    if not 1 <= len(gains) <= 8:
+        raise ValueError(f"argument `g`: expected 1 to 8 gains (one per state), got {len(gains)}")
+    return _ptc.design_critical_period_linear(gains)
 
 
 def kappa_cap(delta_star: float, h: float, safety: float = 0.5) -> float:

@@ -20,6 +20,7 @@ from dataclasses import dataclass
 from typing import Literal
 
 from . import _ptc
+from ._args import integer, pair, real, reals
 from ._ptc import Disturbance
 
 __all__ = [
@@ -83,7 +84,7 @@ def sine(amplitude: float, period: float, phase: float = 0.0) -> Disturbance:
     >>> round(d(1.25), 12), d.bound
     (1.0, 1.0)
     """
-    return Disturbance("sine", [float(amplitude), float(period), float(phase)])
+    return Disturbance("sine", [real("amplitude", amplitude), real("period", period), real("phase", phase)])
 
 
 def constant(value: float) -> Disturbance:
@@ -110,7 +111,7 @@ def constant(value: float) -> Disturbance:
     >>> ptc.disturbance.constant(0.5)(3.0)
     0.5
     """
-    return Disturbance("constant", [float(value)])
+    return Disturbance("constant", [real("value", value)])
 
 
 def random(bound: float, interval: float, seed: int) -> Disturbance:
@@ -147,7 +148,7 @@ def random(bound: float, interval: float, seed: int) -> Disturbance:
     >>> d(2.3) == ptc.disturbance.random(1.0, 0.5, seed=7)(2.3), abs(d(2.3)) <= 1.0
     (True, True)
     """
-    return Disturbance("random", [float(bound), float(interval)], int(seed))
+    return Disturbance("random", [real("bound", bound), real("interval", interval)], integer("seed", seed))
 
 
 def square(amplitude: float, period: float, phase: float = 0.0) -> Disturbance:
@@ -182,7 +183,7 @@ def square(amplitude: float, period: float, phase: float = 0.0) -> Disturbance:
     >>> d(1.0), d(3.0)
     (2.0, -2.0)
     """
-    return Disturbance("square", [float(amplitude), float(period), float(phase)])
+    return Disturbance("square", [real("amplitude", amplitude), real("period", period), real("phase", phase)])
 
 
 def piecewise_constant(bound: float, interval: float, seed: int) -> Disturbance:
@@ -218,7 +219,7 @@ def piecewise_constant(bound: float, interval: float, seed: int) -> Disturbance:
     >>> d(0.5) == d(1.5)
     True
     """
-    return Disturbance("piecewise_constant", [float(bound), float(interval)], int(seed))
+    return Disturbance("piecewise_constant", [real("bound", bound), real("interval", interval)], integer("seed", seed))
 
 
 @dataclass(frozen=True)
@@ -287,7 +288,8 @@ class Family:
         >>> fam.members(3, seed=2)[:2] == fam.members(2, seed=2)
         True
         """
-        return _ptc._family_members(self.kind, self.bound, self.range[0], self.range[1], int(count), int(seed))
+        count, seed = integer("count", count), integer("seed", seed)
+        return _ptc._family_members(self.kind, self.bound, self.range[0], self.range[1], count, seed)
 
     def at(self, points: Sequence[Sequence[float]]) -> list[Disturbance]:
         """Return the members at ``points`` of the unit cube ``[0, 1]^dimension``.
@@ -318,7 +320,9 @@ class Family:
         >>> round(d(0.0), 12)
         2.0
         """
-        rows = [[float(v) for v in p] for p in points]
+        if isinstance(points, (str, bytes)) or not hasattr(points, "__iter__"):
+            raise TypeError(f"argument `points`: expected a sequence of rows, got {type(points).__name__}")
+        rows = [reals("points", p) for p in points]
         return _ptc._family_members(self.kind, self.bound, self.range[0], self.range[1], 0, 0, rows)
 
 
@@ -348,7 +352,7 @@ def sine_family(bound: float, frequency: tuple[float, float] = (0.1, 2.0)) -> Fa
     >>> ptc.disturbance.sine_family(1.0).kind
     'sines'
     """
-    f = Family("sines", float(bound), (float(frequency[0]), float(frequency[1])))
+    f = Family("sines", real("bound", bound), pair("frequency", frequency))
     f.members(0)  # validates
     return f
 
@@ -379,7 +383,7 @@ def square_family(bound: float, period: tuple[float, float] = (1.0, 10.0)) -> Fa
     >>> ptc.disturbance.square_family(1.0).dimension
     2
     """
-    f = Family("square", float(bound), (float(period[0]), float(period[1])))
+    f = Family("square", real("bound", bound), pair("period", period))
     f.members(0)
     return f
 
@@ -410,6 +414,7 @@ def piecewise_constant_family(bound: float, interval: float = 1.0) -> Family:
     >>> ptc.disturbance.piecewise_constant_family(1.0).dimension
     1
     """
-    f = Family("piecewise_constant", float(bound), (float(interval), float(interval)))
+    length = real("interval", interval)
+    f = Family("piecewise_constant", real("bound", bound), (length, length))
     f.members(0)
     return f

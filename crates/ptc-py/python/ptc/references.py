@@ -16,13 +16,14 @@ from typing import Any
 
 import numpy as np
 
+from ._args import real, reals
 from ._ptc import Reference
 
 __all__ = ["Reference", "callable_reference", "per_chain", "polynomial", "sine"]
 
 
 def _finite(name: str, value: float) -> float:
-    v = float(value)
+    v = real(name, value)
     if not math.isfinite(v):
         raise ValueError(f"argument `{name}`: must be finite, got {value!r}")
     return v
@@ -95,7 +96,7 @@ def polynomial(coeffs: Sequence[float], t0: float = 0.0) -> Reference:
     >>> round(float(r.x[-1, 0]), 6)
     2.0
     """
-    cs = [float(c) for c in coeffs]
+    cs = reals("coeffs", coeffs)
     if not cs:
         raise ValueError("argument `coeffs`: needs at least one coefficient")
     if not all(math.isfinite(c) for c in cs):

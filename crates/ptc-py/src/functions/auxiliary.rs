@@ -36,7 +36,11 @@ use pyo3::prelude::*;
 /// [3.0, 2.0, 0.0]
 #[pyfunction]
 #[pyo3(signature = (n, alpha))]
-fn aux_coefficients<'py>(py: Python<'py>, n: i64, alpha: f64) -> PyResult<Bound<'py, PyAny>> {
+fn aux_coefficients<'py>(
+    py: Python<'py>,
+    #[pyo3(from_py_with = crate::args::name::n)] n: i64,
+    #[pyo3(from_py_with = crate::args::name::alpha)] alpha: f64,
+) -> PyResult<Bound<'py, PyAny>> {
     let n = check_order(n)?;
     let v: Vec<f64> = with_n!(n, N => {
         let aux = AuxiliarySystem::<f64, N>::new(alpha).map_err(core_err)?;
@@ -80,7 +84,11 @@ fn row_major<const N: usize>(m: &ptc_core::nalgebra::SMatrix<f64, N, N>) -> Vec<
 /// True
 #[pyfunction]
 #[pyo3(signature = (n, alpha))]
-fn q_matrix<'py>(py: Python<'py>, n: i64, alpha: f64) -> PyResult<Bound<'py, PyAny>> {
+fn q_matrix<'py>(
+    py: Python<'py>,
+    #[pyo3(from_py_with = crate::args::name::n)] n: i64,
+    #[pyo3(from_py_with = crate::args::name::alpha)] alpha: f64,
+) -> PyResult<Bound<'py, PyAny>> {
     let n = check_order(n)?;
     let v: Vec<f64> = with_n!(n, N => {
         let aux = AuxiliarySystem::<f64, N>::new(alpha).map_err(core_err)?;
@@ -115,7 +123,11 @@ fn q_matrix<'py>(py: Python<'py>, n: i64, alpha: f64) -> PyResult<Bound<'py, PyA
 /// [[1.0]]
 #[pyfunction]
 #[pyo3(signature = (n, alpha))]
-fn q_inverse<'py>(py: Python<'py>, n: i64, alpha: f64) -> PyResult<Bound<'py, PyAny>> {
+fn q_inverse<'py>(
+    py: Python<'py>,
+    #[pyo3(from_py_with = crate::args::name::n)] n: i64,
+    #[pyo3(from_py_with = crate::args::name::alpha)] alpha: f64,
+) -> PyResult<Bound<'py, PyAny>> {
     let n = check_order(n)?;
     let v: Vec<f64> = with_n!(n, N => {
         let aux = AuxiliarySystem::<f64, N>::new(alpha).map_err(core_err)?;
