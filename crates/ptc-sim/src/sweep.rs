@@ -270,6 +270,50 @@ fn sweep_runs<const N: usize, F>(
 where
     F: Fn(SVector<f64, N>) -> Result<SimResult<N>, SimError> + Sync,
 {
+    sweep_record_runs(x0s, eps, settle_eps, ubst, threads, progress, |x0| {
+        RunRecord::of_run(&run(*x0), settle_eps, |e| {
+            format!("x0 = {:?}: {e}", x0.as_slice())
+        })
+    })
+}
+
+/// A sweep of any run that leaves a [`RunRecord`] (e.g. a plant of several
+/// chains, [`crate::plant::sweep_multi`]): `record(x0, opts)` with `opts`
+/// having `eps` among its settling thresholds (the record's `settle_at` in
+/// the order of `opts.settle_eps`) and nothing recorded, in parallel as
+/// [`sweep`].
+#[allow(clippy::too_many_arguments)]
+pub fn sweep_records<const N: usize, F>(
+    x0s: &[SVector<f64, N>],
+    opts: &SimOptions,
+    eps: f64,
+    ubst: Option<f64>,
+    threads: Option<usize>,
+    progress: Option<&(dyn Fn(usize, usize) + Sync)>,
+    record: F,
+) -> Result<SweepResult<N>, String>
+where
+    F: Fn(&SVector<f64, N>, &SimOptions) -> RunRecord + Sync,
+{
+    let opts = sweep_options(opts, eps)?;
+    sweep_record_runs(x0s, eps, &opts.settle_eps, ubst, threads, progress, |x0| {
+        record(x0, &opts)
+    })
+}
+
+/// [`sweep_runs`] on the runs' records.
+fn sweep_record_runs<const N: usize, F>(
+    x0s: &[SVector<f64, N>],
+    eps: f64,
+    settle_eps: &[f64],
+    ubst: Option<f64>,
+    threads: Option<usize>,
+    progress: Option<&(dyn Fn(usize, usize) + Sync)>,
+    record: F,
+) -> Result<SweepResult<N>, String>
+where
+    F: Fn(&SVector<f64, N>) -> RunRecord + Sync,
+{
     let done = AtomicUsize::new(0);
     let total = x0s.len();
     let count = threads.map(|n| ThreadCount::for_machine(n, total));
@@ -301,12 +345,12 @@ where
             block
                 .par_iter()
                 .map(|x0| {
-                    let r = run(*x0);
+                    let rec = record(x0);
                     let n = done.fetch_add(1, Ordering::Relaxed) + 1;
                     if let Some(p) = progress {
                         p(n, total);
                     }
-                    RunRecord::of_run(&r, settle_eps, |e| format!("x0 = {:?}: {e}", x0.as_slice()))
+                    rec
                 })
                 .collect::<Vec<_>>()
         };

@@ -59,6 +59,22 @@ pub enum PlantError {
         /// The time.
         t: f64,
     },
+    /// The decoupling matrix `G(t, x)` of a multivariable normal form is
+    /// singular or ill-conditioned at `t`: `κ₁(G) = ‖G‖₁ ‖G⁻¹‖₁` above
+    /// `max_condition`, or `1/‖G⁻¹‖₁` below the declared `g_min` (both NaN
+    /// when `f` or `G` is not finite; `κ₁ = ∞` when `G` is singular).
+    IllConditionedDecoupling {
+        /// The time.
+        t: f64,
+        /// `κ₁(G)`.
+        condition: f64,
+        /// The largest accepted `κ₁(G)`.
+        max_condition: f64,
+        /// `1/‖G⁻¹‖₁` (`|g|` for one chain).
+        gain: f64,
+        /// The declared `g_min`.
+        g_min: f64,
+    },
     /// Several chains in continuous mode under a law with a switching
     /// function (sliding of several coupled chains is not simulated).
     MultiChainSwitchingLaw,
@@ -92,6 +108,18 @@ impl fmt::Display for PlantError {
             PlantError::SingularDecoupling { t } => {
                 write!(f, "plant: the decoupling matrix is singular at t = {t}")
             }
+            PlantError::IllConditionedDecoupling {
+                t,
+                condition,
+                max_condition,
+                gain,
+                g_min,
+            } => write!(
+                f,
+                "plant: the decoupling matrix G is singular, ill-conditioned or not finite at t = {t}: \
+                 cond_1(G) = {condition:e} (at most {max_condition:e}), 1/|G^-1|_1 = {gain:e} (at least g_min = {g_min:e}); \
+                 the feedback u = G^-1 (v - f) is undefined"
+            ),
             PlantError::MultiChainSwitchingLaw => f.write_str(
                 "plant: several chains under a law with a switching function (sign law) are simulated in sampled mode only",
             ),

@@ -25,12 +25,15 @@
 //! | normal form `(f, g)` | [`NormalFormPlant`] of a [`NormalForm`] | `z = x`, `u = (v − f)/g`, `π = g δ` |
 //! | damped pendulum | [`Pendulum`] | normal form |
 //! | several chains (computed torque) | [`TwoLinkArm`], [`simulate_arm`] | `τ = M(q) v + c(q, q') + g(q)` |
+//! | several chains, normal form `(f, G)` | [`MultiNormalFormPlant`] of a [`MultiNormalForm`], [`simulate_multi`] | `u = G⁻¹ (v − f)` |
 
 mod chain;
 mod dc_motor;
 mod error;
 mod linear;
 mod multi_chain;
+mod multi_normal_form;
+mod multi_plant;
 mod normal_form;
 mod output;
 mod pendulum;
@@ -44,7 +47,12 @@ pub use chain::Chain;
 pub use dc_motor::DcMotor;
 pub use error::{PlantError, PlantFault, PlantRunError, UserError};
 pub use linear::Linear;
-pub use multi_chain::{simulate_arm, ArmResult, ArmTrajectory};
+pub use multi_chain::{
+    simulate_arm, simulate_multi, sweep_multi, ArmResult, ArmTrajectory, MultiResult,
+    MultiTrajectory,
+};
+pub use multi_normal_form::{default_max_condition, MultiNormalForm, MultiNormalFormPlant};
+pub use multi_plant::MultiChainPlant;
 pub use normal_form::{NormalForm, NormalFormPlant};
 pub use output::{PlantResult, PlantTrajectory};
 pub use pendulum::{standard_gravity, Pendulum};

@@ -1,6 +1,7 @@
 //! The two-link planar arm, a native plant of two chains (computed torque).
 
-use super::error::{check_parameters, PlantError};
+use super::error::{check_parameters, PlantError, PlantFault};
+use super::multi_plant::MultiChainPlant;
 use nalgebra::{Matrix2, Vector2, Vector4};
 
 /// A planar two-link arm in a vertical plane (Spong, Hutchinson and
@@ -120,6 +121,48 @@ impl TwoLinkArm {
         }
         let inv = Matrix2::new(m.m22, -m.m12, -m.m21, m.m11) / det;
         Ok(inv * rhs)
+    }
+}
+
+/// The chain-major state `(q1, q1', q2, q2')` of a slice (0 past its end).
+fn state(x: &[f64]) -> Vector4<f64> {
+    Vector4::from_fn(|i, _| x.get(i).copied().unwrap_or(0.0))
+}
+
+/// The pair of a slice (0 past its end).
+fn pair(v: &[f64]) -> Vector2<f64> {
+    Vector2::from_fn(|i, _| v.get(i).copied().unwrap_or(0.0))
+}
+
+/// Copies `from` into the front of `to`.
+fn write(to: &mut [f64], from: &Vector2<f64>) {
+    for (o, v) in to.iter_mut().zip(from.iter()) {
+        *o = *v;
+    }
+}
+
+/// Two chains of order 2: `u = τ = M(q) v + c + g` (the computed torque)
+/// and `a(x, τ) = M(q)⁻¹ (τ − c − g)`.
+impl MultiChainPlant for TwoLinkArm {
+    fn chains(&self) -> usize {
+        2
+    }
+    fn order(&self) -> usize {
+        2
+    }
+    fn feedback(&self, _t: f64, x: &[f64], v: &[f64], u: &mut [f64]) -> Result<(), PlantFault> {
+        write(u, &self.computed_torque(&state(x), &pair(v)));
+        Ok(())
+    }
+    fn top_derivatives(
+        &self,
+        t: f64,
+        x: &[f64],
+        u: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), PlantFault> {
+        write(out, &self.accelerations(t, &state(x), &pair(u))?);
+        Ok(())
     }
 }
 
