@@ -281,7 +281,10 @@ fn write_rows(
 /// `ptc sweep ...`.
 pub fn run(a: &SweepArgs) -> Result<(), String> {
     let cfg = config::load(&a.config)?;
-    let x0s = states(cfg.n, a)?;
+    let setup = RunSetup::from_config(&cfg)?;
+    // The plant's state: n values per chain (n for one chain).
+    let n = setup.plant.state_len(cfg.n);
+    let x0s = states(n, a)?;
     if a.threads == Some(0) {
         return Err("--threads must be >= 1".into());
     }
@@ -290,14 +293,12 @@ pub fn run(a: &SweepArgs) -> Result<(), String> {
             "--settle-eps {e}: every threshold must be finite and > 0"
         ));
     }
-    let setup = RunSetup::from_config(&cfg)?;
     let dists = scenarios(a, setup.dist)?;
     // Every run uses the simulator of [mode] (sampled: its period, hold,
     // discretization and divergence bound); a diverged run is a failure.
     let mut opts = setup.opts.clone();
     opts.settle_eps = a.settle_eps.clone();
     let ubst = setup.ctrl.info().ubst;
-    let n = cfg.n;
     let per_scenario = x0s.len() / n;
     let total = per_scenario * dists.len();
     let bar = ProgressBar::with_draw_target(Some(total as u64), ProgressDrawTarget::stderr());

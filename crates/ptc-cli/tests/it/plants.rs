@@ -65,6 +65,43 @@ fn a_plant_sweep_runs_and_bad_plant_tables_are_named() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let text = String::from_utf8_lossy(&o.stdout);
     assert!(text.contains("states      = 9"), "{text}");
+    // Several chains: the box is over the arm's state (4 values), and the
+    // CSV has a column for each.
+    let arm_out = dir.join("arm_sweep");
+    let o = ptc(&[
+        "sweep",
+        "examples/config/two_link_arm.toml",
+        "--box",
+        "-0.5,0.5,0,0,0.5,1.5,0,0",
+        "--grid",
+        "2",
+        "--eps",
+        "1e-3",
+        "--out",
+        arm_out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(text.contains("states      = 16"), "{text}");
+    assert!(text.contains("unsettled   = 0"), "{text}");
+    assert!(!text.contains("failures"), "{text}");
+    let head = std::fs::read_to_string(arm_out.join("sweep.csv")).unwrap();
+    assert!(
+        head.lines()
+            .next()
+            .unwrap()
+            .starts_with("run,scenario,x1,x2,x3,x4,"),
+        "{head}"
+    );
+    assert_eq!(head.lines().count(), 17);
+    let o = ptc(&[
+        "sweep",
+        "examples/config/two_link_arm.toml",
+        "--box",
+        "-1,1,-1,1",
+    ]);
+    assert!(!o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("2n = 8"));
     let base =
         std::fs::read_to_string(repo_root().join("examples/config/dc_motor_linear.toml")).unwrap();
     for (name, from, to, says) in [

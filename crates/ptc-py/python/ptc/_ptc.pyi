@@ -512,9 +512,30 @@ class Plant:
         """The two-link planar arm of the worked example; ``None`` takes the
         example's value."""
     @staticmethod
-    def normal_form(f: Callable[..., Any], g: Callable[..., Any], g_min: float, n: int) -> Plant:
+    def normal_form(
+        f: Callable[..., Any],
+        g: Callable[..., Any],
+        g_min: float,
+        n: int,
+        chains: int = 1,
+        max_condition: float | None = None,
+    ) -> Plant:
         """``x_i' = x_{i+1}``, ``x_n' = f(t, x) + g(t, x)(u + delta)`` with Python
-        callables ``f`` and ``g`` of order ``n`` and the declared ``g_min > 0``."""
+        callables ``f`` and ``g`` of order ``n`` and the declared ``g_min > 0``;
+        with ``chains = m >= 2``, ``y^(n) = f + G u + delta`` for ``m`` chains
+        (``f`` returning ``m`` values, ``g`` an ``(m, m)`` array,
+        ``1/|G^-1|_1 >= g_min``, ``cond_1(G) <= max_condition``)."""
+    def dynamics(
+        self, t: float, x: Sequence[float], u: Sequence[float], delta: float = 0.0
+    ) -> npt.NDArray[np.float64]:
+        """``x' = F(t, x, u, delta)``: the plant's own dynamics (``u`` one value per chain)."""
+    def to_chain(self, t: float, x: Sequence[float]) -> npt.NDArray[np.float64]:
+        """``z = Z(t, x)``: the chain coordinates of the plant state ``x``."""
+    def feedback(self, t: float, x: Sequence[float], v: Sequence[float]) -> npt.NDArray[np.float64]:
+        """``u = U(t, x, v)``: the plant inputs that make the chains' inputs ``v``."""
+    def reference_scale(self, n: int) -> float:
+        """The factor ``s`` with which a reference on ``x_1`` enters the chain
+        (``z_1 = s x_1``) for chains of order ``n``."""
     @property
     def kind(self) -> str:
         """The plant's kind: ``"chain"``, ``"linear"``, ``"dc_motor"``, ``"pendulum"``,

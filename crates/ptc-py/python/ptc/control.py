@@ -3,9 +3,10 @@
 Needs the ``control`` package (``pip install "ptc[control]"``); importing
 this module without it raises ``ImportError`` naming the extra.
 
-* :func:`nlsys` gives the closed loop (controller and chain plant) as one
-  I/O system: states ``x``, input the matched disturbance ``delta``, outputs
-  ``x`` and ``u``. ``control.input_output_response`` on it follows the
+* :func:`nlsys` gives the closed loop (controller and chain plant, or a
+  :mod:`ptc.plants` model) as one I/O system: states the plant's ``x``,
+  input the matched disturbance ``delta`` (and the reference when
+  tracking), outputs ``x`` and ``u``. ``control.input_output_response`` on it follows the
   predefined-time loop through ``Tc`` with python-control's default solver.
 * :func:`controller_io` gives the controller alone, a static system with
   inputs ``x`` and output ``u``, for a user's own interconnection.
@@ -42,6 +43,7 @@ from ._ptc import (
     PredefinedTimeController,
     TimeBaseGenerator,
 )
+from .plants import PlantModel
 
 try:
     import control as _ct
@@ -143,14 +145,15 @@ def _disturbance_fn(
 
 def nlsys(
     ctrl: _Controller,
-    plant: None = None,
+    plant: PlantModel | None = None,
     disturbance: Disturbance | Callable[[float], float] | float | None = None,
     *,
+    tracking: bool = False,
     kappa_max: float = IO_KAPPA_MAX,
     name: str | None = None,
 ) -> Any:
-    """The closed loop ``x_i' = x_{i+1}``, ``x_n' = u(t, x) + delta`` as a
-    ``control.NonlinearIOSystem``.
+    """The closed loop ``x_i' = x_{i+1}``, ``x_n' = u(t, x) + delta`` (or the
+    controller and a :mod:`ptc.plants` model) as a ``control.NonlinearIOSystem``.
 
     Parameters
     ----------
@@ -158,10 +161,20 @@ def nlsys(
         A :class:`~ptc.PredefinedTimeController` or
         :class:`~ptc.AutonomousController`; evaluated through :func:`capped`.
     plant
-        ``None``: the chain of ``ctrl.n`` integrators.
+        ``None``: the chain of ``ctrl.n`` integrators. A :mod:`ptc.plants`
+        model (linear, normal form of one or several chains, the native
+        built-ins): the states are the plant's ``x`` (``plant.state_len``)
+        and the loop is ``u = U(t, x, v)``, ``v_j = s r_j^(n) + C(t, e_j)``,
+        ``e = Z(t, x) - s (r_j, ..., r_j^(n-1))_j`` (``s`` the plant's
+        :meth:`~ptc.plants.PlantModel.reference_scale`), as
+        :func:`ptc.simulate` runs it.
     disturbance
         Added to the system's input ``delta``: a :mod:`ptc.disturbance`
         object, a callable ``delta(t)``, a number, or ``None`` (the input alone).
+    tracking
+        With a plant: the reference is an input, ``r{j}_{k}`` the ``k``-th
+        derivative of chain ``j``'s reference (``k = 0 ... n``, ``j = 1 ...
+        m``) after ``delta``; ``False``: regulation to ``z = 0``.
     kappa_max
         The gain cap (see the module's doc); default :data:`IO_KAPPA_MAX`.
     name
@@ -170,16 +183,18 @@ def nlsys(
     Returns
     -------
     control.NonlinearIOSystem
-        States ``x1 ... xn``; input ``delta``; outputs ``x1 ... xn`` and ``u``.
+        States ``x1 ... xN``; inputs ``delta`` (and the references); outputs
+        ``x1 ... xN`` and ``u`` (``u1 ... um`` for ``m >= 2`` chains).
 
     Raises
     ------
     TypeError
-        ``ctrl`` is not a ptc controller, ``plant`` is not ``None``, or
-        ``disturbance`` has an unsupported type.
+        ``ctrl`` is not a ptc controller, ``plant`` is not ``None`` or a
+        :mod:`ptc.plants` model, or ``disturbance`` has an unsupported type.
     ValueError
-        ``kappa_max`` is not finite or below 1, or a constant ``disturbance``
-        is not finite.
+        ``kappa_max`` is not finite or below 1, a constant ``disturbance``
+        is not finite, the plant's order is not ``ctrl.n``, or ``tracking``
+        without a plant.
 
     Examples
     --------
@@ -190,7 +205,9 @@ def nlsys(
     True
     """
     if plant is not None:
-        raise TypeError(f"argument `plant`: only None (the chain of integrators) is supported, got {type(plant).__name__}")
+        return _plant_nlsys(ctrl, plant, disturbance, tracking, kappa_max, name)
+    if tracking:
+        raise ValueError("argument `tracking`: needs a plant (a reference on the chain is the chain's error)")
     c = capped(ctrl, kappa_max)
     _warn_if_switching(c)
     n = c.n
@@ -214,6 +231,51 @@ def nlsys(
     return _ct.nlsys(
         updfcn, outfcn, states=names, inputs=["delta"], outputs=[*names, "u"], **kwargs
     )
+
+
+def _plant_nlsys(
+    ctrl: _Controller,
+    plant: PlantModel,
+    disturbance: Disturbance | Callable[[float], float] | float | None,
+    tracking: bool,
+    kappa_max: float,
+    name: str | None,
+) -> Any:
+    """:func:`nlsys` of ``ctrl`` driving ``plant``."""
+    if not isinstance(plant, PlantModel):
+        raise TypeError(f"argument `plant`: expected None or a ptc.plants model, got {type(plant).__name__}")
+    c = capped(ctrl, kappa_max)
+    _warn_if_switching(c)
+    n, m = plant.n, plant.chains
+    if c.n != n:
+        raise ValueError(f"argument `plant`: its chains have order {n}, the controller's is {c.n}")
+    delta = _disturbance_fn(disturbance)
+    control_at = c.control
+    scale = plant.reference_scale() if tracking else 1.0
+    native = plant._native
+    refs = [f"r{j + 1}_{k}" for j in range(m) for k in range(n + 1)] if tracking else []
+
+    def inputs_of(t: float, x: npt.NDArray[np.float64], w: npt.NDArray[np.float64]) -> list[float]:
+        z = native.to_chain(t, [float(c) for c in x])
+        r = np.asarray(w[1:], dtype=np.float64).reshape(m, n + 1) if tracking else np.zeros((m, n + 1))
+        v = [
+            scale * float(r[j, n]) + control_at(t, z[j * n : (j + 1) * n] - scale * r[j, :n]) for j in range(m)
+        ]
+        return [float(u) for u in native.feedback(t, [float(c) for c in x], v)]
+
+    def updfcn(t: float, x: npt.NDArray[np.float64], w: npt.NDArray[np.float64], params: Any) -> Any:
+        d = float(w[0])
+        if delta is not None:
+            d += float(delta(t))
+        return native.dynamics(t, [float(c) for c in x], inputs_of(t, x, w), d)
+
+    def outfcn(t: float, x: npt.NDArray[np.float64], w: npt.NDArray[np.float64], params: Any) -> Any:
+        return np.append(x, inputs_of(t, x, w))
+
+    states = _state_names(plant.state_len)
+    outputs = [*states, *(["u"] if m == 1 else [f"u{j + 1}" for j in range(m)])]
+    kwargs: dict[str, Any] = {} if name is None else {"name": name}
+    return _ct.nlsys(updfcn, outfcn, states=states, inputs=["delta", *refs], outputs=outputs, **kwargs)
 
 
 def controller_io(ctrl: _Controller, *, kappa_max: float = IO_KAPPA_MAX, name: str | None = None) -> Any:

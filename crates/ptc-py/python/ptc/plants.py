@@ -71,6 +71,28 @@ class PlantModel:
         """The length of the plant's state, ``n * chains``."""
         return self.n * self.chains
 
+    def dynamics(self, t: float, x: npt.ArrayLike, u: npt.ArrayLike, delta: float = 0.0) -> npt.NDArray[np.float64]:
+        """``x' = F(t, x, u, delta)``, the plant's own dynamics; ``u`` has one
+        value per chain (a float for one chain)."""
+        return self._native.dynamics(float(t), _row(x), _row(u), float(delta))
+
+    def to_chain(self, t: float, x: npt.ArrayLike) -> npt.NDArray[np.float64]:
+        """``z = Z(t, x)``, the chain coordinates of the plant state ``x``
+        (chain-major for several chains)."""
+        return self._native.to_chain(float(t), _row(x))
+
+    def feedback(self, t: float, x: npt.ArrayLike, v: npt.ArrayLike) -> npt.NDArray[np.float64]:
+        """``u = U(t, x, v)``, the plant inputs that make the chains' inputs
+        ``v`` (one per chain); ``RuntimeError`` where the feedback is
+        undefined (``|g| < g_min``, a singular decoupling matrix)."""
+        return self._native.feedback(float(t), _row(x), _row(v))
+
+    def reference_scale(self) -> float:
+        """The factor ``s`` with which a reference on ``x_1`` enters the
+        chain, ``z_1 = s x_1`` (1 but for a linear plant); ``ValueError``
+        when ``x_1`` is not a flat output."""
+        return self._native.reference_scale(self.n)
+
     def __eq__(self, other: object) -> bool:
         return isinstance(other, PlantModel) and type(other) is type(self) and _same(self._args, other._args)
 
@@ -82,6 +104,10 @@ class PlantModel:
 
     def __repr__(self) -> str:
         return f"{type(self).__name__}({', '.join(map(repr, self._args))})"
+
+
+def _row(v: npt.ArrayLike) -> list[float]:
+    return [float(c) for c in np.atleast_1d(np.asarray(v, dtype=np.float64)).ravel()]
 
 
 def _same(a: Any, b: Any) -> bool:
@@ -143,36 +169,70 @@ class Linear(PlantModel):
 
 class NormalForm(PlantModel):
     """``x_i' = x_{i+1}``, ``x_n' = f(t, x) + g(t, x) (u + delta)``: a
-    feedback-linearizable plant of order ``n`` given by Python callables.
+    feedback-linearizable plant of order ``n`` given by Python callables; with
+    ``chains = m >= 2``, the multivariable normal form of ``m`` chains.
+
+    **Several chains.** The state is chain-major, ``x = (y_1, y_1', ...,
+    y_1^(n-1), y_2, ..., y_m^(n-1))`` (length ``m n``, the order ``n`` of
+    every chain and ``m`` given, not inferred), and ``y^(n) = f(t, x) + G(t,
+    x) u + delta`` with ``f`` returning ``m`` values and ``g`` the ``(m, m)``
+    decoupling matrix ``G``; the feedback is ``u = G^-1 (v - f)``. The
+    disturbance enters every chain's top derivative directly (as for
+    :func:`two_link_arm`), so the law's ``L`` bounds ``|delta|``. The run
+    stops with ``RuntimeError`` (saying when) where ``G`` is singular, its
+    condition number ``cond_1(G) = |G|_1 |G^-1|_1`` exceeds
+    ``max_condition`` (default ``2**42 ~ 4.4e12``: ``u`` then keeps about
+    three significant digits) or ``1/|G^-1|_1 < g_min`` (for ``m = 1`` this
+    is ``|g| < g_min``). In continuous mode the chains are simulated
+    decoupled and ``G`` is evaluated on the output grid; sampled mode needs
+    ``m n <= 8``. A reference is an ``(m, n + 1)`` array ``r(t)`` (one row
+    per chain) or :func:`ptc.references.per_chain`.
 
     Parameters
     ----------
     f, g
-        Callables ``(t: float, x: numpy array of length n) -> float``. Slow
-        (one Python call each per evaluation) and the run holds the GIL; an
-        exception they raise ends the run and comes through unchanged.
+        Callables ``(t: float, x: numpy array of length n m) -> float`` (one
+        chain), or returning an array of ``m`` values (``f``) and an ``(m,
+        m)`` array (``g``). Slow (one Python call each per evaluation) and
+        the run holds the GIL; an exception they raise ends the run and
+        comes through unchanged; a wrong shape or a non-finite value ends it
+        with ``ValueError`` naming ``f`` or ``g``.
     g_min
-        The declared bound ``|g| >= g_min > 0``: the run stops with
-        ``RuntimeError`` (saying when) if ``|g|`` falls below it.
+        The declared bound ``|g| >= g_min > 0`` (``1/|G^-1|_1 >= g_min``):
+        the run stops with ``RuntimeError`` (saying when) below it.
     n
-        The order.
+        The order of each chain.
+    chains
+        The number of chains ``m`` (default 1).
+    max_condition
+        The largest accepted ``cond_1(G)`` (several chains only), finite and
+        ``>= 1``.
 
     Raises
     ------
     TypeError
         ``f`` or ``g`` is not callable.
     ValueError
-        ``g_min`` is not finite and positive, or ``n`` is not in ``1..8``.
+        ``g_min`` is not finite and positive, ``n`` is not in ``1..8``,
+        ``chains`` is below 1, or ``max_condition`` is given for one chain
+        or is not finite and ``>= 1``.
     """
 
     def __init__(
         self,
-        f: Callable[[float, npt.NDArray[np.float64]], float],
-        g: Callable[[float, npt.NDArray[np.float64]], float],
+        f: Callable[[float, npt.NDArray[np.float64]], Any],
+        g: Callable[[float, npt.NDArray[np.float64]], Any],
         g_min: float,
         n: int,
+        chains: int = 1,
+        max_condition: float | None = None,
     ) -> None:
-        super().__init__(Plant.normal_form(f, g, float(g_min), int(n)), (f, g, float(g_min), int(n)))
+        cond = None if max_condition is None else float(max_condition)
+        native = Plant.normal_form(f, g, float(g_min), int(n), int(chains), cond)
+        args: tuple[Any, ...] = (f, g, float(g_min), int(n))
+        if int(chains) != 1 or cond is not None:
+            args = (*args, int(chains), cond)
+        super().__init__(native, args)
 
 
 class _Builtin(PlantModel):

@@ -57,11 +57,31 @@ def per_chain(chains: Sequence[Reference | Callable[[float], Any] | None]) -> Re
     return Reference.per_chain([as_reference(c) or polynomial([0.0]) for c in chains])
 
 
-def as_reference(obj: Reference | Callable[[float], Any] | None) -> Reference | None:
+def _chain_row(func: Callable[[float], Any], j: int, chains: int) -> Callable[[float], Any]:
+    """Row ``j`` of the ``(chains, n + 1)`` array ``func(t)``."""
+
+    def row(t: float) -> Any:
+        a = np.asarray(func(t), dtype=np.float64)
+        if a.ndim != 2 or a.shape[0] != chains:
+            raise ValueError(
+                f"argument `reference`: r(t) must return an array of shape ({chains}, n + 1), one row per chain, "
+                f"got shape {a.shape}"
+            )
+        return a[j]
+
+    return row
+
+
+def as_reference(obj: Reference | Callable[[float], Any] | None, chains: int = 1) -> Reference | None:
     """``obj`` as a :class:`Reference`: a native one as it is, a callable
-    wrapped, ``None`` kept; raises ``TypeError`` otherwise."""
+    wrapped, ``None`` kept; raises ``TypeError`` otherwise. For ``chains >=
+    2`` a callable returns an ``(chains, n + 1)`` array, one row per chain
+    (called once per chain and evaluation); another shape stops the run with
+    ``ValueError``."""
     if obj is None or isinstance(obj, Reference):
         return obj
+    if callable(obj) and chains > 1:
+        return per_chain([_chain_row(obj, j, chains) for j in range(chains)])
     if callable(obj):
         return callable_reference(obj)
     if isinstance(obj, np.ndarray):

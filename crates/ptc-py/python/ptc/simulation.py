@@ -532,7 +532,7 @@ def _simulate_plant(
     if x.shape != (want,):
         raise ValueError(f"argument `x0`: expected the plant's state of shape ({want},), got {x.shape}")
     data = _ptc._simulate_plant(
-        controller, native, as_reference(reference), x.tolist(), float(t_end), disturbance, mode, h,
+        controller, native, as_reference(reference, 1 if plant is None else plant.chains), x.tolist(), float(t_end), disturbance, mode, h,
         rtol, atol, t_start, grid_dt, noise, u_sat, divergence_bound, discretization, method
     )
     return PlantSimulationResult(data, _tc_of(controller))
@@ -707,11 +707,13 @@ def sweep(
     ``settle_eps``), each run's ``max |u|``, ``max kappa`` and final norm,
     and every failure with its reason.
 
-    ``plant`` (a native :mod:`ptc.plants` model with one chain: linear,
-    ``dc_motor``, ``pendulum``) and ``reference`` (a native
+    ``plant`` (a native :mod:`ptc.plants` model: linear, ``dc_motor``,
+    ``pendulum``, ``two_link_arm``; rows of length ``plant.state_len``) and
+    ``reference`` (a native
     :mod:`ptc.references` object) run every row as the plant's state
     tracking the reference, as :func:`simulate` does, and settle on the
-    error in the chain's coordinates; they run locally (``client`` raises
+    error in the chain's coordinates (with several chains, on
+    ``max_j ||e_j||_2``); they run locally (``client`` raises
     ``ValueError``) and with native laws and disturbances only.
 
     ``mode``, ``h`` and ``discretization`` choose the simulator as in

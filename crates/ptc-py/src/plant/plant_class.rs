@@ -1,7 +1,9 @@
 //! `ptc._ptc.Plant`: a plant the simulators run, validated at construction.
 
-use super::user_calls::PyNormalForm;
+use super::user_calls::{PyMultiNormalForm, PyNormalForm};
 use crate::errors::{type_err, value_err};
+use crate::sim::simulate_plant::run_err;
+use numpy::PyArray1;
 use ptc_sim::dynamic::{BuiltPlant, DcMotorTable, PendulumTable, PlantSpec, TwoLinkArmTable};
 use ptc_sim::plant::PlantError;
 use pyo3::exceptions::PyValueError;
@@ -122,13 +124,19 @@ impl PyPlant {
     }
 
     /// `x_i' = x_{i+1}`, `x_n' = f(t, x) + g(t, x)(u + delta)` with Python
-    /// callables `f` and `g` of order `n` and the declared `g_min > 0`.
+    /// callables `f` and `g` of order `n` and the declared `g_min > 0`; with
+    /// `chains = m >= 2`, `y^(n) = f(t, x) + G(t, x) u + delta` for `m`
+    /// chains (state chain-major, `f` returning `m` values, `g` an `(m, m)`
+    /// array, `1/|G^-1|_1 >= g_min` and `cond_1(G) <= max_condition`).
     #[staticmethod]
+    #[pyo3(signature = (f, g, g_min, n, chains=1, max_condition=None))]
     fn normal_form(
         f: &Bound<'_, PyAny>,
         g: &Bound<'_, PyAny>,
         g_min: f64,
         n: usize,
+        chains: usize,
+        max_condition: Option<f64>,
     ) -> PyResult<Self> {
         for (name, func) in [("f", f), ("g", g)] {
             if !func.is_callable() {
@@ -144,14 +152,89 @@ impl PyPlant {
         if !(1..=crate::order::N_MAX).contains(&n) {
             return Err(crate::errors::unsupported(n));
         }
+        if chains == 0 {
+            return Err(value_err("chains", "must be at least 1"));
+        }
+        if chains == 1 {
+            if max_condition.is_some() {
+                return Err(value_err(
+                    "max_condition",
+                    "applies to several chains (chains >= 2) only",
+                ));
+            }
+            return Ok(Self {
+                built: BuiltPlant::NormalForm(Arc::new(PyNormalForm {
+                    f: f.clone().unbind(),
+                    g: g.clone().unbind(),
+                    g_min,
+                    n,
+                })),
+            });
+        }
+        let max_condition = max_condition.unwrap_or_else(ptc_sim::plant::default_max_condition);
+        if !(max_condition.is_finite() && max_condition >= 1.0) {
+            return Err(value_err(
+                "max_condition",
+                format!("= {max_condition} must be finite and >= 1"),
+            ));
+        }
         Ok(Self {
-            built: BuiltPlant::NormalForm(Arc::new(PyNormalForm {
+            built: BuiltPlant::MultiNormalForm(Arc::new(PyMultiNormalForm {
                 f: f.clone().unbind(),
                 g: g.clone().unbind(),
                 g_min,
+                max_condition,
                 n,
+                m: chains,
             })),
         })
+    }
+
+    /// `x' = F(t, x, u, delta)`: the plant's own dynamics (`u` one value per
+    /// chain).
+    #[pyo3(signature = (t, x, u, delta=0.0))]
+    fn dynamics<'py>(
+        &self,
+        py: Python<'py>,
+        t: f64,
+        x: Vec<f64>,
+        u: Vec<f64>,
+        delta: f64,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let out = self
+            .built
+            .dynamics(t, &x, &u, delta)
+            .map_err(|e| run_err(py, e))?;
+        Ok(PyArray1::from_vec(py, out))
+    }
+
+    /// `z = Z(t, x)`: the chain coordinates of the plant state `x`.
+    fn to_chain<'py>(
+        &self,
+        py: Python<'py>,
+        t: f64,
+        x: Vec<f64>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let out = self.built.to_chain(t, &x).map_err(|e| run_err(py, e))?;
+        Ok(PyArray1::from_vec(py, out))
+    }
+
+    /// `u = U(t, x, v)`: the plant inputs that make the chains' inputs `v`.
+    fn feedback<'py>(
+        &self,
+        py: Python<'py>,
+        t: f64,
+        x: Vec<f64>,
+        v: Vec<f64>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let out = self.built.feedback(t, &x, &v).map_err(|e| run_err(py, e))?;
+        Ok(PyArray1::from_vec(py, out))
+    }
+
+    /// The factor `s` with which a reference on `x_1` enters the chain
+    /// (`z_1 = s x_1`) for chains of order `n`.
+    fn reference_scale(&self, py: Python<'_>, n: usize) -> PyResult<f64> {
+        self.built.reference_scale(n).map_err(|e| run_err(py, e))
     }
 
     /// The plant's kind: `"chain"`, `"linear"`, `"dc_motor"`, `"pendulum"`,

@@ -7,7 +7,7 @@
 use crate::errors::{type_err, value_err};
 use numpy::PyArray1;
 use ptc_sim::dynamic::{SliceNormalForm, SliceReference};
-use ptc_sim::plant::UserError;
+use ptc_sim::plant::{MultiNormalForm, PlantFault, UserError};
 use pyo3::prelude::*;
 use std::sync::Arc;
 
@@ -75,6 +75,105 @@ impl SliceNormalForm for PyNormalForm {
     }
     fn g_min(&self) -> f64 {
         self.g_min
+    }
+}
+
+/// `y^(n) = f(t, x) + G(t, x) u` for `m` chains, with Python callables `f`
+/// (returning `m` values) and `g` (returning an `(m, m)` array).
+pub struct PyMultiNormalForm {
+    /// `f(t, x) -> (m,)`.
+    pub f: Py<PyAny>,
+    /// `g(t, x) -> (m, m)`.
+    pub g: Py<PyAny>,
+    /// The declared lower bound of `1/‖G⁻¹‖₁`.
+    pub g_min: f64,
+    /// The largest accepted `κ₁(G)`.
+    pub max_condition: f64,
+    /// The order `n` of each chain.
+    pub n: usize,
+    /// The number of chains `m`.
+    pub m: usize,
+}
+
+/// `values`, each finite, else the named `ValueError` of callable `name`.
+fn finite_values(name: &str, t: f64, values: &[f64]) -> Result<(), UserError> {
+    match values.iter().find(|v| !v.is_finite()) {
+        None => Ok(()),
+        Some(v) => Err(user(value_err(
+            name,
+            format!("returned {v} at t = {t}: must be finite"),
+        ))),
+    }
+}
+
+impl PyMultiNormalForm {
+    /// `f(t, x)` into `f_out` and `g(t, x)` row-major into `g_out`.
+    fn call(
+        &self,
+        t: f64,
+        x: &[f64],
+        f_out: &mut [f64],
+        g_out: &mut [f64],
+    ) -> Result<(), UserError> {
+        let m = self.m;
+        Python::attach(|py| {
+            let arr = PyArray1::from_slice(py, x);
+            let got = self.f.bind(py).call1((t, arr.clone())).map_err(user)?;
+            let f: Vec<f64> = got.extract().map_err(|_| {
+                user(type_err(
+                    "f",
+                    format!("must return an array of {m} floats (one per chain)"),
+                ))
+            })?;
+            if f.len() != m {
+                return Err(user(value_err(
+                    "f",
+                    format!("must return {m} values (one per chain), got {}", f.len()),
+                )));
+            }
+            finite_values("f", t, &f)?;
+            let got = self.g.bind(py).call1((t, arr)).map_err(user)?;
+            let g: Vec<Vec<f64>> = got.extract().map_err(|_| {
+                user(type_err(
+                    "g",
+                    format!("must return an ({m}, {m}) array of floats"),
+                ))
+            })?;
+            if g.len() != m || g.iter().any(|row| row.len() != m) {
+                let cols = g.first().map_or(0, Vec::len);
+                return Err(user(value_err(
+                    "g",
+                    format!("must return an ({m}, {m}) array, got ({}, {cols})", g.len()),
+                )));
+            }
+            let flat: Vec<f64> = g.into_iter().flatten().collect();
+            finite_values("g", t, &flat)?;
+            for (o, v) in f_out.iter_mut().zip(&f) {
+                *o = *v;
+            }
+            for (o, v) in g_out.iter_mut().zip(&flat) {
+                *o = *v;
+            }
+            Ok(())
+        })
+    }
+}
+
+impl MultiNormalForm for PyMultiNormalForm {
+    fn chains(&self) -> usize {
+        self.m
+    }
+    fn order(&self) -> usize {
+        self.n
+    }
+    fn f_g(&self, t: f64, x: &[f64], f: &mut [f64], g: &mut [f64]) -> Result<(), PlantFault> {
+        self.call(t, x, f, g).map_err(PlantFault::User)
+    }
+    fn g_min(&self) -> f64 {
+        self.g_min
+    }
+    fn max_condition(&self) -> f64 {
+        self.max_condition
     }
 }
 

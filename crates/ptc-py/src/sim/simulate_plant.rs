@@ -14,7 +14,7 @@ use crate::sim::interruption::interruptible_with;
 use crate::sim::options::{method_of, run_options, sim_mode};
 use crate::sim::sim_disturbance::SimDisturbance;
 use ptc_sim::closed_loop::SimOptions;
-use ptc_sim::dynamic::{BuiltPlant, BuiltReference, PlantSamples};
+use ptc_sim::dynamic::{BuiltReference, PlantSamples};
 use ptc_sim::plant::{PlantError, PlantRunError};
 use pyo3::exceptions::PyRuntimeError;
 use pyo3::prelude::*;
@@ -24,7 +24,7 @@ use pyo3::types::{PyDict, PyList};
 /// exception unchanged; `ValueError` for dimensions and parameters;
 /// `RuntimeError` for a condition met during the run (`|g| < g_min`, a
 /// singular decoupling matrix, a non-finite reference).
-fn run_err(py: Python<'_>, e: PlantRunError) -> PyErr {
+pub(crate) fn run_err(py: Python<'_>, e: PlantRunError) -> PyErr {
     if let Some(p) = pending::take() {
         return p;
     }
@@ -36,6 +36,7 @@ fn run_err(py: Python<'_>, e: PlantRunError) -> PyErr {
         PlantRunError::Plant(
             e @ (PlantError::GainBelowMin { .. }
             | PlantError::SingularDecoupling { .. }
+            | PlantError::IllConditionedDecoupling { .. }
             | PlantError::NonFiniteReference { .. }),
         ) => PyRuntimeError::new_err(e.to_string()),
         PlantRunError::Plant(e) => plant_err(e),
@@ -106,7 +107,7 @@ fn _simulate_plant<'py>(
     let sampling = sim_mode(mode, h, noise, u_sat, divergence_bound, discretization)?;
     let python = py_law
         || matches!(dist, SimDisturbance::Python(_))
-        || matches!(plant, BuiltPlant::NormalForm(_))
+        || plant.is_user()
         || python_reference(&reference);
     let _ = pending::take();
     let run =

@@ -62,7 +62,9 @@ fn _sweep<'py>(
             r.map(|r| r.get().built.clone()).unwrap_or_default(),
         )),
     };
-    let n = ctrl.n();
+    let n = plant
+        .as_ref()
+        .map_or(ctrl.n(), |(p, _)| p.state_len(ctrl.n()));
     let states = States::parse(x0s, "x0s", Some(n))?;
     let flat: Vec<f64> = states.view()?.iter().copied().collect();
     if flat.iter().any(|v| !v.is_finite()) {
@@ -85,8 +87,7 @@ fn _sweep<'py>(
     }
     let python = py_law || matches!(dist, SimDisturbance::Python(_));
     if let Some((p, r)) = &plant {
-        if python || matches!(p, BuiltPlant::NormalForm(_)) || matches!(r, BuiltReference::User(_))
-        {
+        if python || p.is_user() || matches!(r, BuiltReference::User(_)) {
             return Err(value_err(
                 "plant",
                 "a sweep with a plant or a reference runs native models only (no Python-written law, disturbance, plant or reference)",
@@ -98,6 +99,7 @@ fn _sweep<'py>(
         ctrl: ctrl.as_ref(),
         dist: &dist,
         flat: &flat,
+        width: n,
         opts: &opts,
         mode: &mode,
         eps,
@@ -181,7 +183,7 @@ fn columns_into<'py>(py: Python<'py>, d: &Bound<'py, PyDict>, c: RunColumns) -> 
     Ok(())
 }
 
-/// What a sweep runs: every row of `flat` (row-major, `ctrl.n()` columns)
+/// What a sweep runs: every row of `flat` (row-major, `width` columns)
 /// as an initial state, with the simulator `mode` and the settling
 /// threshold `eps`.
 struct SweepJob<'a> {
@@ -190,6 +192,8 @@ struct SweepJob<'a> {
     ctrl: &'a dyn DynController,
     dist: &'a SimDisturbance,
     flat: &'a [f64],
+    /// The state length (the columns of `flat`).
+    width: usize,
     opts: &'a SimOptions,
     mode: &'a SimMode,
     eps: f64,
@@ -220,7 +224,7 @@ fn chunked_sweep(
     job: &SweepJob<'_>,
     threads: Option<usize>,
 ) -> PyResult<SweepOutput> {
-    let n = job.ctrl.n().max(1);
+    let n = job.width.max(1);
     // Capped once for the whole sweep, so that a short last chunk adds no note.
     let count = threads.map(|t| ThreadCount::for_machine(t, job.flat.len() / n));
     let threads = count.as_ref().map(|c| c.used);

@@ -67,6 +67,7 @@ mod law_source;
 mod mode;
 mod mode_spec;
 mod output;
+mod plant_eval;
 mod plant_output;
 mod plant_run;
 mod plant_spec;

@@ -2,7 +2,7 @@
 //! [`PlantOutput`].
 
 use super::output::RunOutput;
-use crate::plant::{ArmTrajectory, PlantResult, PlantTrajectory};
+use crate::plant::{ArmTrajectory, MultiResult, MultiTrajectory, PlantResult, PlantTrajectory};
 
 /// Recorded samples in the plant's terms, row-major.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -47,6 +47,19 @@ impl PlantSamples {
             u: tr.tau.iter().flat_map(|v| v.iter().copied()).collect(),
             v: tr.v.iter().flat_map(|v| v.iter().copied()).collect(),
             error: tr.error.iter().flat_map(|v| v.iter().copied()).collect(),
+        }
+    }
+
+    /// The samples of several chains.
+    pub fn from_multi(tr: &MultiTrajectory) -> Self {
+        Self {
+            n: tr.chains * tr.order,
+            m: tr.chains,
+            t: tr.t.clone(),
+            x: tr.x.clone(),
+            u: tr.u.clone(),
+            v: tr.v.clone(),
+            error: tr.error.clone(),
         }
     }
 
@@ -132,6 +145,21 @@ impl PlantOutput {
                 .last()
                 .map(|x| x.iter().copied().collect())
                 .unwrap_or_default(),
+            steps,
+            grid: None,
+            chain: None,
+            rhs_evals: r.rhs_evals,
+            notes: r.notes,
+        }
+    }
+
+    /// A run of plant `plant` with several chains.
+    pub fn from_multi(plant: &'static str, r: MultiResult) -> Self {
+        let steps = PlantSamples::from_multi(&r.trajectory);
+        Self {
+            plant,
+            max_abs_u: steps.max_abs_u(),
+            x_end: r.x_end,
             steps,
             grid: None,
             chain: None,

@@ -15,8 +15,8 @@ use super::sweep_output::SweepOutput;
 use crate::closed_loop::SimOptions;
 use crate::disturbance::Disturbance;
 use crate::plant::{
-    simulate_arm, simulate_plant, simulate_plant_sampled, sweep_plant, Chain, NormalFormPlant,
-    Plant, PlantError, PlantRunError,
+    simulate_arm, simulate_multi, simulate_plant, simulate_plant_sampled, sweep_multi, sweep_plant,
+    Chain, NormalFormPlant, Plant, PlantError, PlantRunError,
 };
 use nalgebra::{SVector, Vector4};
 use ptc_core::SwitchingController;
@@ -33,6 +33,27 @@ fn single(reference: &BuiltReference) -> Result<Option<&BuiltReference>, PlantEr
         BuiltReference::PerChain(v) => Ok(v.first().filter(|r| !r.is_none())),
         r => Ok(Some(r)),
     }
+}
+
+/// The references of the `m` chains of a plant with several, `None` for
+/// regulation.
+fn per_chain(
+    reference: &BuiltReference,
+    m: usize,
+) -> Result<Vec<Option<&BuiltReference>>, PlantError> {
+    (0..m)
+        .map(|j| {
+            reference
+                .chain(j, m)
+                .map(|r| Some(r).filter(|r| !r.is_none()))
+        })
+        .collect()
+}
+
+/// The error of a plant of several chains asked for as a single chain.
+fn several_chains() -> PlantRunError {
+    PlantError::UnsupportedMode("the plant has several chains: run it through simulate_plant")
+        .into()
 }
 
 /// One run of a single-chain plant.
@@ -60,7 +81,7 @@ where
 }
 
 /// `plant` at order `N` as a `&dyn Plant<N>` for `f`, or the named error.
-fn with_plant<const N: usize, T>(
+pub(super) fn with_plant<const N: usize, T>(
     plant: &BuiltPlant,
     f: impl FnOnce(&dyn Plant<N>) -> Result<T, PlantRunError>,
 ) -> Result<T, PlantRunError> {
@@ -74,10 +95,7 @@ fn with_plant<const N: usize, T>(
         }
         BuiltPlant::Pendulum(p) => f(&NormalFormPlant::new(*p)),
         BuiltPlant::NormalForm(u) => f(&NormalFormPlant::new(AtOrder(u.as_ref()))),
-        BuiltPlant::TwoLinkArm(_) => Err(PlantError::UnsupportedMode(
-            "the two-link arm has two chains: run it through simulate_plant",
-        )
-        .into()),
+        BuiltPlant::TwoLinkArm(_) | BuiltPlant::MultiNormalForm(_) => Err(several_chains()),
     }
 }
 
@@ -112,6 +130,15 @@ where
         let r = simulate_arm(arm, [ctrl, ctrl], refs, dist, x0, opts, mode.sampling())?;
         return Ok(PlantOutput::from_arm(r));
     }
+    if plant.chains() > 1 {
+        let m = plant.chains();
+        let refs = per_chain(reference, m)?;
+        let ctrls = vec![ctrl; m];
+        let r = plant
+            .with_multi(|p| simulate_multi(p, &ctrls, &refs, dist, x0, opts, mode.sampling()))
+            .ok_or_else(several_chains)??;
+        return Ok(PlantOutput::from_multi(plant.name(), r));
+    }
     let reference = single(reference)?;
     let name = plant.name();
     with_plant::<N, _>(plant, |p| {
@@ -137,11 +164,42 @@ pub(crate) fn sweep_at<C, const N: usize>(
 where
     C: SwitchingController<f64, N> + Sync + ?Sized,
 {
-    if !x0s.len().is_multiple_of(N) {
+    plant.check_order(N).map_err(|e| e.to_string())?;
+    let len = plant.state_len(N);
+    if !x0s.len().is_multiple_of(len) {
         return Err(format!(
-            "x0s has {} values, not a whole number of states of n = {N}",
+            "x0s has {} values, not a whole number of plant states of {len} values",
             x0s.len()
         ));
+    }
+    if plant.chains() > 1 {
+        let m = plant.chains();
+        let refs = per_chain(reference, m).map_err(|e| e.to_string())?;
+        let ctrls = vec![ctrl; m];
+        return crate::with_n!(len, S => {
+            let states: Vec<SVector<f64, S>> = x0s.chunks_exact(S).map(vector::<S>).collect();
+            plant
+                .with_multi(|p| {
+                    sweep_multi::<C, BuiltReference, dyn Disturbance, N, S>(
+                        p,
+                        &ctrls,
+                        &refs,
+                        dist,
+                        &states,
+                        opts,
+                        mode.sampling(),
+                        eps,
+                        ubst,
+                        threads,
+                        progress,
+                    )
+                })
+                .ok_or_else(|| several_chains().to_string())?
+                .map(SweepOutput::from_result)
+        }, other => Err(format!(
+            "a plant state of {other} values: sweeps of several chains need at most {} values",
+            crate::dispatch::N_MAX
+        )));
     }
     let reference = single(reference).map_err(|e| e.to_string())?;
     let states: Vec<SVector<f64, N>> = x0s.chunks_exact(N).map(vector::<N>).collect();

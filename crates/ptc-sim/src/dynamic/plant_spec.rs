@@ -2,7 +2,10 @@
 //! `[plant]` table), and [`BuiltPlant`], it validated.
 
 use super::slice_plant::SliceNormalForm;
-use crate::plant::{DcMotor, Linear, Pendulum, PlantError, TwoLinkArm};
+use crate::plant::{
+    DcMotor, Linear, MultiChainPlant, MultiNormalForm, MultiNormalFormPlant, Pendulum, PlantError,
+    TwoLinkArm,
+};
 use nalgebra::{SMatrix, SVector};
 use serde::{Deserialize, Serialize};
 use std::sync::Arc;
@@ -142,6 +145,9 @@ pub enum BuiltPlant {
     TwoLinkArm(TwoLinkArm),
     /// A user normal form on slices (e.g. Python callables).
     NormalForm(Arc<dyn SliceNormalForm>),
+    /// A user multivariable normal form of several chains (e.g. Python
+    /// callables returning `f` and `G`).
+    MultiNormalForm(Arc<dyn MultiNormalForm>),
 }
 
 impl core::fmt::Debug for BuiltPlant {
@@ -160,7 +166,7 @@ impl BuiltPlant {
             BuiltPlant::DcMotor(_) => "dc_motor",
             BuiltPlant::Pendulum(_) => "pendulum",
             BuiltPlant::TwoLinkArm(_) => "two_link_arm",
-            BuiltPlant::NormalForm(_) => "normal_form",
+            BuiltPlant::NormalForm(_) | BuiltPlant::MultiNormalForm(_) => "normal_form",
         }
     }
 
@@ -172,14 +178,35 @@ impl BuiltPlant {
             BuiltPlant::DcMotor(_) => Some(3),
             BuiltPlant::Pendulum(_) | BuiltPlant::TwoLinkArm(_) => Some(2),
             BuiltPlant::NormalForm(p) => Some(p.n()),
+            BuiltPlant::MultiNormalForm(p) => Some(p.order()),
         }
     }
 
-    /// The number of chains (inputs): 2 for the arm, else 1.
+    /// The number of chains (inputs): 2 for the arm, `m` for a user
+    /// multivariable normal form, else 1.
     pub fn chains(&self) -> usize {
         match self {
             BuiltPlant::TwoLinkArm(_) => 2,
+            BuiltPlant::MultiNormalForm(p) => p.chains(),
             _ => 1,
+        }
+    }
+
+    /// `true` for a user plant (its calls may be Python's).
+    pub fn is_user(&self) -> bool {
+        matches!(
+            self,
+            BuiltPlant::NormalForm(_) | BuiltPlant::MultiNormalForm(_)
+        )
+    }
+
+    /// `f` on the plant as a [`MultiChainPlant`], if it has several chains
+    /// (the arm, a user multivariable normal form); `None` otherwise.
+    pub fn with_multi<T>(&self, f: impl FnOnce(&dyn MultiChainPlant) -> T) -> Option<T> {
+        match self {
+            BuiltPlant::TwoLinkArm(a) => Some(f(a)),
+            BuiltPlant::MultiNormalForm(p) => Some(f(&MultiNormalFormPlant::new(p.as_ref()))),
+            _ => None,
         }
     }
 

@@ -289,10 +289,13 @@ where
         })
         .collect();
     let diverged = runs.iter().enumerate().find_map(|(j, r)| {
-        r.sim
-            .divergence
-            .as_ref()
-            .map(|d| (FailureKind::of_divergence(d), d.t, format!("chain {}: {d}", j + 1)))
+        r.sim.divergence.as_ref().map(|d| {
+            (
+                FailureKind::of_divergence(d),
+                d.t,
+                format!("chain {}: {d}", j + 1),
+            )
+        })
     });
     let x_end = runs
         .iter()
@@ -389,10 +392,7 @@ fn sampled<const S: usize>(
             break;
         }
         if let Some(i) = x.iter().position(|v| !(v.is_finite() && v.abs() <= bound)) {
-            let note = format!(
-                "t = {t}: diverged (|x{}| beyond {bound:e}); stopped",
-                i + 1
-            );
+            let note = format!("t = {t}: diverged (|x{}| beyond {bound:e}); stopped", i + 1);
             let kind = match x.get(i) {
                 Some(v) if v.is_finite() => FailureKind::BeyondBound,
                 _ => FailureKind::NonFiniteState,
@@ -610,9 +610,21 @@ impl ArmTrajectory {
     fn of_multi(tr: &MultiTrajectory) -> Self {
         Self {
             t: tr.t.clone(),
-            x: tr.x.chunks_exact(4).map(Vector4::from_column_slice).collect(),
-            tau: tr.u.chunks_exact(2).map(Vector2::from_column_slice).collect(),
-            v: tr.v.chunks_exact(2).map(Vector2::from_column_slice).collect(),
+            x: tr
+                .x
+                .chunks_exact(4)
+                .map(Vector4::from_column_slice)
+                .collect(),
+            tau: tr
+                .u
+                .chunks_exact(2)
+                .map(Vector2::from_column_slice)
+                .collect(),
+            v: tr
+                .v
+                .chunks_exact(2)
+                .map(Vector2::from_column_slice)
+                .collect(),
             error: tr
                 .error
                 .chunks_exact(4)

@@ -100,7 +100,9 @@ impl MultiChainPlant for MultiNormalFormPlant<'_> {
         if !(condition.is_finite() && condition <= max && gain >= g_min) {
             return Err(fail(condition, gain));
         }
-        let rhs = DVector::from_fn(f.len(), |i, _| v.get(i).copied().unwrap_or(0.0) - f.get(i).copied().unwrap_or(0.0));
+        let rhs = DVector::from_fn(f.len(), |i, _| {
+            v.get(i).copied().unwrap_or(0.0) - f.get(i).copied().unwrap_or(0.0)
+        });
         for (o, w) in u.iter_mut().zip((g_inv * rhs).iter()) {
             *o = *w;
         }

@@ -15,6 +15,7 @@ mod cancel;
 mod firmware_controller;
 mod implicit;
 mod methods;
+mod multi_chain;
 mod ode_accuracy;
 mod ode_dop853;
 mod ode_errors;

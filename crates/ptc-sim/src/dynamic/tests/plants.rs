@@ -255,3 +255,93 @@ fn a_plant_sweep_settles_every_state() {
     assert_eq!(s.n_failed, 0, "{:?}", s.failures);
     assert!(s.max_settle.is_some_and(|t| t < 10.0));
 }
+
+#[test]
+fn an_arm_sweep_runs_every_state_of_the_plant() {
+    let ctrl = polyakov_ctrl();
+    let arm = plant("kind = \"two_link_arm\"").build().unwrap();
+    // Two states of the arm (4 values each).
+    let x0s = [0.0, 0.0, 0.5, 0.0, -1.0, 1.0, 0.0, -0.5];
+    for mode in [
+        SimMode::Continuous,
+        SimMode::Sampled(crate::closed_loop::SampledOptions::new(1e-2)),
+    ] {
+        // Sampled at h = 1e-2 the sign law chatters at about h² times its gain.
+        let eps = if matches!(mode, SimMode::Continuous) {
+            1e-6
+        } else {
+            5e-2
+        };
+        let s = sweep_plant(
+            ctrl.as_ref(),
+            &arm,
+            &BuiltReference::None,
+            &BuiltinDisturbance::Zero,
+            &x0s,
+            &SimOptions::new(0.0, 11.0),
+            &mode,
+            eps,
+            Some(10.0),
+            Some(1),
+            None,
+        )
+        .unwrap();
+        println!("arm sweep, {mode:?}: max settle {:?}", s.max_settle);
+        assert_eq!(s.n_failed, 0, "{:?}", s.failures);
+        assert_eq!(s.settle.len(), 2);
+        assert!(s.max_settle.is_some_and(|t| t < 10.0), "{:?}", s.max_settle);
+        assert_eq!(s.argmax.as_ref().map(Vec::len), Some(4));
+    }
+    // Three values are not a whole number of arm states.
+    let bad = sweep_plant(
+        ctrl.as_ref(),
+        &arm,
+        &BuiltReference::None,
+        &BuiltinDisturbance::Zero,
+        &[0.0; 6],
+        &SimOptions::new(0.0, 1.0),
+        &SimMode::Continuous,
+        1e-6,
+        None,
+        Some(1),
+        None,
+    );
+    assert!(bad.is_err_and(|m| m.contains("plant states of 4 values")));
+}
+
+#[test]
+fn a_plant_model_at_one_point_closes_the_chain() {
+    // dynamics(x, feedback(x, v)) has the chain's top derivative v, for one
+    // chain (in chain coordinates z = Z x: z_n' = v) and several (y_j'' = v_j).
+    let motor = plant("kind = \"dc_motor\"").build().unwrap();
+    let x = [0.3, -1.0, 0.2];
+    let u = motor.feedback(0.0, &x, &[2.5]).unwrap();
+    let xd = motor.dynamics(0.0, &x, &u, 0.0).unwrap();
+    // z = T x is linear: z' = T x', so z_3' is to_chain of x' (up to T's rounding).
+    let zd = motor.to_chain(0.0, &xd).unwrap();
+    assert!((zd[2] - 2.5).abs() < 1e-9, "{zd:?}");
+    let arm = plant("kind = \"two_link_arm\"").build().unwrap();
+    let x = [0.4, -0.7, 1.1, 0.3];
+    let u = arm.feedback(0.0, &x, &[2.0, -3.0]).unwrap();
+    let xd = arm.dynamics(0.0, &x, &u, 0.5).unwrap();
+    assert_eq!(arm.to_chain(0.0, &x).unwrap(), x.to_vec());
+    assert_eq!((xd[0], xd[2]), (x[1], x[3]));
+    assert!(
+        (xd[1] - 2.5).abs() < 1e-12 && (xd[3] + 2.5).abs() < 1e-12,
+        "{xd:?}"
+    );
+    // z_1 = s x_1 for the motor (its angle is a flat output).
+    let s = motor.reference_scale(3).unwrap();
+    let z = motor.to_chain(0.0, &[1.0, 0.0, 0.0]).unwrap();
+    assert!(
+        (z[0] - s).abs() <= 1e-12 * s.abs() && s != 1.0,
+        "{s} vs {z:?}"
+    );
+    assert!(matches!(
+        arm.feedback(0.0, &x, &[1.0]),
+        Err(PlantRunError::Plant(PlantError::DimensionMismatch {
+            what: "v",
+            ..
+        }))
+    ));
+}
