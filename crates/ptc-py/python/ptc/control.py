@@ -259,7 +259,7 @@ def _plant_nlsys(
         z = native.to_chain(t, [float(c) for c in x])
         r = np.asarray(w[1:], dtype=np.float64).reshape(m, n + 1) if tracking else np.zeros((m, n + 1))
         v = [
-            scale * float(r[j, n]) + control_at(t, z[j * n : (j + 1) * n] - scale * r[j, :n]) for j in range(m)
+            scale * float(r[j, n]) + float(control_at(t, z[j * n : (j + 1) * n] - scale * r[j, :n])) for j in range(m)
         ]
         return [float(u) for u in native.feedback(t, [float(c) for c in x], v)]
 

@@ -262,16 +262,9 @@ fn an_arm_sweep_runs_every_state_of_the_plant() {
     let arm = plant("kind = \"two_link_arm\"").build().unwrap();
     // Two states of the arm (4 values each).
     let x0s = [0.0, 0.0, 0.5, 0.0, -1.0, 1.0, 0.0, -0.5];
-    for mode in [
-        SimMode::Continuous,
-        SimMode::Sampled(crate::closed_loop::SampledOptions::new(1e-2)),
-    ] {
-        // Sampled at h = 1e-2 the sign law chatters at about h² times its gain.
-        let eps = if matches!(mode, SimMode::Continuous) {
-            1e-6
-        } else {
-            5e-2
-        };
+    // (Sampled sweeps of several chains: tests/it/multi_chain.rs.)
+    {
+        let (mode, eps) = (SimMode::Continuous, 1e-6);
         let s = sweep_plant(
             ctrl.as_ref(),
             &arm,
@@ -286,7 +279,6 @@ fn an_arm_sweep_runs_every_state_of_the_plant() {
             None,
         )
         .unwrap();
-        println!("arm sweep, {mode:?}: max settle {:?}", s.max_settle);
         assert_eq!(s.n_failed, 0, "{:?}", s.failures);
         assert_eq!(s.settle.len(), 2);
         assert!(s.max_settle.is_some_and(|t| t < 10.0), "{:?}", s.max_settle);
