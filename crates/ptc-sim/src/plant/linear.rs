@@ -2,8 +2,10 @@
 
 use super::error::{PlantError, PlantFault};
 use super::plant_trait::Plant;
+use super::zoh::zoh_matrices;
 use nalgebra::{SMatrix, SVector};
 use ptc_core::plant::LinearPlant;
+use std::sync::OnceLock;
 
 /// `x' = A x + b (u + δ)` with ptc-core's change of coordinates
 /// ([`LinearPlant`]): `z = T x`, `u = v − k·z`, `π = δ` (the law's `L`
@@ -13,13 +15,25 @@ use ptc_core::plant::LinearPlant;
 /// `x = T⁻¹ z`, evaluated as `z' = (T A T⁻¹) z + (T b)(u + δ)` with the two
 /// fixed products computed once (the plant's dynamics pushed through `T`). A reference is on `x_1`, which must then be a flat output
 /// (`z_1 = x_1/γ`, the first row of `T` is `(1/γ, 0, …, 0)`).
-#[derive(Debug, Clone, Copy, PartialEq)]
+///
+/// The sampled loop steps it exactly ([`Plant::exact_step`]): `x⁺ = Φ x + Γ u`
+/// with `Φ = e^{A h}`, `Γ = ∫₀ʰ e^{A s} ds b` (docs/method.md §9.2), computed
+/// once for the first period asked for.
+#[derive(Debug, Clone)]
 pub struct Linear<const N: usize> {
     core: LinearPlant<f64, N>,
     /// `T A T⁻¹` (the companion matrix, up to rounding).
     tat: SMatrix<f64, N, N>,
     /// `T b` (`e_n`, up to rounding).
     tb: SVector<f64, N>,
+    /// `(h, Φ, Γ)` of the first period stepped (`None`: not representable).
+    zoh: OnceLock<(f64, Option<(SMatrix<f64, N, N>, SVector<f64, N>)>)>,
+}
+
+impl<const N: usize> PartialEq for Linear<N> {
+    fn eq(&self, other: &Self) -> bool {
+        self.core == other.core
+    }
 }
 
 impl<const N: usize> Linear<N> {
@@ -29,7 +43,12 @@ impl<const N: usize> Linear<N> {
         let core = LinearPlant::new(a, b)?;
         let tat = core.transform() * core.a() * core.inverse_transform();
         let tb = core.transform() * core.b();
-        Ok(Self { core, tat, tb })
+        Ok(Self {
+            core,
+            tat,
+            tb,
+            zoh: OnceLock::new(),
+        })
     }
 
     /// The ptc-core plant (its `T`, `T⁻¹`, `k`, condition number).
@@ -91,6 +110,16 @@ impl<const N: usize> Plant<N> for Linear<N> {
         let u = v - self.core.feedback_gain().dot(z);
         Ok(self.tat * z + self.tb * (u + delta))
     }
+    fn exact_step(&self, _t: f64, x: &SVector<f64, N>, u: f64, h: f64) -> Option<SVector<f64, N>> {
+        let (a, b) = (self.core.a(), self.core.b());
+        let (h0, first) = self.zoh.get_or_init(|| (h, zoh_matrices(a, b, h)));
+        let (phi, gamma) = if *h0 == h {
+            (*first)?
+        } else {
+            zoh_matrices(a, b, h)?
+        };
+        Some(phi * x + gamma * u)
+    }
     fn reference_scale(&self) -> Result<f64, PlantError> {
         let t = self.core.transform();
         let lead = t.get((0, 0)).copied().unwrap_or(0.0);
@@ -131,6 +160,33 @@ mod tests {
         let swap = Matrix3::new(0.0, 0.0, 1.0, 0.0, 1.0, 0.0, 1.0, 0.0, 0.0);
         let q = Linear::new(swap * a * swap, swap * b).unwrap();
         assert_eq!(q.reference_scale(), Err(PlantError::ReferenceOutput));
+        // The exact ZOH step against the integrated step (RK4, 2000 substeps:
+        // error ~ (h/2000)⁴ ‖A‖⁴ h, far below 1e-13).
+        let (x, u, h) = (Vector3::new(0.4, -1.0, 2.0), 3.0, 0.05);
+        let exact = p.exact_step(0.0, &x, u, h).unwrap();
+        let f = |y: &Vector3<f64>| a * y + b * u;
+        let (mut y, k) = (x, 2000);
+        let dt = h / k as f64;
+        for _ in 0..k {
+            let k1 = f(&y);
+            let k2 = f(&(y + k1 * (dt / 2.0)));
+            let k3 = f(&(y + k2 * (dt / 2.0)));
+            let k4 = f(&(y + k3 * dt));
+            y += (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (dt / 6.0);
+        }
+        assert!(
+            (exact - y).amax() < 1e-12 * (1.0 + y.amax()),
+            "{exact} vs {y}"
+        );
+        // Another period than the first (not cached) is exact too.
+        let twice = p
+            .exact_step(0.0, &p.exact_step(0.0, &x, u, h).unwrap(), u, h)
+            .unwrap();
+        let once = p.exact_step(0.0, &x, u, 2.0 * h).unwrap();
+        assert!(
+            (twice - once).amax() < 1e-13 * (1.0 + once.amax()),
+            "{twice} vs {once}"
+        );
         // Uncontrollable: b in an invariant subspace.
         let bad = Linear::new(Matrix3::identity(), b);
         assert!(matches!(bad, Err(PlantError::Core(_))));

@@ -42,6 +42,7 @@ mod reference;
 mod run;
 mod tracking;
 mod two_link_arm;
+mod zoh;
 
 pub use chain::Chain;
 pub use dc_motor::DcMotor;

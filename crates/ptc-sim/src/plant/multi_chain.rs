@@ -312,6 +312,9 @@ where
     })
 }
 
+/// Chain `j`'s reference derivatives at `t` into the slice.
+type ReferenceFn<'a> = dyn Fn(usize, f64, &mut [f64]) -> Result<(), PlantFault> + 'a;
+
 /// What the sampled loop calls, with the controllers' order erased.
 struct Loop<'a> {
     plant: &'a dyn MultiChainPlant,
@@ -323,7 +326,7 @@ struct Loop<'a> {
     kappa: &'a dyn Fn(usize, f64) -> f64,
     /// Chain `j`'s reference derivatives `r, …, r^(n)` into the slice (left
     /// at 0 for regulation).
-    reference: &'a dyn Fn(usize, f64, &mut [f64]) -> Result<(), PlantFault>,
+    reference: &'a ReferenceFn<'a>,
     /// `δ(t)`.
     dist: &'a dyn Fn(f64) -> f64,
 }
