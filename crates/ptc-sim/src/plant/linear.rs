@@ -7,6 +7,9 @@ use nalgebra::{SMatrix, SVector};
 use ptc_core::plant::LinearPlant;
 use std::sync::OnceLock;
 
+/// `(Φ, Γ)` of the exact zero-order-hold step.
+type Zoh<const N: usize> = (SMatrix<f64, N, N>, SVector<f64, N>);
+
 /// `x' = A x + b (u + δ)` with ptc-core's change of coordinates
 /// ([`LinearPlant`]): `z = T x`, `u = v − k·z`, `π = δ` (the law's `L`
 /// bounds `|δ|` itself, docs/method.md §9.2).
@@ -27,7 +30,7 @@ pub struct Linear<const N: usize> {
     /// `T b` (`e_n`, up to rounding).
     tb: SVector<f64, N>,
     /// `(h, Φ, Γ)` of the first period stepped (`None`: not representable).
-    zoh: OnceLock<(f64, Option<(SMatrix<f64, N, N>, SVector<f64, N>)>)>,
+    zoh: OnceLock<(f64, Option<Zoh<N>>)>,
 }
 
 impl<const N: usize> PartialEq for Linear<N> {
