@@ -210,11 +210,11 @@ pub mod name {
 
     converters! {
         a alpha alpha1 alpha2 amplitude atol b back_emf_constant ball beta1 beta2 bound budget
-        centers coeffs count damping delta_star discretization disturbance divergence_bound eps
+        centers chains coeffs count damping delta delta_star discretization disturbance divergence_bound eps
         eps1 eps2 eta example friction g g_min gravity grid_dt h horizon inductance inertia
-        inertias initial_radius k kappa_max kind l length lengths mass masses max_samples method mode n noise
+        inertias initial_radius k kappa_max kind l length lengths mass masses max_condition max_samples method mode n noise
         omega origin_cutoff p params phase points q radius resistance rho rtol safety seed
-        settle_eps settling_bound t0 t_bbf t_end t_f t_hat t_start target tc tc1 tc2 threads
-        torque_constant u_max u_sat ubst x0
+        settle_eps settling_bound t t0 t_bbf t_end t_f t_hat t_start target tc tc1 tc2 threads
+        torque_constant u u_max u_sat ubst v x x0
     }
 }

@@ -1224,31 +1224,25 @@ class Plant:
             If a parameter is out of its range, naming it.
         """
     @staticmethod
-    def normal_form(f: Callable[..., Any], g: Callable[..., Any], g_min: float, n: int) -> Plant:
-        """Build the normal-form plant ``x_i' = x_{i+1}``, ``x_n' = f(t, x) + g(t, x)(u + delta)``.
-
-        Parameters
-        ----------
-        f, g : callable
-            Python callables ``(t, x) -> float``.
-        g_min : float
-            The declared lower bound ``g_min > 0`` of ``g``.
-        n : int
-            The order.
-
-        Returns
-        -------
-        Plant
-            The plant.
-
-        Raises
-        ------
-        TypeError
-            If ``f`` or ``g`` is not callable, naming it.
-        ValueError
-            If ``g_min`` is not positive and finite (naming ``g_min``), or ``n`` is
-            out of range.
-        """
+    def normal_form(
+        f: Callable[..., Any],
+        g: Callable[..., Any],
+        g_min: float,
+        n: int,
+        chains: int = 1,
+        max_condition: float | None = None,
+    ) -> Plant:
+        """TBD"""
+    def dynamics(
+        self, t: float, x: Sequence[float], u: Sequence[float], delta: float = 0.0
+    ) -> npt.NDArray[np.float64]:
+        """TBD"""
+    def to_chain(self, t: float, x: Sequence[float]) -> npt.NDArray[np.float64]:
+        """TBD"""
+    def feedback(self, t: float, x: Sequence[float], v: Sequence[float]) -> npt.NDArray[np.float64]:
+        """TBD"""
+    def reference_scale(self, n: int) -> float:
+        """TBD"""
     @property
     def kind(self) -> str:
         """The plant's kind: ``"chain"``, ``"linear"``, ``"dc_motor"``, ``"pendulum"``, ``"two_link_arm"`` or ``"normal_form"``."""

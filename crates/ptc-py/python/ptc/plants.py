@@ -88,6 +88,118 @@ class PlantModel:
         """The length of the plant's state, ``n * chains``."""
         return self.n * self.chains
 
+    def dynamics(self, t: float, x: npt.ArrayLike, u: npt.ArrayLike, delta: float = 0.0) -> npt.NDArray[np.float64]:
+        """Evaluate the plant's own dynamics ``x' = F(t, x, u, delta)``.
+
+        Parameters
+        ----------
+        t : float
+            The time.
+        x : array_like
+            The plant's state, of length ``state_len``.
+        u : array_like or float
+            The plant's input, one value per chain (a float for one chain).
+        delta : float, default 0.0
+            The matched disturbance.
+
+        Returns
+        -------
+        numpy.ndarray
+            ``x'``, of the state's length.
+
+        Raises
+        ------
+        ValueError
+            For a state or input of the wrong length, naming it.
+
+        Examples
+        --------
+        >>> import ptc
+        >>> ptc.plants.Linear([[0.0, 1.0], [0.0, 0.0]], [0.0, 1.0]).dynamics(0.0, [1.0, 2.0], 3.0)
+        array([2., 3.])
+        """
+        return self._native.dynamics(real("t", t), _row(x), _row(u), real("delta", delta))
+
+    def to_chain(self, t: float, x: npt.ArrayLike) -> npt.NDArray[np.float64]:
+        """Map the plant state ``x`` to the chain coordinates ``z = Z(t, x)``.
+
+        Parameters
+        ----------
+        t : float
+            The time.
+        x : array_like
+            The plant's state, of length ``state_len``.
+
+        Returns
+        -------
+        numpy.ndarray
+            ``z``, chain-major for several chains.
+
+        Raises
+        ------
+        ValueError
+            For a state of the wrong length.
+
+        Examples
+        --------
+        >>> import ptc
+        >>> ptc.plants.Linear([[0.0, 1.0], [0.0, 0.0]], [0.0, 2.0]).to_chain(0.0, [1.0, 2.0])
+        array([0.5, 1. ])
+        """
+        return self._native.to_chain(real("t", t), _row(x))
+
+    def feedback(self, t: float, x: npt.ArrayLike, v: npt.ArrayLike) -> npt.NDArray[np.float64]:
+        """Compute the plant inputs ``u = U(t, x, v)`` that make the chains' inputs ``v``.
+
+        Parameters
+        ----------
+        t : float
+            The time.
+        x : array_like
+            The plant's state, of length ``state_len``.
+        v : array_like or float
+            The chain controllers' outputs, one per chain.
+
+        Returns
+        -------
+        numpy.ndarray
+            ``u``, one value per chain.
+
+        Raises
+        ------
+        RuntimeError
+            Where the feedback is undefined (``|g| < g_min``, a singular
+            decoupling matrix).
+
+        Examples
+        --------
+        >>> import ptc
+        >>> ptc.plants.Linear([[0.0, 1.0], [0.0, 0.0]], [0.0, 2.0]).feedback(0.0, [1.0, 2.0], 4.0)
+        array([4.])
+        """
+        return self._native.feedback(real("t", t), _row(x), _row(v))
+
+    def reference_scale(self) -> float:
+        """Return the factor ``s`` with which a reference on ``x_1`` enters the chain, ``z_1 = s x_1``.
+
+        Returns
+        -------
+        float
+            ``s``: 1 but for a linear plant.
+
+        Raises
+        ------
+        ValueError
+            When ``x_1`` is not a flat output.
+
+        Examples
+        --------
+        >>> import ptc
+        >>> ptc.plants.pendulum().reference_scale()
+        1.0
+        """
+        return self._native.reference_scale(self.n)
+
     def __eq__(self, other: object) -> bool:
         return isinstance(other, PlantModel) and type(other) is type(self) and _same(self._args, other._args)
 
@@ -99,6 +211,10 @@ class PlantModel:
 
     def __repr__(self) -> str:
         return f"{type(self).__name__}({', '.join(map(repr, self._args))})"
+
+
+def _row(v: npt.ArrayLike) -> list[float]:
+    return [float(c) for c in np.atleast_1d(np.asarray(v, dtype=np.float64)).ravel()]
 
 
 def _same(a: Any, b: Any) -> bool:
@@ -162,26 +278,54 @@ class Linear(PlantModel):
 
 
 class NormalForm(PlantModel):
-    """A feedback-linearizable plant ``x_i' = x_{i+1}``, ``x_n' = f(t, x) + g(t, x) (u + delta)`` of Python callables.
+    """``x_i' = x_{i+1}``, ``x_n' = f(t, x) + g(t, x) (u + delta)``: a
+    feedback-linearizable plant of order ``n`` given by Python callables; with
+    ``chains = m >= 2``, the multivariable normal form of ``m`` chains.
+
+    **Several chains.** The state is chain-major, ``x = (y_1, y_1', ...,
+    y_1^(n-1), y_2, ..., y_m^(n-1))`` (length ``m n``, the order ``n`` of
+    every chain and ``m`` given, not inferred), and ``y^(n) = f(t, x) + G(t,
+    x) u + delta`` with ``f`` returning ``m`` values and ``g`` the ``(m, m)``
+    decoupling matrix ``G``; the feedback is ``u = G^-1 (v - f)``. The
+    disturbance enters every chain's top derivative directly (as for
+    :func:`two_link_arm`), so the law's ``L`` bounds ``|delta|``. The run
+    stops with ``RuntimeError`` (saying when) where ``G`` is singular, its
+    condition number ``cond_1(G) = |G|_1 |G^-1|_1`` exceeds
+    ``max_condition`` (default ``2**42 ~ 4.4e12``: ``u`` then keeps about
+    three significant digits) or ``1/|G^-1|_1 < g_min`` (for ``m = 1`` this
+    is ``|g| < g_min``). In continuous mode the chains are simulated
+    decoupled and ``G`` is evaluated on the output grid; sampled mode needs
+    ``m n <= 8``. A reference is an ``(m, n + 1)`` array ``r(t)`` (one row
+    per chain) or :func:`ptc.references.per_chain`.
 
     Parameters
     ----------
     f, g : callable
-        Callables ``(t: float, x: numpy array of length n) -> float``. Slow
-        (one Python call each per evaluation) and the run holds the GIL; an
-        exception they raise ends the run and comes through unchanged.
+        Callables ``(t: float, x: numpy array of length n m) -> float`` (one
+        chain), or returning an array of ``m`` values (``f``) and an ``(m,
+        m)`` array (``g``). Slow (one Python call each per evaluation) and
+        the run holds the GIL; an exception they raise ends the run and
+        comes through unchanged; a wrong shape or a non-finite value ends it
+        with ``ValueError`` naming ``f`` or ``g``.
     g_min : float
-        The declared bound ``|g| >= g_min > 0``: the run stops with
-        ``RuntimeError`` (saying when) if ``|g|`` falls below it.
+        The declared bound ``|g| >= g_min > 0`` (``1/|G^-1|_1 >= g_min``):
+        the run stops with ``RuntimeError`` (saying when) below it.
     n : int
-        The order.
+        The order of each chain.
+    chains : int, default 1
+        The number of chains ``m`` (default 1).
+    max_condition : float, optional
+        The largest accepted ``cond_1(G)`` (several chains only), finite and
+        ``>= 1``.
 
     Raises
     ------
     TypeError
         ``f`` or ``g`` is not callable.
     ValueError
-        ``g_min`` is not finite and positive, or ``n`` is not in ``1..8``.
+        ``g_min`` is not finite and positive, ``n`` is not in ``1..8``,
+        ``chains`` is below 1, or ``max_condition`` is given for one chain
+        or is not finite and ``>= 1``.
 
     Examples
     --------
@@ -194,13 +338,20 @@ class NormalForm(PlantModel):
 
     def __init__(
         self,
-        f: Callable[[float, npt.NDArray[np.float64]], float],
-        g: Callable[[float, npt.NDArray[np.float64]], float],
+        f: Callable[[float, npt.NDArray[np.float64]], Any],
+        g: Callable[[float, npt.NDArray[np.float64]], Any],
         g_min: float,
         n: int,
+        chains: int = 1,
+        max_condition: float | None = None,
     ) -> None:
-        g_min, n = real("g_min", g_min), integer("n", n)
-        super().__init__(Plant.normal_form(f, g, g_min, n), (f, g, g_min, n))
+        g_min, n, chains = real("g_min", g_min), integer("n", n), integer("chains", chains)
+        cond = None if max_condition is None else real("max_condition", max_condition)
+        native = Plant.normal_form(f, g, g_min, n, chains, cond)
+        args: tuple[Any, ...] = (f, g, g_min, n)
+        if chains != 1 or cond is not None:
+            args = (*args, chains, cond)
+        super().__init__(native, args)
 
 
 class _Builtin(PlantModel):

@@ -775,7 +775,7 @@ def _simulate_plant(
     if x.shape != (want,):
         raise ValueError(f"argument `x0`: expected the plant's state of shape ({want},), got {x.shape}")
     data = _ptc._simulate_plant(
-        controller, native, as_reference(reference), x.tolist(), t_end, disturbance, mode, h,
+        controller, native, as_reference(reference, 1 if plant is None else plant.chains), x.tolist(), t_end, disturbance, mode, h,
         rtol, atol, t_start, grid_dt, noise, u_sat, divergence_bound, discretization, method
     )
     return PlantSimulationResult(data, _tc_of(controller))
@@ -1054,9 +1054,11 @@ def sweep(
     chunk_size : int, optional
         States per cluster task (default :func:`ptc.parallel.default_chunk_size`).
     plant : ptc.plants.PlantModel, optional
-        A native model with one chain (linear, ``dc_motor``, ``pendulum``):
-        every row is the plant's state, settling on the tracking error in the
-        chain's coordinates; local runs with native laws and disturbances only.
+        A native model (linear, ``dc_motor``, ``pendulum``, ``two_link_arm``;
+        rows of length ``plant.state_len``): every row is the plant's state,
+        settling on the tracking error in the chain's coordinates (with
+        several chains, on ``max_j ||e_j||_2``); local runs with native laws
+        and disturbances only.
     reference : Reference, optional
         A native :mod:`ptc.references` object to track.
 

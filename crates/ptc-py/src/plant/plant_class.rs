@@ -1,7 +1,9 @@
 //! `ptc._ptc.Plant`: a plant the simulators run, validated at construction.
 
-use super::user_calls::PyNormalForm;
+use super::user_calls::{PyMultiNormalForm, PyNormalForm};
 use crate::errors::{type_err, value_err};
+use crate::sim::simulate_plant::run_err;
+use numpy::PyArray1;
 use ptc_sim::dynamic::{BuiltPlant, DcMotorTable, PendulumTable, PlantSpec, TwoLinkArmTable};
 use ptc_sim::plant::PlantError;
 use pyo3::exceptions::PyValueError;
@@ -199,14 +201,25 @@ impl PyPlant {
 
     /// Build the normal-form plant ``x_i' = x_{i+1}``, ``x_n' = f(t, x) + g(t, x)(u + delta)``.
     ///
+    /// With ``chains = m >= 2``, the plant is ``m`` chains of order ``n``
+    /// (the state chain-major, of length ``m n``) with
+    /// ``y^(n) = f(t, x) + G(t, x) u + delta``; the feedback is
+    /// ``u = G^-1 (v - f)`` (docs/method.md §9.4).
+    ///
     /// Parameters
     /// ----------
     /// f, g : callable
-    ///     Python callables ``(t, x) -> float``.
+    ///     Python callables ``(t, x) -> float`` (one chain), or ``f`` returning
+    ///     ``m`` values and ``g`` an ``(m, m)`` array (``m`` chains).
     /// g_min : float
-    ///     The declared lower bound ``g_min > 0`` of ``g``.
+    ///     The declared lower bound ``g_min > 0`` of ``|g|`` (of
+    ///     ``1/|G^-1|_1`` for several chains).
     /// n : int
-    ///     The order.
+    ///     The order of each chain.
+    /// chains : int, default 1
+    ///     The number ``m`` of chains.
+    /// max_condition : float, optional
+    ///     The largest accepted ``cond_1(G)`` (default ``2**42``).
     ///
     /// Returns
     /// -------
@@ -218,14 +231,24 @@ impl PyPlant {
     /// TypeError
     ///     If ``f`` or ``g`` is not callable, naming it.
     /// ValueError
-    ///     If ``g_min`` is not positive and finite (naming ``g_min``), or ``n`` is
-    ///     out of range.
+    ///     If ``g_min`` is not positive and finite (naming ``g_min``), or ``n``,
+    ///     ``chains`` or ``max_condition`` is out of range.
+    ///
+    /// Examples
+    /// --------
+    /// >>> from ptc import _ptc
+    /// >>> p = _ptc.Plant.normal_form(lambda t, x: 0.0, lambda t, x: 2.0, 0.5, 2)
+    /// >>> p.kind
+    /// 'normal_form'
     #[staticmethod]
+    #[pyo3(signature = (f, g, g_min, n, chains=1, max_condition=None))]
     fn normal_form(
         f: &Bound<'_, PyAny>,
         g: &Bound<'_, PyAny>,
         #[pyo3(from_py_with = crate::args::name::g_min)] g_min: f64,
         #[pyo3(from_py_with = crate::args::name::n)] n: usize,
+        #[pyo3(from_py_with = crate::args::name::chains)] chains: usize,
+        #[pyo3(from_py_with = crate::args::name::max_condition)] max_condition: Option<f64>,
     ) -> PyResult<Self> {
         for (name, func) in [("f", f), ("g", g)] {
             if !func.is_callable() {
@@ -241,14 +264,187 @@ impl PyPlant {
         if !(1..=crate::order::N_MAX).contains(&n) {
             return Err(crate::errors::unsupported(n));
         }
+        if chains == 0 {
+            return Err(value_err("chains", "must be at least 1"));
+        }
+        if chains == 1 {
+            if max_condition.is_some() {
+                return Err(value_err(
+                    "max_condition",
+                    "applies to several chains (chains >= 2) only",
+                ));
+            }
+            return Ok(Self {
+                built: BuiltPlant::NormalForm(Arc::new(PyNormalForm {
+                    f: f.clone().unbind(),
+                    g: g.clone().unbind(),
+                    g_min,
+                    n,
+                })),
+            });
+        }
+        let max_condition = max_condition.unwrap_or_else(ptc_sim::plant::default_max_condition);
+        if !(max_condition.is_finite() && max_condition >= 1.0) {
+            return Err(value_err(
+                "max_condition",
+                format!("= {max_condition} must be finite and >= 1"),
+            ));
+        }
         Ok(Self {
-            built: BuiltPlant::NormalForm(Arc::new(PyNormalForm {
+            built: BuiltPlant::MultiNormalForm(Arc::new(PyMultiNormalForm {
                 f: f.clone().unbind(),
                 g: g.clone().unbind(),
                 g_min,
+                max_condition,
                 n,
+                m: chains,
             })),
         })
+    }
+
+    /// Evaluate the plant's own dynamics ``x' = F(t, x, u, delta)``.
+    ///
+    /// Parameters
+    /// ----------
+    /// t : float
+    ///     The time.
+    /// x : list of float
+    ///     The plant's state.
+    /// u : list of float
+    ///     The plant's input, one value per chain.
+    /// delta : float, default 0.0
+    ///     The matched disturbance.
+    ///
+    /// Returns
+    /// -------
+    /// numpy.ndarray
+    ///     ``x'``.
+    ///
+    /// Raises
+    /// ------
+    /// ValueError
+    ///     For a state or input of the wrong length.
+    ///
+    /// Examples
+    /// --------
+    /// >>> from ptc import _ptc
+    /// >>> p = _ptc.Plant.linear([[0.0, 1.0], [0.0, 0.0]], [0.0, 2.0])
+    /// >>> p.dynamics(0.0, [1.0, 2.0], [3.0])
+    /// array([2., 6.])
+    #[pyo3(signature = (t, x, u, delta=0.0))]
+    fn dynamics<'py>(
+        &self,
+        py: Python<'py>,
+        #[pyo3(from_py_with = crate::args::name::t)] t: f64,
+        #[pyo3(from_py_with = crate::args::name::x)] x: Vec<f64>,
+        #[pyo3(from_py_with = crate::args::name::u)] u: Vec<f64>,
+        #[pyo3(from_py_with = crate::args::name::delta)] delta: f64,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let out = self
+            .built
+            .dynamics(t, &x, &u, delta)
+            .map_err(|e| run_err(py, e))?;
+        Ok(PyArray1::from_vec(py, out))
+    }
+
+    /// Map the plant state ``x`` to the chain coordinates ``z = Z(t, x)``.
+    ///
+    /// Parameters
+    /// ----------
+    /// t : float
+    ///     The time.
+    /// x : list of float
+    ///     The plant's state.
+    ///
+    /// Returns
+    /// -------
+    /// numpy.ndarray
+    ///     ``z``, chain-major for several chains.
+    ///
+    /// Raises
+    /// ------
+    /// ValueError
+    ///     For a state of the wrong length.
+    ///
+    /// Examples
+    /// --------
+    /// >>> from ptc import _ptc
+    /// >>> p = _ptc.Plant.linear([[0.0, 1.0], [0.0, 0.0]], [0.0, 2.0])
+    /// >>> p.to_chain(0.0, [1.0, 2.0])
+    /// array([0.5, 1. ])
+    fn to_chain<'py>(
+        &self,
+        py: Python<'py>,
+        #[pyo3(from_py_with = crate::args::name::t)] t: f64,
+        #[pyo3(from_py_with = crate::args::name::x)] x: Vec<f64>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let out = self.built.to_chain(t, &x).map_err(|e| run_err(py, e))?;
+        Ok(PyArray1::from_vec(py, out))
+    }
+
+    /// Compute the plant inputs ``u = U(t, x, v)`` that make the chains' inputs ``v``.
+    ///
+    /// Parameters
+    /// ----------
+    /// t : float
+    ///     The time.
+    /// x : list of float
+    ///     The plant's state.
+    /// v : list of float
+    ///     The chain controllers' outputs, one per chain.
+    ///
+    /// Returns
+    /// -------
+    /// numpy.ndarray
+    ///     ``u``, one value per chain.
+    ///
+    /// Raises
+    /// ------
+    /// RuntimeError
+    ///     Where the feedback is undefined (``|g| < g_min``, a singular
+    ///     decoupling matrix).
+    ///
+    /// Examples
+    /// --------
+    /// >>> from ptc import _ptc
+    /// >>> p = _ptc.Plant.linear([[0.0, 1.0], [0.0, 0.0]], [0.0, 2.0])
+    /// >>> p.feedback(0.0, [1.0, 2.0], [4.0])
+    /// array([4.])
+    fn feedback<'py>(
+        &self,
+        py: Python<'py>,
+        #[pyo3(from_py_with = crate::args::name::t)] t: f64,
+        #[pyo3(from_py_with = crate::args::name::x)] x: Vec<f64>,
+        #[pyo3(from_py_with = crate::args::name::v)] v: Vec<f64>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let out = self.built.feedback(t, &x, &v).map_err(|e| run_err(py, e))?;
+        Ok(PyArray1::from_vec(py, out))
+    }
+
+    /// Return the factor ``s`` with which a reference on ``x_1`` enters the chain, ``z_1 = s x_1``.
+    ///
+    /// Parameters
+    /// ----------
+    /// n : int
+    ///     The order of the chains.
+    ///
+    /// Returns
+    /// -------
+    /// float
+    ///     ``s``: 1 but for a linear plant.
+    ///
+    /// Raises
+    /// ------
+    /// ValueError
+    ///     When ``x_1`` is not a flat output.
+    ///
+    /// Examples
+    /// --------
+    /// >>> from ptc import _ptc
+    /// >>> _ptc.Plant.chain().reference_scale(2)
+    /// 1.0
+    fn reference_scale(&self, py: Python<'_>, n: usize) -> PyResult<f64> {
+        self.built.reference_scale(n).map_err(|e| run_err(py, e))
     }
 
     /// The plant's kind: ``"chain"``, ``"linear"``, ``"dc_motor"``, ``"pendulum"``, ``"two_link_arm"`` or ``"normal_form"``.
