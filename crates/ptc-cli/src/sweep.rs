@@ -40,7 +40,7 @@ pub struct SweepArgs {
     /// Settling threshold.
     #[arg(long, default_value_t = 1e-6, allow_hyphen_values = true)]
     pub eps: f64,
-    /// Worker threads (default: all cores; at most min(4 x cores, states)).
+    /// Worker threads (default or 0: all cores; at most min(4 x cores, states)).
     #[arg(long, allow_negative_numbers = true, value_parser = whole_number)]
     pub threads: Option<usize>,
     /// More settling thresholds, reported per run in the CSV: e1,e2,...
@@ -282,9 +282,6 @@ fn write_rows(
 pub fn run(a: &SweepArgs) -> Result<(), String> {
     let cfg = config::load(&a.config)?;
     let x0s = states(cfg.n, a)?;
-    if a.threads == Some(0) {
-        return Err("--threads must be >= 1".into());
-    }
     if let Some(e) = a.settle_eps.iter().find(|e| !(e.is_finite() && **e > 0.0)) {
         return Err(format!(
             "--settle-eps {e}: every threshold must be finite and > 0"

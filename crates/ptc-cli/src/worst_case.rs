@@ -31,7 +31,7 @@ pub struct WorstCaseArgs {
     /// Settling threshold.
     #[arg(long, default_value_t = 1e-6, allow_hyphen_values = true)]
     pub eps: f64,
-    /// Worker threads (default: all cores).
+    /// Worker threads (default or 0: all cores).
     #[arg(long, allow_negative_numbers = true, value_parser = whole_number)]
     pub threads: Option<usize>,
     /// A disturbance family whose members are searched too.
@@ -45,9 +45,6 @@ pub fn run(a: &WorstCaseArgs) -> Result<(), String> {
     let (lo, hi) = box_bounds(cfg.n, &a.bounds)?;
     if !(a.eps.is_finite() && a.eps > 0.0) {
         return Err(format!("--eps = {}: must be finite and > 0", a.eps));
-    }
-    if a.threads == Some(0) {
-        return Err("--threads must be >= 1".into());
     }
     let setup = RunSetup::from_config(&cfg)?;
     let family = a.family.family(setup.dist)?;

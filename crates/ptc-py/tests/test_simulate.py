@@ -332,6 +332,15 @@ def test_sweep_caps_the_thread_count_with_a_note() -> None:
     np.testing.assert_array_equal(s.settle, plain.settle)
 
 
+def test_sweep_threads_zero_means_all_cores_as_the_cli() -> None:
+    # `threads=0` runs on all cores, as `threads=None` and `ptc sweep --threads 0` do.
+    x0s = np.array(LINEAR_X0)
+    zero = ptc.sweep(examples.linear(), x0s, 11.0, threads=0)
+    plain = ptc.sweep(examples.linear(), x0s, 11.0)
+    assert zero.note is None
+    np.testing.assert_array_equal(zero.settle, plain.settle)
+
+
 def test_sweep_unsettled_is_nan_and_one_thread_equals_default() -> None:
     ctrl = examples.linear()
     x0s = np.array(LINEAR_X0)

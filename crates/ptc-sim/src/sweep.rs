@@ -42,7 +42,8 @@ pub const THREADS_PER_CORE: usize = 4;
 
 /// The worker threads a sweep of `states` initial states runs for a request
 /// of `requested` threads: `min(requested, THREADS_PER_CORE × cores,
-/// states)`, at least 1.
+/// states)`, at least 1; a request of 0 means all cores, `min(cores,
+/// states)`, as no request does.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct ThreadCount {
     /// The number of threads used.
@@ -54,8 +55,16 @@ pub struct ThreadCount {
 impl ThreadCount {
     /// Caps `requested` threads for `states` initial states on `cores`
     /// cores: `used = max(1, min(requested, THREADS_PER_CORE × cores,
-    /// states))`, with a note when that is less than the request.
+    /// states))`, with a note when that is less than the request;
+    /// `requested = 0` (all cores) gives `max(1, min(cores, states))` and no
+    /// note.
     pub fn capped(requested: usize, states: usize, cores: usize) -> Self {
+        if requested == 0 {
+            return Self {
+                used: cores.min(states).max(1),
+                note: None,
+            };
+        }
         let limit = THREADS_PER_CORE
             .saturating_mul(cores.max(1))
             .min(states)

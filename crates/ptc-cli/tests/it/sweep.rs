@@ -234,3 +234,34 @@ fn worst_case_finds_a_case_at_least_as_slow_as_the_random_sample() {
     assert_eq!(bad.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&bad.stderr).contains("budget = 5"));
 }
+
+#[test]
+fn threads_zero_means_all_cores_as_in_python() {
+    // `--threads 0` runs (on all cores, as no --threads does) and gives the
+    // same sweep as one thread.
+    let p = repo_root().join("examples/config/linear.toml");
+    let run = |threads: &str| {
+        let o = ptc(&[
+            "sweep",
+            p.to_str().unwrap(),
+            "--box=-1,1,-1,1,-1,1",
+            "--grid",
+            "2",
+            "--threads",
+            threads,
+        ]);
+        let out = String::from_utf8_lossy(&o.stdout).into_owned();
+        assert!(
+            o.status.success(),
+            "--threads {threads}: {out}\n{}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        assert!(!out.contains("capped"), "{out}");
+        out.lines()
+            .find(|l| l.starts_with("max t_settle"))
+            .map(str::to_string)
+    };
+    let zero = run("0");
+    assert!(zero.is_some());
+    assert_eq!(zero, run("1"));
+}

@@ -732,7 +732,7 @@ def sweep(
 
     **Where the runs go.** With a native law and disturbance the GIL is
     released and the runs go in parallel on ``threads`` threads (all cores
-    if ``None``; at most ``min(4 x cores, m)``, a larger request is capped
+    if ``None`` or ``0``; at most ``min(4 x cores, m)``, a larger request is capped
     and the result's ``note`` says so), in chunks of about 0.1 s with a
     check for signals between them (Ctrl-C stops the sweep with
     ``KeyboardInterrupt``). A Python-written law (or a Python callable
@@ -743,7 +743,7 @@ def sweep(
     sweep runs in this process). With a ``dask.distributed.Client`` as
     ``client``, the states go in chunks of ``chunk_size`` (default
     :func:`ptc.parallel.default_chunk_size`) to the cluster's workers, each
-    chunk on ``threads`` threads (default 1); the results come back in
+    chunk on ``threads`` threads (default 1; ``0``: all the worker's cores); the results come back in
     order, bit for bit the local sweep's, and a chunk whose worker died is
     rerun elsewhere. ``progress``: ``True`` for a tqdm bar (if tqdm is
     installed), or a callable ``progress(done, total)`` called as chunks

@@ -104,6 +104,7 @@ def worst_case(
     does. ``ubst``: the bound for the slack (default: ``t0 + Tc`` of a
     predefined-time controller). ``client``: a ``dask.distributed.Client``
     to evaluate each generation on, in chunks of ``chunk_size`` runs.
+    ``threads``: threads per evaluation (``None`` or ``0``: all cores).
     Needs scipy.
     """
     from scipy.optimize import differential_evolution  # type: ignore[import-untyped,unused-ignore]

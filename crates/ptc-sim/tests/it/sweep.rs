@@ -168,7 +168,16 @@ fn thread_count_is_capped_by_cores_and_states() {
     assert_eq!(c.used, THREADS_PER_CORE * 2);
     assert!(c.note.unwrap().contains("threads = 100000 capped to 8"));
     assert_eq!(ThreadCount::capped(100_000, 5, 64).used, 5);
-    assert_eq!(ThreadCount::capped(0, 5, 2).used, 1);
+    // 0 means all cores (as no request does): min(cores, states), no note.
+    assert_eq!(
+        ThreadCount::capped(0, 5, 2),
+        ThreadCount {
+            used: 2,
+            note: None
+        }
+    );
+    assert_eq!(ThreadCount::capped(0, 3, 64).used, 3);
+    assert_eq!(ThreadCount::capped(0, 0, 2).used, 1);
     assert_eq!(ThreadCount::capped(7, 0, 2).used, 1);
 
     // A huge request runs (quickly) with the capped pool and says so.
