@@ -140,3 +140,83 @@ impl fmt::Display for BuildError {
 }
 
 impl std::error::Error for BuildError {}
+
+/// The parameter of a run that its memory estimate grows with
+/// ([`MemoryEstimate`](super::MemoryEstimate)).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BudgetDriver {
+    /// The uniform output grid's spacing `grid_dt` (points `span / grid_dt`).
+    GridDt,
+    /// The sample period `h` of a sampled-data run (samples `span / h`).
+    SamplePeriod,
+    /// The step cap `max_steps` (every accepted step is recorded).
+    MaxSteps,
+    /// The number of initial states of a sweep.
+    States,
+}
+
+impl BudgetDriver {
+    /// The parameter's name as the front ends spell it: `"grid_dt"`, `"h"`,
+    /// `"max_steps"`, `"states"`.
+    pub const fn name(self) -> &'static str {
+        match self {
+            BudgetDriver::GridDt => "grid_dt",
+            BudgetDriver::SamplePeriod => "h",
+            BudgetDriver::MaxSteps => "max_steps",
+            BudgetDriver::States => "states",
+        }
+    }
+}
+
+/// A run or sweep refused before it started: it would need `needs` bytes
+/// for its results, above the limit `limit`; `driver = value` is the
+/// parameter that makes it that large.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct OverBudget {
+    /// The estimated bytes ([`MemoryEstimate::bytes`](super::MemoryEstimate::bytes)).
+    pub needs: u64,
+    /// The limit in bytes.
+    pub limit: u64,
+    /// The parameter to change.
+    pub driver: BudgetDriver,
+    /// Its value.
+    pub value: f64,
+    /// The estimate is within the limit, but the system refused to reserve
+    /// that much memory.
+    pub refused_by_system: bool,
+}
+
+impl BudgetDriver {
+    /// What to change to shrink the estimate.
+    const fn advice(self) -> &'static str {
+        match self {
+            BudgetDriver::GridDt => "raise grid_dt",
+            BudgetDriver::SamplePeriod => "raise h or shorten the run",
+            BudgetDriver::MaxSteps => "lower max_steps",
+            BudgetDriver::States => "sweep fewer states per call",
+        }
+    }
+}
+
+impl fmt::Display for OverBudget {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let needs = super::budget::fmt_bytes(self.needs);
+        let (name, value) = (self.driver.name(), self.value);
+        if self.refused_by_system {
+            write!(
+                f,
+                "{name} = {value:e} needs {needs} of memory for its results, more than the system can give now: {}",
+                self.driver.advice(),
+            )
+        } else {
+            write!(
+                f,
+                "{name} = {value:e} needs {needs} of memory for its results (limit {}): {}",
+                super::budget::fmt_bytes(self.limit),
+                self.driver.advice(),
+            )
+        }
+    }
+}
+
+impl std::error::Error for OverBudget {}

@@ -21,6 +21,7 @@
 //! | runs each under its own disturbance (a search's population) | [`run_cases`] |
 //! | the slowest-settling initial state (and disturbance) of a box | [`worst_case`] ([`SearchSpec`], [`WorstCase`]) |
 //! | why a build failed | [`LawError`], [`BuildError`] |
+//! | a run's or a sweep's memory, estimated before it starts, and the refusal | [`MemoryEstimate`], [`OverBudget`] |
 //! | a plant (serde: the `[plant]` table), validated | [`PlantSpec`], [`BuiltPlant`] |
 //! | a reference (serde: the `[reference]` table), validated; a user one | [`ReferenceSpec`], [`BuiltReference`], [`SliceReference`] |
 //! | a user plant in normal form on slices (Python callables) | [`SliceNormalForm`] |
@@ -55,6 +56,7 @@
 mod forward_law;
 
 mod any_law;
+mod budget;
 mod builtin_law;
 mod cases;
 mod controller;
@@ -78,6 +80,10 @@ mod sweep_output;
 mod worst_case;
 
 pub use any_law::AnyLaw;
+pub use budget::{
+    fmt_bytes, parse_bytes, sample_bytes, sweep_row_bytes, MemoryEstimate, DEFAULT_MAX_MEMORY,
+    STEP_EXTRAS,
+};
 pub use builtin_law::{BuiltLaw, LawSpec};
 pub use cases::run_cases;
 pub use controller::{ControllerInfo, DynController, Erased, StopFn};
@@ -86,7 +92,7 @@ pub use controller_spec::{
 };
 pub use dyn_law::DynLaw;
 pub use erasure::ProgressFn;
-pub use error::{BuildError, LawError, Part};
+pub use error::{BudgetDriver, BuildError, LawError, OverBudget, Part};
 pub use initial_states::{grid_box, random_box};
 pub use law_source::LawSource;
 pub use mode::SimMode;
