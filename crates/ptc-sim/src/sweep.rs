@@ -260,6 +260,7 @@ fn sweep_options(opts: &SimOptions, eps: f64) -> Result<SimOptions, String> {
     }
     opts.record_steps = false;
     opts.grid_dt = None;
+    opts.stream = None;
     opts.validate()?;
     Ok(opts)
 }

@@ -332,8 +332,8 @@ where
         &opts.settle_eps,
         opts.record_steps,
         opts.grid_dt,
-        t_start,
-        t_end,
+        (t_start, t_end),
+        opts.stream.as_ref(),
     );
     let mut notes: Vec<String> = Vec::new();
     let mut mode_changes = 0usize;

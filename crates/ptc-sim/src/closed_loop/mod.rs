@@ -12,6 +12,7 @@ mod plant;
 mod recorder;
 mod result;
 mod root_solver;
+mod row_sink;
 mod sampled;
 mod sliding;
 
@@ -22,4 +23,5 @@ pub use held_plant::HeldPlant;
 pub use options::{SimOptions, DEFAULT_ATOL, DEFAULT_RTOL};
 pub use plant::{chain, chain_zoh_step};
 pub use result::{Mode, Regime, Settling, SimError, SimResult, SimStats, Trajectory};
+pub use row_sink::{Row, RowSink, Streamed};
 pub use sampled::{simulate_sampled, simulate_sampled_on, Discretization, SampledOptions};

@@ -1,5 +1,6 @@
 //! What a closed-loop simulation is asked to do.
 
+use super::row_sink::RowSink;
 use crate::ode::{CancelToken, Method};
 
 /// The default relative tolerance of a closed-loop run (the paper's
@@ -58,6 +59,10 @@ pub struct SimOptions {
     /// [`Method::Auto`]: DOP853 below rtol [`AUTO_DOP853_BELOW`](crate::ode::AUTO_DOP853_BELOW)
     /// (so at the default tolerances), Dormand–Prince 5(4) above.
     pub method: Method,
+    /// Streams the rows of one trajectory (steps or grid) to a callback as
+    /// they are recorded, the result keeping an evenly thinned subset
+    /// ([`RowSink`]). `None` (the default): every row is kept.
+    pub stream: Option<RowSink>,
 }
 
 impl Default for SimOptions {
@@ -77,6 +82,7 @@ impl Default for SimOptions {
             divergence_bound: None,
             cancel: None,
             method: Method::Auto,
+            stream: None,
         }
     }
 }

@@ -4,14 +4,112 @@
 //! and `κ`.
 
 use super::result::{Regime, Settling, Trajectory};
+use super::row_sink::{Row, RowSink, Streamed};
 use nalgebra::SVector;
-use ptc_core::{Controller, Diagnostics};
+use ptc_core::{Controller, Diagnostics, Phase};
+
+/// One row as stored: `(t, x, u, κ, τ, phase, regime)`.
+type Stored<const N: usize> = (f64, SVector<f64, N>, f64, f64, f64, Phase, Regime);
+
+/// Keeps every other element of `v` (those at even positions).
+fn halve<T>(v: &mut Vec<T>) {
+    let mut i = 0usize;
+    v.retain(|_| {
+        i += 1;
+        i % 2 == 1
+    });
+}
+
+/// A trajectory being recorded; with a [`RowSink`], every row goes to the
+/// sink and only every `stride`-th row (and the last) is kept, `stride`
+/// doubling whenever more than `sink.keep` rows would be kept.
+#[derive(Debug, Clone)]
+struct Kept<const N: usize> {
+    traj: Trajectory<N>,
+    sink: Option<RowSink>,
+    /// Rows seen so far.
+    seen: usize,
+    /// Every `stride`-th row seen is kept.
+    stride: usize,
+    /// The last row seen, if it was not kept.
+    last: Option<Stored<N>>,
+}
+
+impl<const N: usize> Kept<N> {
+    fn new(sink: Option<RowSink>) -> Self {
+        Self {
+            traj: Trajectory::default(),
+            sink,
+            seen: 0,
+            stride: 1,
+            last: None,
+        }
+    }
+
+    fn push(&mut self, row: Stored<N>) {
+        let (t, x, u, kappa, tau, phase, regime) = row;
+        let Some(sink) = &self.sink else {
+            self.traj.push(t, x, u, kappa, tau, phase, regime);
+            return;
+        };
+        sink.send(&Row {
+            t,
+            x: x.as_slice(),
+            u,
+            kappa,
+            tau,
+            phase: phase.name(),
+            mode: regime.name(),
+        });
+        let keep = sink.keep;
+        let kept = self.seen % self.stride == 0;
+        self.seen += 1;
+        if !kept {
+            self.last = Some(row);
+            return;
+        }
+        self.last = None;
+        self.traj.push(t, x, u, kappa, tau, phase, regime);
+        if self.traj.len() > keep {
+            // The rows kept are those seen at multiples of `stride`; keeping
+            // every other one leaves the multiples of `2 stride`.
+            if self.traj.len() % 2 == 0 {
+                self.last = Some(row);
+            }
+            let tr = &mut self.traj;
+            halve(&mut tr.t);
+            halve(&mut tr.x);
+            halve(&mut tr.u);
+            halve(&mut tr.kappa);
+            halve(&mut tr.tau);
+            halve(&mut tr.phase);
+            halve(&mut tr.mode);
+            self.stride = self.stride.saturating_mul(2);
+        }
+    }
+
+    /// The state of the last row seen.
+    fn last_state(&self) -> Option<SVector<f64, N>> {
+        match &self.last {
+            Some(row) => Some(row.1),
+            None => self.traj.x.last().copied(),
+        }
+    }
+
+    /// The kept rows, the last row seen included.
+    fn finish(mut self) -> Trajectory<N> {
+        if let Some((t, x, u, kappa, tau, phase, regime)) = self.last.take() {
+            self.traj.push(t, x, u, kappa, tau, phase, regime);
+        }
+        self.traj
+    }
+}
 
 /// The uniform output grid `t_k = start + k dt` and the samples on it so far.
 #[derive(Debug, Clone)]
 struct Grid<const N: usize> {
     /// The samples at `t_0 … t_{next−1}`.
-    samples: Trajectory<N>,
+    samples: Kept<N>,
     /// The spacing `dt`.
     dt: f64,
     /// `t_0`.
@@ -37,13 +135,13 @@ impl Maxima {
 
 /// Appends one sample with its diagnostics to `traj` and updates `maxima`.
 fn push_sample<const N: usize>(
-    traj: &mut Trajectory<N>,
+    traj: &mut Kept<N>,
     maxima: &mut Maxima,
     sample: Sample<'_, N>,
     d: &Diagnostics<f64>,
 ) {
     maxima.see(sample.u, d.kappa);
-    traj.push(
+    traj.push((
         sample.t,
         *sample.x,
         sample.u,
@@ -51,7 +149,7 @@ fn push_sample<const N: usize>(
         d.tau,
         d.phase,
         sample.regime,
-    );
+    ));
 }
 
 /// One point to record: the state `x` at `t` and the control `u` applied
@@ -86,7 +184,7 @@ pub(super) struct Recording<const N: usize> {
 /// Records the points of a run, the grid, the settling times and the maxima.
 #[derive(Debug, Clone)]
 pub(super) struct Recorder<const N: usize> {
-    steps: Trajectory<N>,
+    steps: Kept<N>,
     /// Whether accepted points are kept (otherwise only their maxima).
     record_steps: bool,
     grid: Option<Grid<N>>,
@@ -98,19 +196,21 @@ pub(super) struct Recorder<const N: usize> {
 impl<const N: usize> Recorder<N> {
     /// A recorder for a run ending at `t_end` with the settling thresholds
     /// `settle_eps`, keeping every accepted point if `record_steps`, and a
-    /// uniform grid from `t_start` if `grid_dt` is given.
+    /// uniform grid from `t_start` if `grid_dt` is given; `stream` receives
+    /// the rows of its trajectory ([`RowSink`]).
     pub(super) fn new(
         settle_eps: &[f64],
         record_steps: bool,
         grid_dt: Option<f64>,
-        t_start: f64,
-        t_end: f64,
+        (t_start, t_end): (f64, f64),
+        stream: Option<&RowSink>,
     ) -> Self {
+        let sink = |which| stream.filter(|s| s.which == which).cloned();
         Self {
-            steps: Trajectory::default(),
+            steps: Kept::new(sink(Streamed::Steps)),
             record_steps,
             grid: grid_dt.map(|dt| Grid {
-                samples: Trajectory::default(),
+                samples: Kept::new(sink(Streamed::Grid)),
                 dt,
                 start: t_start,
                 next: 0,
@@ -226,14 +326,14 @@ impl<const N: usize> Recorder<N> {
 
     /// The state of the last kept point.
     pub(super) fn last_state(&self) -> Option<SVector<f64, N>> {
-        self.steps.x.last().copied()
+        self.steps.last_state()
     }
 
     /// What was recorded.
     pub(super) fn finish(self) -> Recording<N> {
         Recording {
-            steps: self.steps,
-            grid: self.grid.map(|g| g.samples),
+            steps: self.steps.finish(),
+            grid: self.grid.map(|g| g.samples.finish()),
             settling: self.settling,
             max_abs_u: self.maxima.abs_u,
             max_kappa: self.maxima.kappa,

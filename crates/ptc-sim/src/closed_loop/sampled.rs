@@ -301,7 +301,13 @@ where
                 .with_cancel(opts.cancel.clone()),
         )?)
     };
-    let mut rec = Recorder::new(&opts.settle_eps, true, None, opts.t_start, opts.t_end);
+    let mut rec = Recorder::new(
+        &opts.settle_eps,
+        true,
+        None,
+        (opts.t_start, opts.t_end),
+        opts.stream.as_ref(),
+    );
     let mut watch = Watch {
         bound,
         h,

@@ -39,6 +39,7 @@ pub fn run_cases(
     }
     let mut opts = opts.clone();
     opts.record_steps = false;
+    opts.stream = None;
     opts.grid_dt = None;
     opts.validate()?;
     let zero = crate::disturbance::BuiltinDisturbance::Zero;

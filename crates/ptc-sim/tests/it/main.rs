@@ -25,6 +25,7 @@ mod paper_claims;
 mod plants;
 mod rearm;
 mod robustness;
+mod row_sink;
 mod sampled;
 mod sampled_design;
 mod surface_solve;
