@@ -48,6 +48,10 @@ enum Command {
         /// Output directory.
         #[arg(long, default_value = "out")]
         out: PathBuf,
+        /// The memory the run may need for its results (overrides [output]
+        /// max_memory; default 2GiB): bytes or a size such as 4GiB.
+        #[arg(long)]
+        max_memory: Option<String>,
     },
     /// Gain design: eta, the gain bound, the slack, alpha for a gain budget or a slack target.
     Design(design::DesignArgs),
@@ -74,7 +78,11 @@ fn main() -> ExitCode {
     };
     let r = match cli.command {
         Command::Reproduce { out } => reproduce::run(&out),
-        Command::Simulate { config, out } => simulate::run(&config, &out),
+        Command::Simulate {
+            config,
+            out,
+            max_memory,
+        } => simulate::run(&config, &out, max_memory.as_deref()),
         Command::Design(a) => design::run(&a),
         Command::Sweep(a) => sweep::run(&a),
         Command::WorstCase(a) => worst_case::run(&a),

@@ -6,41 +6,107 @@ use crate::config::{self, CsvRows, RunSetup};
 use crate::output_files::{check_stem, OutputFiles};
 use crate::timed_run::TimedRun;
 use ptc_cli::plot::Figure;
-use ptc_sim::closed_loop::Divergence;
-use ptc_sim::dynamic::{self, ControllerInfo, RunOutput};
+use ptc_sim::closed_loop::{Divergence, Row, RowSink, SimOptions, Streamed};
+use ptc_sim::dynamic::{
+    self, parse_bytes, ControllerInfo, MemoryEstimate, SimMode, DEFAULT_MAX_MEMORY,
+};
+use ptc_sim::ode::CancelToken;
 use serde_json::json;
 use std::fmt::Write as _;
+use std::fs::File;
+use std::io::{BufWriter, Write};
 use std::path::Path;
+use std::sync::{Arc, Mutex};
 
-fn csv(run: &RunOutput, rows: CsvRows) -> String {
+/// How many rows of the streamed trajectory the run keeps for the figure
+/// (the CSV has every row): a figure is a few thousand pixels wide.
+const FIGURE_ROWS: usize = 100_000;
+
+/// The CSV's header: `t,x1..xn,u,kappa,tau,phase,mode`.
+fn csv_header(n: usize) -> String {
     let mut s = String::from("t");
-    for i in 1..=run.n {
+    for i in 1..=n {
         let _ = write!(s, ",x{i}");
     }
     s.push_str(",u,kappa,tau,phase,mode\n");
-    let tr = match (&run.grid, rows) {
-        (Some(g), CsvRows::Grid) if !g.is_empty() => g,
-        _ => &run.steps,
-    };
-    for i in 0..tr.len() {
-        let (Some(t), Some(x), Some(u), Some(kappa), Some(tau), Some(phase), Some(mode)) = (
-            tr.t.get(i),
-            tr.state(i),
-            tr.u.get(i),
-            tr.kappa.get(i),
-            tr.tau.get(i),
-            tr.phase.get(i),
-            tr.mode.get(i),
-        ) else {
-            continue;
-        };
-        let _ = write!(s, "{t:e}");
-        for v in x {
-            let _ = write!(s, ",{v:e}");
-        }
-        let _ = writeln!(s, ",{u:e},{kappa:e},{tau:e},{phase},{mode}");
-    }
     s
+}
+
+/// One CSV row.
+fn write_row(w: &mut impl Write, r: &Row<'_>) -> std::io::Result<()> {
+    write!(w, "{:e}", r.t)?;
+    for v in r.x {
+        write!(w, ",{v:e}")?;
+    }
+    writeln!(
+        w,
+        ",{:e},{:e},{:e},{},{}",
+        r.u, r.kappa, r.tau, r.phase, r.mode
+    )
+}
+
+/// The CSV being written as the run records its rows, and the first write
+/// error (after which the run is cancelled and nothing more is written).
+struct CsvStream {
+    w: BufWriter<File>,
+    err: Option<std::io::Error>,
+}
+
+/// The trajectory the CSV holds: the grid if asked for and there is one
+/// (continuous mode), else the steps (samples).
+fn csv_trajectory(rows: CsvRows, opts: &SimOptions, mode: &SimMode) -> Streamed {
+    match (rows, mode, opts.grid_dt) {
+        (CsvRows::Grid, SimMode::Continuous, Some(_)) => Streamed::Grid,
+        _ => Streamed::Steps,
+    }
+}
+
+/// The memory limit: `--max-memory`, else `[output] max_memory`, else
+/// [`DEFAULT_MAX_MEMORY`].
+pub fn memory_limit(flag: Option<&str>, config: Option<u64>) -> Result<u64, String> {
+    match flag {
+        Some(text) => parse_bytes(text).map_err(|e| format!("--max-memory {e}")),
+        None => Ok(config.unwrap_or(DEFAULT_MAX_MEMORY)),
+    }
+}
+
+/// Runs the simulation with its `which` trajectory streamed to the CSV at
+/// `path` (header first): `Ok` with the run or why it failed, `Err` with
+/// a write error (which also cancels the run).
+fn run_streamed(
+    path: &Path,
+    which: Streamed,
+    n: usize,
+    setup: &RunSetup,
+    x0: &[f64],
+) -> Result<Result<TimedRun, String>, String> {
+    let file = File::create(path).map_err(|e| e.to_string())?;
+    let mut w = BufWriter::new(file);
+    w.write_all(csv_header(n).as_bytes())
+        .map_err(|e| e.to_string())?;
+    let stream = Arc::new(Mutex::new(CsvStream { w, err: None }));
+    let mut opts = setup.opts.clone();
+    let cancel = opts.cancel.get_or_insert_with(CancelToken::new).clone();
+    let sink_stream = Arc::clone(&stream);
+    opts.stream = Some(RowSink::new(which, FIGURE_ROWS, move |row| {
+        let mut s = sink_stream.lock().unwrap_or_else(|p| p.into_inner());
+        if s.err.is_none() {
+            if let Err(e) = write_row(&mut s.w, row) {
+                s.err = Some(e);
+                cancel.cancel();
+            }
+        }
+    }));
+    let timed = TimedRun::time(|| {
+        dynamic::simulate(setup.ctrl.as_ref(), &setup.dist, x0, &opts, &setup.mode)
+    });
+    drop(opts);
+    let mut s = stream.lock().unwrap_or_else(|p| p.into_inner());
+    if let Some(e) = s.err.take() {
+        return Err(e.to_string());
+    }
+    s.w.flush().map_err(|e| e.to_string())?;
+    Ok(timed.map_err(|e| format!("simulation failed: {e}")))
 }
 
 /// The JSON record of a divergence (components 1-based, as in the CSV).
@@ -70,7 +136,7 @@ fn divergence_json(d: &Divergence) -> serde_json::Value {
 }
 
 /// `ptc simulate CONFIG --out DIR`.
-pub fn run(config_path: &Path, out: &Path) -> Result<(), String> {
+pub fn run(config_path: &Path, out: &Path, max_memory: Option<&str>) -> Result<(), String> {
     let cfg = config::load(config_path)?;
     let setup = RunSetup::from_config(&cfg)?;
     let stem = cfg.output.name.clone().unwrap_or_else(|| {
@@ -94,24 +160,42 @@ pub fn run(config_path: &Path, out: &Path) -> Result<(), String> {
             cfg.n
         ));
     }
-    let timed = TimedRun::time(|| {
-        dynamic::simulate(
-            setup.ctrl.as_ref(),
-            &setup.dist,
-            x0,
-            &setup.opts,
-            &setup.mode,
-        )
-    })
-    .map_err(|e| format!("simulation failed: {e}"))?;
+    let limit = memory_limit(max_memory, cfg.output.max_memory)?;
+    let which = csv_trajectory(cfg.output.csv_rows, &setup.opts, &setup.mode);
+    let estimate = MemoryEstimate::run(cfg.n, &setup.opts, &setup.mode);
+    let estimate = match (cfg.output.csv, which) {
+        (false, _) => estimate,
+        (true, Streamed::Grid) => estimate.streaming_grid(FIGURE_ROWS as u64),
+        (true, Streamed::Steps) => estimate.streaming_steps(FIGURE_ROWS as u64),
+    };
+    estimate
+        .check(limit)
+        .map_err(|e| format!("{e}, or set [output] max_memory or --max-memory"))?;
+    make_dir(out)?;
+    // Every file is staged, then all are renamed into place (or none); the
+    // CSV is written row by row as the run records them.
+    let mut staged = OutputFiles::new(out);
+    let timed = if cfg.output.csv {
+        let mut result = None;
+        staged.stage(&stem, "csv", |p| {
+            result = Some(run_streamed(p, which, cfg.n, &setup, x0)?);
+            Ok(())
+        })?;
+        result.ok_or("the CSV was not written")??
+    } else {
+        TimedRun::time(|| {
+            dynamic::simulate(
+                setup.ctrl.as_ref(),
+                &setup.dist,
+                x0,
+                &setup.opts,
+                &setup.mode,
+            )
+        })
+        .map_err(|e| format!("simulation failed: {e}"))?
+    };
     let run = &timed.output;
     let ControllerInfo { tc_end, ubst, eta } = setup.ctrl.info();
-    make_dir(out)?;
-    // Every file is staged, then all are renamed into place (or none).
-    let mut staged = OutputFiles::new(out);
-    if cfg.output.csv {
-        staged.stage_text(&stem, "csv", &csv(run, cfg.output.csv_rows))?;
-    }
     let settling: serde_json::Map<String, serde_json::Value> = run
         .settling
         .iter()

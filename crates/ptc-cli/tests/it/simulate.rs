@@ -244,3 +244,80 @@ fn the_sim_method_key_selects_the_pair() {
     let o = ptc(&["simulate", &p, "--out", d.to_str().unwrap()]);
     assert!(String::from_utf8_lossy(&o.stderr).contains("method"));
 }
+
+/// Ex:Linear with `extra` added to its `[sim]` table and `output` as its
+/// `[output]` table.
+fn linear_with(dir: &Path, name: &str, extra: &str, output: &str) -> String {
+    let base = std::fs::read_to_string(repo_root().join("examples/config/linear.toml")).unwrap();
+    let text = format!(
+        "{}\n[output]\n{output}\n",
+        base.replace("[sim]\n", &format!("[sim]\n{extra}\n"))
+    );
+    write_cfg(dir, name, &text)
+}
+
+#[test]
+fn a_run_too_large_for_memory_is_refused_before_it_starts() {
+    let d = tmp("budget");
+    let out = d.join("out");
+    // 6e7 grid points held for the figure (the CSV streams the steps):
+    // refused at once, naming grid_dt and the limit, nothing written.
+    let p = linear_with(&d, "fine.toml", "grid_dt = 2e-7", "");
+    let start = std::time::Instant::now();
+    let o = ptc(&["simulate", &p, "--out", out.to_str().unwrap()]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains("grid_dt = 2e-7 needs 11.3 GiB of memory for its results (limit 2.0 GiB)"),
+        "{err}"
+    );
+    assert!(err.contains("[output] max_memory or --max-memory"), "{err}");
+    assert!(start.elapsed().as_secs_f64() < 30.0);
+    assert!(!out.exists() || listing(&out).is_empty());
+    assert_one_line_error(&["simulate", &p, "--out", out.to_str().unwrap()]);
+    // The limit is the flag's, else the file's; a bad size names its key.
+    let small = linear_with(&d, "small.toml", "", "max_memory = \"1KiB\"");
+    let o = ptc(&["simulate", &small, "--out", out.to_str().unwrap()]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("max_steps = 5e6 needs") && err.contains("(limit 1.0 KiB)"), "{err}");
+    let o = ptc(&["simulate", &small, "--out", out.to_str().unwrap(), "--max-memory", "3GiB"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let o = ptc(&["simulate", &p, "--max-memory", "2 parsecs"]);
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--max-memory \"2 parsecs\""));
+    let bad = linear_with(&d, "bad.toml", "", "max_memory = -3");
+    let o = ptc(&["simulate", &bad, "--out", out.to_str().unwrap()]);
+    assert!(String::from_utf8_lossy(&o.stderr).contains("max_memory"));
+}
+
+#[test]
+fn a_grid_csv_is_streamed_whole_within_a_limit_that_could_not_hold_it() {
+    // 2e5 grid rows of n = 3 would need 38.5 MiB held; streamed, the run
+    // keeps 1e5 rows for the figure and fits in 30 MiB, and the CSV still
+    // has every grid row, in order and evenly spaced.
+    let d = tmp("stream");
+    let out = d.join("out");
+    let p = linear_with(
+        &d,
+        "grid.toml",
+        "t_end = 2.0\ngrid_dt = 1e-5\nmax_steps = 10000",
+        "csv_rows = \"grid\"\nname = \"g\"",
+    );
+    let p_text = std::fs::read_to_string(&p)
+        .unwrap()
+        .replace("t_end = 12.0\n", "");
+    std::fs::write(&p, p_text).unwrap();
+    let o = ptc(&["simulate", &p, "--out", out.to_str().unwrap(), "--max-memory", "30MiB"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let csv = std::fs::read_to_string(out.join("g.csv")).unwrap();
+    let t: Vec<f64> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').next().unwrap().parse().unwrap())
+        .collect();
+    assert_eq!(t.len(), 200_001);
+    for (k, tk) in t.iter().enumerate() {
+        // t_k = t_start + k dt, as the grid computes it.
+        assert_eq!(*tk, 1e-5 * k as f64, "row {k}");
+    }
+    assert_eq!(listing(&out), ["g.csv", "g.json", "g.png", "g.svg"]);
+}
