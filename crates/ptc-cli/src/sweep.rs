@@ -9,8 +9,9 @@ use crate::output_files::OutputFiles;
 use clap::Args;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use ptc_sim::disturbance::{BuiltinDisturbance, DisturbanceFamily};
-use ptc_sim::dynamic::{self, SweepOutput};
-use ptc_sim::sweep::FailedRun;
+use ptc_sim::closed_loop::SampledOptions;
+use ptc_sim::dynamic::{self, BoxStates, SimMode, SweepOutput};
+use ptc_sim::sweep::FailureKind;
 use std::io::{IsTerminal, Write};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -49,6 +50,17 @@ pub struct SweepArgs {
     /// A disturbance family as a sweep dimension.
     #[command(flatten)]
     pub family: FamilyArgs,
+    /// Sample periods as a sweep dimension (sampled [mode]): h1,h2,...
+    #[arg(long = "h", value_delimiter = ',', allow_hyphen_values = true)]
+    pub h: Vec<f64>,
+    /// Measurement-noise amplitudes as a sweep dimension (sampled [mode],
+    /// seeded by its noise_seed): a1,a2,... (0: none)
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    pub noise: Vec<f64>,
+    /// Actuator saturations as a sweep dimension (sampled [mode]):
+    /// s1,s2,... (inf: none)
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    pub u_sat: Vec<f64>,
     /// Writes sweep.csv (one row per run, streamed) and sweep.json here.
     #[arg(long)]
     pub out: Option<PathBuf>,
@@ -169,8 +181,8 @@ pub fn seed(s: &str) -> Result<u64, String> {
         .map_err(|e| format!("the seed must be a whole number in 0..=18446744073709551615 ({e})"))
 }
 
-/// The initial states of the box of order `n`, row-major.
-fn states(n: usize, a: &SweepArgs) -> Result<Vec<f64>, String> {
+/// The initial states of the box of order `n`, computed a block at a time.
+fn states(n: usize, a: &SweepArgs) -> Result<BoxStates, String> {
     let (lo, hi) = box_bounds(n, &a.bounds)?;
     if !(a.eps.is_finite() && a.eps > 0.0) {
         return Err(format!("--eps = {}: must be finite and > 0", a.eps));
@@ -184,13 +196,22 @@ fn states(n: usize, a: &SweepArgs) -> Result<Vec<f64>, String> {
             if total > 1e7 {
                 return Err(format!("--grid {k} gives {total:e} states (limit 1e7)"));
             }
-            dynamic::grid_box(&lo, &hi, k)
+            Ok(BoxStates::Grid {
+                lo,
+                hi,
+                per_axis: k,
+            })
         }
         (None, Some(m)) => {
             if m == 0 || m > 10_000_000 {
                 return Err("--random must be in 1..=10000000".into());
             }
-            dynamic::random_box(&lo, &hi, m, a.seed.unwrap_or(0))
+            Ok(BoxStates::Random {
+                lo,
+                hi,
+                count: m,
+                seed: a.seed.unwrap_or(0),
+            })
         }
         _ => Err("give exactly one of --grid K or --random M --seed S".into()),
     }
@@ -198,7 +219,7 @@ fn states(n: usize, a: &SweepArgs) -> Result<Vec<f64>, String> {
 
 /// The disturbances the states run under: the config's, or the members of
 /// `--family`.
-fn scenarios(a: &SweepArgs, dist: BuiltinDisturbance) -> Result<Vec<BuiltinDisturbance>, String> {
+fn disturbances(a: &SweepArgs, dist: BuiltinDisturbance) -> Result<Vec<BuiltinDisturbance>, String> {
     let Some(fam) = a.family.family(dist)? else {
         return Ok(vec![dist]);
     };
@@ -208,27 +229,150 @@ fn scenarios(a: &SweepArgs, dist: BuiltinDisturbance) -> Result<Vec<BuiltinDistu
     }
 }
 
-/// The sweep's aggregate over chunks whose rows were written and dropped.
+/// One combination of the sweep's dimensions: a disturbance and a
+/// simulator.
+struct Scenario {
+    dist: BuiltinDisturbance,
+    mode: SimMode,
+}
+
+/// `values` as a dimension: the values, or the config's one value if none.
+fn dimension<T: Copy>(values: &[f64], config: T, of: impl Fn(f64) -> T) -> Vec<T> {
+    if values.is_empty() {
+        vec![config]
+    } else {
+        values.iter().map(|v| of(*v)).collect()
+    }
+}
+
+/// Every combination of the disturbances and the sampled-mode dimensions
+/// `--h`, `--noise`, `--u-sat` (disturbance outermost, then h, noise,
+/// u_sat, as `ptc.sweep` orders them), each checked.
+fn scenarios(
+    a: &SweepArgs,
+    dists: &[BuiltinDisturbance],
+    mode: &SimMode,
+    span: f64,
+) -> Result<Vec<Scenario>, String> {
+    let sampled_dims = !(a.h.is_empty() && a.noise.is_empty() && a.u_sat.is_empty());
+    let base = match mode {
+        SimMode::Sampled(s) => *s,
+        SimMode::Continuous if sampled_dims => {
+            return Err(
+                "--h, --noise and --u-sat sweep a sampled [mode]: set kind = \"sampled\" in the config"
+                    .into(),
+            )
+        }
+        SimMode::Continuous => {
+            return Ok(dists
+                .iter()
+                .map(|d| Scenario {
+                    dist: *d,
+                    mode: *mode,
+                })
+                .collect())
+        }
+    };
+    let seed = base.noise.map_or(0, |(_, s)| s);
+    let hs = dimension(&a.h, base.h, |h| h);
+    let noises = dimension(&a.noise, base.noise, |v| (v != 0.0).then_some((v, seed)));
+    let sats = dimension(&a.u_sat, base.u_sat, |v| (v != f64::INFINITY).then_some(v));
+    if let Some(v) = a.noise.iter().find(|v| !(v.is_finite() && **v >= 0.0)) {
+        return Err(format!("--noise {v}: every amplitude must be finite and >= 0"));
+    }
+    if let Some(v) = a.u_sat.iter().find(|v| v.is_nan() || **v <= 0.0) {
+        return Err(format!("--u-sat {v}: every saturation must be > 0 (inf: none)"));
+    }
+    let mut out = Vec::new();
+    for d in dists {
+        for h in &hs {
+            for noise in &noises {
+                for u_sat in &sats {
+                    let s = SampledOptions {
+                        h: *h,
+                        noise: *noise,
+                        u_sat: *u_sat,
+                        ..base
+                    };
+                    s.validate(span)
+                        .map_err(|e| format!("--h/--noise/--u-sat: {e}"))?;
+                    out.push(Scenario {
+                        dist: *d,
+                        mode: SimMode::Sampled(s),
+                    });
+                }
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// A scenario in the JSON summary.
+fn scenario_json(s: &Scenario) -> serde_json::Value {
+    let sampling = s.mode.sampling();
+    serde_json::json!({
+        "disturbance": s.dist,
+        "mode": s.mode.name(),
+        "h": sampling.map(|m| m.h),
+        "noise": sampling.and_then(|m| m.noise).map(|(a, _)| a),
+        "u_sat": sampling.and_then(|m| m.u_sat),
+    })
+}
+
+/// The sweep's aggregate over chunks whose rows were written and dropped:
+/// the failures are counted by reason (each row goes to the failures CSV).
 struct Summary {
     out: SweepOutput,
-    failed: Vec<FailedRun>,
+    counts: [usize; FailureKind::ALL.len()],
     runs: usize,
 }
 
 impl Summary {
-    /// Folds in the chunk of runs starting at run `first` (its columns are
-    /// left out; its failure rows are renumbered).
-    fn absorb(&mut self, first: usize, mut part: SweepOutput) {
-        self.failed
-            .extend(part.runs.failed.drain(..).map(|f| FailedRun {
-                index: f.index + first,
-                ..f
-            }));
+    /// Folds in a chunk of runs (its columns and failure rows are dropped,
+    /// after being written).
+    fn absorb(&mut self, mut part: SweepOutput) {
+        for f in &part.runs.failed {
+            if let Some(pos) = FailureKind::ALL.iter().position(|k| *k == f.kind) {
+                if let Some(c) = self.counts.get_mut(pos) {
+                    *c += 1;
+                }
+            }
+        }
         self.runs += part.settle.len();
         part.runs = Default::default();
         part.settle.clear();
         self.out.absorb(part);
     }
+
+    /// How many runs failed with each reason, in the order of
+    /// [`FailureKind::ALL`], the reasons with none left out.
+    fn failure_counts(&self) -> Vec<(&'static str, usize)> {
+        FailureKind::ALL
+            .iter()
+            .zip(self.counts)
+            .filter(|(_, c)| *c > 0)
+            .map(|(k, c)| (k.name(), c))
+            .collect()
+    }
+}
+
+/// Writes the failure rows of a chunk whose first run is `first`: run,
+/// scenario, reason, t (empty when the simulator gave no time).
+fn write_failures(
+    w: &mut (impl Write + ?Sized),
+    first: usize,
+    scenario: usize,
+    part: &SweepOutput,
+) -> std::io::Result<()> {
+    for f in &part.runs.failed {
+        let t = if f.t.is_finite() {
+            format!("{:?}", f.t)
+        } else {
+            String::new()
+        };
+        writeln!(w, "{},{scenario},{},{t}", first + f.index, f.kind.name())?;
+    }
+    Ok(())
 }
 
 /// A CSV field: the shortest round-trip decimal, empty for NaN (none).
@@ -243,7 +387,7 @@ fn field(v: f64) -> String {
 /// Writes the rows of a chunk: run, scenario, x1..xn, settle@eps...,
 /// max_abs_u, max_kappa, final_norm, failure.
 fn write_rows(
-    w: &mut impl Write,
+    w: &mut (impl Write + ?Sized),
     first: usize,
     scenario: usize,
     n: usize,
@@ -278,25 +422,34 @@ fn write_rows(
     Ok(())
 }
 
+/// The open outputs of a sweep: its rows and its failures, written as the
+/// chunks finish.
+struct Writers<'a> {
+    rows: &'a mut dyn Write,
+    failures: &'a mut dyn Write,
+}
+
 /// `ptc sweep ...`.
 pub fn run(a: &SweepArgs) -> Result<(), String> {
     let cfg = config::load(&a.config)?;
-    let x0s = states(cfg.n, a)?;
+    let states = states(cfg.n, a)?;
     if let Some(e) = a.settle_eps.iter().find(|e| !(e.is_finite() && **e > 0.0)) {
         return Err(format!(
             "--settle-eps {e}: every threshold must be finite and > 0"
         ));
     }
     let setup = RunSetup::from_config(&cfg)?;
-    let dists = scenarios(a, setup.dist)?;
-    // Every run uses the simulator of [mode] (sampled: its period, hold,
-    // discretization and divergence bound); a diverged run is a failure.
+    let dists = disturbances(a, setup.dist)?;
+    let span = setup.opts.t_end - setup.opts.t_start;
+    let scenarios = scenarios(a, &dists, &setup.mode, span)?;
+    // Every run uses the simulator of its scenario ([mode], with the
+    // sampled dimensions); a diverged run is a failure.
     let mut opts = setup.opts.clone();
     opts.settle_eps = a.settle_eps.clone();
     let ubst = setup.ctrl.info().ubst;
     let n = cfg.n;
-    let per_scenario = x0s.len() / n;
-    let total = per_scenario * dists.len();
+    let per_scenario = states.len();
+    let total = per_scenario.saturating_mul(scenarios.len());
     let bar = ProgressBar::with_draw_target(Some(total as u64), ProgressDrawTarget::stderr());
     if !std::io::stderr().is_terminal() || total < 200 {
         bar.set_draw_target(ProgressDrawTarget::hidden());
@@ -310,24 +463,25 @@ pub fn run(a: &SweepArgs) -> Result<(), String> {
     let start = Instant::now();
     let mut sum = Summary {
         out: SweepOutput::default(),
-        failed: Vec::new(),
+        counts: [0; FailureKind::ALL.len()],
         runs: 0,
     };
     let mut thresholds = Vec::new();
-    let mut sweep_all = |csv: &mut Option<&mut dyn Write>| -> Result<(), String> {
-        for (s, dist) in dists.iter().enumerate() {
-            for (c, chunk) in x0s.chunks(STREAM_CHUNK * n).enumerate() {
-                let first = s * per_scenario + c * STREAM_CHUNK;
+    let mut sweep_all = |out: &mut Option<Writers<'_>>| -> Result<(), String> {
+        for (s, sc) in scenarios.iter().enumerate() {
+            for first_state in (0..per_scenario).step_by(STREAM_CHUNK) {
+                let chunk = states.rows(first_state, STREAM_CHUNK)?;
+                let first = s * per_scenario + first_state;
                 let part = if setup.uses_plant() {
                     // The plant's states; settling on the chain-coordinate error.
                     dynamic::sweep_plant(
                         setup.ctrl.as_ref(),
                         &setup.plant,
                         &setup.reference,
-                        dist,
-                        chunk,
+                        &sc.dist,
+                        &chunk,
                         &opts,
-                        &setup.mode,
+                        &sc.mode,
                         a.eps,
                         ubst,
                         a.threads,
@@ -336,10 +490,10 @@ pub fn run(a: &SweepArgs) -> Result<(), String> {
                 } else {
                     dynamic::sweep(
                         setup.ctrl.as_ref(),
-                        dist,
-                        chunk,
+                        &sc.dist,
+                        &chunk,
                         &opts,
-                        &setup.mode,
+                        &sc.mode,
                         a.eps,
                         ubst,
                         a.threads,
@@ -349,7 +503,7 @@ pub fn run(a: &SweepArgs) -> Result<(), String> {
                 .map_err(|e| format!("sweep failed: {e}"))?;
                 if first == 0 {
                     thresholds = part.runs.settle_eps.clone();
-                    if let Some(w) = csv.as_mut() {
+                    if let Some(w) = out.as_mut() {
                         let mut head = String::from("run,scenario");
                         for i in 1..=n {
                             head.push_str(&format!(",x{i}"));
@@ -358,13 +512,15 @@ pub fn run(a: &SweepArgs) -> Result<(), String> {
                             head.push_str(&format!(",settle@{e:e}"));
                         }
                         head.push_str(",max_abs_u,max_kappa,final_norm,failure");
-                        writeln!(w, "{head}").map_err(|e| e.to_string())?;
+                        writeln!(w.rows, "{head}").map_err(|e| e.to_string())?;
+                        writeln!(w.failures, "run,scenario,reason,t").map_err(|e| e.to_string())?;
                     }
                 }
-                if let Some(w) = csv.as_mut() {
-                    write_rows(w, first, s, n, chunk, &part).map_err(|e| e.to_string())?;
+                if let Some(w) = out.as_mut() {
+                    write_rows(w.rows, first, s, n, &chunk, &part).map_err(|e| e.to_string())?;
+                    write_failures(w.failures, first, s, &part).map_err(|e| e.to_string())?;
                 }
-                sum.absorb(first, part);
+                sum.absorb(part);
             }
         }
         Ok(())
@@ -375,13 +531,41 @@ pub fn run(a: &SweepArgs) -> Result<(), String> {
             std::fs::create_dir_all(dir)
                 .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
             let mut files = OutputFiles::new(dir);
+            let create = |p: &Path| {
+                std::fs::File::create(p)
+                    .map(std::io::BufWriter::new)
+                    .map_err(|e| e.to_string())
+            };
+            // The failures file is written alongside the rows: its writer
+            // lives through the rows' staging and is staged right after.
+            let mut failures_file = None;
             files.stage("sweep", "csv", |p: &Path| {
-                let f = std::fs::File::create(p).map_err(|e| e.to_string())?;
-                let mut w = std::io::BufWriter::new(f);
-                sweep_all(&mut Some(&mut w))?;
-                w.flush().map_err(|e| e.to_string())
+                let mut rows = create(p)?;
+                let fail_path = p.with_extension("failures.csv");
+                let mut failures = create(&fail_path)?;
+                let result = sweep_all(&mut Some(Writers {
+                    rows: &mut rows,
+                    failures: &mut failures,
+                }));
+                let flushed = failures.flush().map_err(|e| e.to_string());
+                failures_file = Some(fail_path.clone());
+                result.and(flushed)?;
+                rows.flush().map_err(|e| e.to_string())
+            })
+            .inspect_err(|_| {
+                if let Some(f) = &failures_file {
+                    let _ = std::fs::remove_file(f);
+                }
             })?;
-            let json = summary_json(&sum, ubst, a.eps, &thresholds, &dists, total);
+            if let Some(f) = failures_file {
+                files.stage("sweep-failures", "csv", |p: &Path| {
+                    std::fs::rename(&f, p).map_err(|e| {
+                        let _ = std::fs::remove_file(&f);
+                        e.to_string()
+                    })
+                })?;
+            }
+            let json = summary_json(&sum, ubst, a.eps, &thresholds, &dists, &scenarios, total);
             let text = serde_json::to_string_pretty(&json).map_err(|e| e.to_string())?;
             files.stage_text("sweep", "json", &text)?;
             for f in files.commit()? {
@@ -390,11 +574,18 @@ pub fn run(a: &SweepArgs) -> Result<(), String> {
         }
     }
     bar.finish_and_clear();
+    let counts = sum.failure_counts();
     let mut r = sum.out;
     r.set_slack(ubst);
     let wall = start.elapsed().as_secs_f64();
     println!("states      = {total}");
-    if dists.len() > 1 {
+    let samplings = scenarios.len() / dists.len().max(1);
+    if samplings > 1 {
+        println!(
+            "scenarios   = {} disturbances x {samplings} samplings x {per_scenario} states",
+            dists.len()
+        );
+    } else if scenarios.len() > 1 {
         println!(
             "scenarios   = {} disturbances x {per_scenario} states",
             dists.len()
@@ -421,8 +612,10 @@ pub fn run(a: &SweepArgs) -> Result<(), String> {
     println!("unsettled   = {}", r.unsettled);
     if r.n_failed > 0 {
         println!("failures    = {}", r.n_failed);
-        let counts = failure_counts(&sum.failed);
-        let by_kind: Vec<String> = counts.iter().map(|(k, c)| format!("{k}: {c}")).collect();
+        let by_kind: Vec<String> = counts
+            .iter()
+            .map(|(k, c)| format!("{k}: {c}"))
+            .collect();
         println!("  by reason: {}", by_kind.join(", "));
         for f in r.failures.iter().take(SHOWN_FAILURES) {
             println!("  {f}");
@@ -442,24 +635,15 @@ pub fn run(a: &SweepArgs) -> Result<(), String> {
     Ok(())
 }
 
-/// How many runs failed with each reason, in the order of
-/// [`ptc_sim::sweep::FailureKind::ALL`].
-fn failure_counts(failed: &[FailedRun]) -> Vec<(&'static str, usize)> {
-    ptc_sim::sweep::FailureKind::ALL
-        .iter()
-        .map(|k| (k.name(), failed.iter().filter(|f| f.kind == *k).count()))
-        .filter(|(_, c)| *c > 0)
-        .collect()
-}
-
-/// The JSON summary: the aggregate, the failure counts by reason, the
-/// first messages and every failure as `[run, reason, t]`.
+/// The JSON summary: the aggregate, the failure counts by reason and the
+/// first messages (every failure is a row of `sweep-failures.csv`).
 fn summary_json(
     sum: &Summary,
     ubst: Option<f64>,
     eps: f64,
     thresholds: &[f64],
     dists: &[BuiltinDisturbance],
+    scenarios: &[Scenario],
     total: usize,
 ) -> serde_json::Value {
     let r = &sum.out;
@@ -467,20 +651,17 @@ fn summary_json(
         (Some(b), Some(m)) => Some(b - m),
         _ => None,
     };
-    let counts: serde_json::Map<String, serde_json::Value> = failure_counts(&sum.failed)
+    let counts: serde_json::Map<String, serde_json::Value> = sum
+        .failure_counts()
         .into_iter()
         .map(|(k, c)| (k.to_string(), c.into()))
-        .collect();
-    let rows: Vec<serde_json::Value> = sum
-        .failed
-        .iter()
-        .map(|f| serde_json::json!([f.index, f.kind.name(), f.t.is_finite().then_some(f.t)]))
         .collect();
     serde_json::json!({
         "runs": total,
         "eps": eps,
         "settle_eps": thresholds,
         "disturbances": dists,
+        "scenarios": scenarios.iter().map(scenario_json).collect::<Vec<_>>(),
         "max_settle": r.max_settle,
         "argmax": r.argmax,
         "bound": ubst,
@@ -489,7 +670,7 @@ fn summary_json(
         "n_failed": r.n_failed,
         "failure_counts": counts,
         "failure_messages": r.failures,
-        "failures": rows,
+        "failures_file": "sweep-failures.csv",
         "rhs_evals": r.rhs_evals,
         "note": r.note,
     })

@@ -130,10 +130,20 @@ fn sweep_out_streams_every_run_and_every_failure_reason() {
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("sweep.json")).unwrap()).unwrap();
     assert_eq!(json["n_failed"], 14);
-    assert_eq!(json["failures"].as_array().unwrap().len(), 14);
-    assert_eq!(json["failures"][13][0], 13);
-    assert_eq!(json["failures"][13][1], "too_many_steps");
     assert_eq!(json["failure_counts"]["too_many_steps"], 14);
+    assert_eq!(json["failures_file"], "sweep-failures.csv");
+    // Every failure is a row of the failures CSV (streamed, not in the JSON).
+    assert!(json.get("failures").is_none());
+    let failures = std::fs::read_to_string(out.join("sweep-failures.csv")).unwrap();
+    let rows: Vec<Vec<&str>> = failures.lines().map(|l| l.split(',').collect()).collect();
+    assert_eq!(rows[0], ["run", "scenario", "reason", "t"]);
+    assert_eq!(rows.len(), 15);
+    for (i, r) in rows[1..].iter().enumerate() {
+        assert_eq!(r[0], i.to_string());
+        assert_eq!(r[1], "0");
+        assert_eq!(r[2], "too_many_steps");
+        assert!(r[3].parse::<f64>().unwrap() >= 0.0, "{r:?}");
+    }
 }
 
 #[test]
@@ -264,4 +274,64 @@ fn threads_zero_means_all_cores_as_in_python() {
     let zero = run("0");
     assert!(zero.is_some());
     assert_eq!(zero, run("1"));
+}
+
+#[test]
+fn sweep_runs_every_state_under_every_sample_period_noise_and_saturation() {
+    // The sampled-mode dimensions, as ptc.sweep(..., h=[...], noise=[...],
+    // u_sat=[...]): every state under every combination, h outermost.
+    let d = tmp("sweep-sampled");
+    let p = repo_root().join("examples/config/polyakov_sampled.toml");
+    let base = std::fs::read_to_string(&p).unwrap();
+    let cfg = write_cfg(&d, "s.toml", &base.replace("\nt_end = 9.99\n", "\nt_end = 9.0\n"));
+    let out = d.join("out");
+    let o = ptc(&[
+        "sweep",
+        &cfg,
+        "--box=0.5,1.5,0.5,1.5",
+        "--grid",
+        "2",
+        "--eps",
+        "5e-2",
+        "--h",
+        "1e-3,5e-4",
+        "--noise",
+        "0,1e-6",
+        "--u-sat",
+        "inf,50",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert!(o.status.success(), "{stdout}\n{}", String::from_utf8_lossy(&o.stderr));
+    assert!(stdout.contains("states      = 32"), "{stdout}");
+    assert!(stdout.contains("1 disturbances x 8 samplings x 4 states"), "{stdout}");
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("sweep.json")).unwrap()).unwrap();
+    let sc = json["scenarios"].as_array().unwrap();
+    assert_eq!(sc.len(), 8);
+    assert_eq!(sc[0]["h"], 1e-3);
+    assert_eq!(sc[0]["noise"], serde_json::Value::Null);
+    assert_eq!(sc[0]["u_sat"], serde_json::Value::Null);
+    assert_eq!(sc[3]["noise"], 1e-6);
+    assert_eq!(sc[3]["u_sat"], 50.0);
+    assert_eq!(sc[4]["h"], 5e-4);
+    let csv = std::fs::read_to_string(out.join("sweep.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 33);
+    // The first scenario is the config's own [mode]: the same rows as a
+    // sweep without the dimensions.
+    let plain = d.join("plain");
+    let o = ptc(&[
+        "sweep", &cfg, "--box=0.5,1.5,0.5,1.5", "--grid", "2", "--eps", "5e-2", "--out",
+        plain.to_str().unwrap(),
+    ]);
+    assert!(o.status.success());
+    let plain_csv = std::fs::read_to_string(plain.join("sweep.csv")).unwrap();
+    let first: Vec<&str> = csv.lines().take(5).collect();
+    assert_eq!(first, plain_csv.lines().collect::<Vec<_>>());
+    // The dimensions need a sampled [mode].
+    let cont = repo_root().join("examples/config/polyakov.toml");
+    let o = ptc(&["sweep", cont.to_str().unwrap(), "--box=0,1,0,1", "--grid", "2", "--h", "1e-3"]);
+    assert!(String::from_utf8_lossy(&o.stderr).contains("sampled"));
+    assert_one_line_error(&["sweep", &cfg, "--box=0,1,0,1", "--grid", "2", "--u-sat", "-1"]);
 }

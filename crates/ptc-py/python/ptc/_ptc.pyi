@@ -563,6 +563,12 @@ def _simulate_plant(
     method: str,
 ) -> dict[str, Any]: ...
 
+def _check_sweep_memory(n: int, runs: int, thresholds: int, max_memory: int | str | None) -> None:
+    """Raises ``ValueError`` naming ``max_memory`` when a sweep of ``runs``
+    runs of order ``n`` with ``thresholds`` settling thresholds would need
+    more memory for its results than ``max_memory`` (bytes, or a size such as
+    ``"4GiB"``; ``None``: 2 GiB)."""
+
 def _simulate(
     controller: PredefinedTimeController | AutonomousController,
     x0: _ArrayLike,
@@ -581,6 +587,7 @@ def _simulate(
     divergence_bound: float | None,
     discretization: str,
     method: str,
+    max_memory: int | str | None,
 ) -> dict[str, Any]:
     """One closed-loop run as a dict (use :func:`ptc.simulate`, which has the
     defaults and passes every argument).

@@ -357,6 +357,7 @@ def simulate(
     method: str = "auto",
     plant: PlantModel | None = None,
     reference: Reference | Callable[[float], Any] | None = None,
+    max_memory: int | str | None = None,
 ) -> Any:
     """Simulates the closed loop from ``x0`` (shape ``(n,)``, finite) over
     ``[t_start, t_end]``.
@@ -414,6 +415,16 @@ def simulate(
     signals while the run goes on a worker thread). ``grid_dt`` also records on a uniform grid (``result.grid``). ``settle_eps``: the
     thresholds of the settling times the simulator locates.
 
+    ``max_memory``: the memory the run may need for its results, in bytes
+    (an int) or a size such as ``"4GiB"`` (default ``None``: 2 GiB). Before
+    the run starts its memory is estimated from the grid points, the samples
+    (sampled mode) and the recorded steps (at most 5e6), and a run above the
+    limit raises ``ValueError`` naming the parameter to change, e.g.
+    ``argument `max_memory`: h = 1e-6 needs 13.2 GiB of memory for its
+    results (limit 2.0 GiB): raise h or shorten the run, or pass a larger
+    max_memory``, instead of allocating until the process is killed (it
+    does not apply with ``plant`` or ``reference``).
+
     Raises ``ValueError`` for a bad ``x0`` (shape, NaN or inf, naming
     ``x0``) or invalid options (the simulator's message, naming the option,
     e.g. ``divergence_bound``), ``RuntimeError`` when the integration fails
@@ -428,7 +439,7 @@ def simulate(
     # Every argument, in the order of the parameters (`_simulate` has no defaults).
     data = _ptc._simulate(
         controller, x0, float(t_end), disturbance, mode, h, rtol, atol, t_start, origin_cutoff,
-        grid_dt, noise, u_sat, eps, divergence_bound, discretization, method
+        grid_dt, noise, u_sat, eps, divergence_bound, discretization, method, max_memory
     )
     return SimulationResult(data, _tc_of(controller), disturbance)
 
@@ -701,6 +712,7 @@ def sweep(
     chunk_size: int | None = None,
     plant: PlantModel | None = None,
     reference: Reference | None = None,
+    max_memory: int | str | None = None,
 ) -> SweepResult:
     """Simulates (over ``[0, t_end]``) from every row of ``x0s`` (shape
     ``(m, n)``) and reports the settling times for ``eps`` (and for each of
@@ -748,6 +760,10 @@ def sweep(
     rerun elsewhere. ``progress``: ``True`` for a tqdm bar (if tqdm is
     installed), or a callable ``progress(done, total)`` called as chunks
     finish. ``ubst``: the bound to report the slack against (e.g. ``Tc``).
+    ``max_memory`` (bytes, or a size such as ``"4GiB"``; default 2 GiB): a
+    sweep whose results (every run's columns, about ``2 (16 n + 8 k + 40)``
+    bytes for ``k`` thresholds) would need more raises ``ValueError`` naming
+    it before any run starts.
     """
     from . import parallel
 
@@ -778,6 +794,8 @@ def sweep(
     states = np.asarray(x0s, dtype=np.float64) if elsewhere or len(scenarios) > 1 else x0s
     m = int(np.shape(states)[0]) if np.ndim(states) == 2 else 1
     total = m * len(scenarios)
+    n_cols = int(np.shape(states)[1]) if np.ndim(states) == 2 else int(np.size(states))
+    _ptc._check_sweep_memory(n_cols, total, len(settle_eps) + 1, max_memory)
     report, close = _progress_of(progress, total)
 
     def args(sc: dict[str, Any], rows: Any, part_threads: int | None, cb: Any) -> dict[str, Any]:

@@ -85,3 +85,41 @@ pub fn sim_mode(
         )),
     }
 }
+
+/// The memory limit of argument `max_memory`: `None` for the default
+/// ([`ptc_sim::dynamic::DEFAULT_MAX_MEMORY`]), an int of bytes (`>= 1`) or a
+/// size string such as `"4GiB"` ([`ptc_sim::dynamic::parse_bytes`]); a
+/// `ValueError` naming `max_memory` otherwise.
+pub fn memory_limit(max_memory: Option<&Bound<'_, PyAny>>) -> PyResult<u64> {
+    use ptc_sim::dynamic::{parse_bytes, DEFAULT_MAX_MEMORY};
+    let Some(obj) = max_memory else {
+        return Ok(DEFAULT_MAX_MEMORY);
+    };
+    if obj.is_instance_of::<pyo3::types::PyBool>() {
+        return Err(value_err("max_memory", "expected a size in bytes or a string such as \"4GiB\", got a bool"));
+    }
+    if let Ok(text) = obj.extract::<String>() {
+        return parse_bytes(&text).map_err(|e| value_err("max_memory", e));
+    }
+    match obj.extract::<i128>() {
+        Ok(b) if b >= 1 => Ok(u64::try_from(b).unwrap_or(u64::MAX)),
+        Ok(b) => Err(value_err("max_memory", format!("must be at least 1 byte, got {b}"))),
+        Err(_) => Err(value_err(
+            "max_memory",
+            format!(
+                "expected a size in bytes (int) or a string such as \"4GiB\", got {}",
+                obj.get_type().name().map_or_else(|_| "?".into(), |n| n.to_string())
+            ),
+        )),
+    }
+}
+
+/// `estimate` checked against `limit` ([`ptc_sim::dynamic::MemoryEstimate::check`]):
+/// a `ValueError` naming `max_memory` and the parameter to change when it
+/// does not fit.
+pub fn check_memory(estimate: ptc_sim::dynamic::MemoryEstimate, limit: u64) -> PyResult<()> {
+    estimate
+        .check(limit)
+        .map(|_| ())
+        .map_err(|e| value_err("max_memory", format!("{e}, or pass a larger max_memory")))
+}

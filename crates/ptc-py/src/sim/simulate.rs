@@ -7,10 +7,10 @@ use crate::errors::{sim_err, value_err};
 use crate::pending;
 use crate::sim::disturbances::disturbance_of;
 use crate::sim::interruption::interruptible;
-use crate::sim::options::{method_of, run_options, sim_mode};
+use crate::sim::options::{check_memory, memory_limit, method_of, run_options, sim_mode};
 use crate::sim::sim_disturbance::SimDisturbance;
 use ptc_sim::closed_loop::{Divergence, SimOptions};
-use ptc_sim::dynamic::TrajectoryOutput;
+use ptc_sim::dynamic::{MemoryEstimate, TrajectoryOutput};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
@@ -49,7 +49,8 @@ fn state_arg(obj: &Bound<'_, PyAny>, name: &str, n: usize) -> PyResult<Vec<f64>>
 /// written there only).
 #[pyfunction]
 #[pyo3(signature = (controller, x0, t_end, disturbance, mode, h, rtol, atol, t_start,
-    origin_cutoff, grid_dt, noise, u_sat, settle_eps, divergence_bound, discretization, method))]
+    origin_cutoff, grid_dt, noise, u_sat, settle_eps, divergence_bound, discretization, method,
+    max_memory))]
 #[allow(clippy::too_many_arguments)]
 fn _simulate<'py>(
     py: Python<'py>,
@@ -70,8 +71,10 @@ fn _simulate<'py>(
     divergence_bound: Option<f64>,
     discretization: &str,
     method: &str,
+    max_memory: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let method = method_of(method)?;
+    let limit = memory_limit(max_memory)?;
     let (ctrl, py_law) = controller_of(controller)?;
     let x0 = state_arg(x0, "x0", ctrl.n())?;
     let dist = disturbance_of(disturbance)?;
@@ -83,6 +86,13 @@ fn _simulate<'py>(
         ..run_options(t_end, rtol, atol, origin_cutoff, settle_eps)
     };
     let sampling = sim_mode(mode, h, noise, u_sat, divergence_bound, discretization)?;
+    // Invalid options are the simulator's to report, naming the option.
+    let span = opts.t_end - opts.t_start;
+    let valid = opts.validate().is_ok()
+        && sampling.sampling().is_none_or(|s| s.validate(span).is_ok());
+    if valid {
+        check_memory(MemoryEstimate::run(ctrl.n(), &opts, &sampling), limit)?;
+    }
     let python = py_law || matches!(dist, SimDisturbance::Python(_));
     let _ = pending::take();
     let r = if python {

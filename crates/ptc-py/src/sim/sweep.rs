@@ -383,8 +383,29 @@ fn _has_python_law(controller: &Bound<'_, PyAny>) -> PyResult<bool> {
     Ok(controller_of(controller)?.1)
 }
 
-/// Adds `_sweep`, `_run_cases` and `_has_python_law` to `m`.
+/// Checks that a sweep of `runs` runs of order `n` with `thresholds`
+/// settling thresholds fits in `max_memory`
+/// ([`ptc_sim::dynamic::MemoryEstimate::sweep`]); a `ValueError` naming
+/// `max_memory` otherwise.
+#[pyfunction]
+#[pyo3(signature = (n, runs, thresholds, max_memory))]
+fn _check_sweep_memory(
+    n: usize,
+    runs: usize,
+    thresholds: usize,
+    max_memory: Option<&Bound<'_, PyAny>>,
+) -> PyResult<()> {
+    let limit = crate::sim::options::memory_limit(max_memory)?;
+    crate::sim::options::check_memory(
+        ptc_sim::dynamic::MemoryEstimate::sweep(n, runs, thresholds),
+        limit,
+    )
+}
+
+/// Adds `_sweep`, `_run_cases`, `_has_python_law` and `_check_sweep_memory`
+/// to `m`.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(_check_sweep_memory, m)?)?;
     m.add_function(wrap_pyfunction!(_sweep, m)?)?;
     m.add_function(wrap_pyfunction!(_run_cases, m)?)?;
     m.add_function(wrap_pyfunction!(_has_python_law, m)?)

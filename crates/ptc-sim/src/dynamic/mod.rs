@@ -26,7 +26,7 @@
 //! | a reference (serde: the `[reference]` table), validated; a user one | [`ReferenceSpec`], [`BuiltReference`], [`SliceReference`] |
 //! | a user plant in normal form on slices (Python callables) | [`SliceNormalForm`] |
 //! | a run with a plant: `x`, `u`, `v`, the error | [`PlantOutput`] ([`PlantSamples`]) |
-//! | a box of initial states for a sweep, row-major | [`grid_box`], [`random_box`] |
+//! | a box of initial states for a sweep, row-major | [`grid_box`], [`random_box`], [`BoxStates`] (a block at a time) |
 //!
 //! Building goes `spec.order(n)` (the order the laws agree on), then
 //! `spec.build(n)`, which monomorphises through [`with_n!`](crate::with_n)
@@ -93,7 +93,7 @@ pub use controller_spec::{
 pub use dyn_law::DynLaw;
 pub use erasure::ProgressFn;
 pub use error::{BudgetDriver, BuildError, LawError, OverBudget, Part};
-pub use initial_states::{grid_box, random_box};
+pub use initial_states::{grid_box, random_box, BoxStates};
 pub use law_source::LawSource;
 pub use mode::SimMode;
 pub use mode_spec::ModeSpec;
