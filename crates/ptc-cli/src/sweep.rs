@@ -8,8 +8,8 @@ use crate::config::{self, RunSetup};
 use crate::output_files::OutputFiles;
 use clap::Args;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use ptc_sim::disturbance::{BuiltinDisturbance, DisturbanceFamily};
 use ptc_sim::closed_loop::SampledOptions;
+use ptc_sim::disturbance::{BuiltinDisturbance, DisturbanceFamily};
 use ptc_sim::dynamic::{self, BoxStates, SimMode, SweepOutput};
 use ptc_sim::sweep::FailureKind;
 use std::io::{IsTerminal, Write};
@@ -219,7 +219,10 @@ fn states(n: usize, a: &SweepArgs) -> Result<BoxStates, String> {
 
 /// The disturbances the states run under: the config's, or the members of
 /// `--family`.
-fn disturbances(a: &SweepArgs, dist: BuiltinDisturbance) -> Result<Vec<BuiltinDisturbance>, String> {
+fn disturbances(
+    a: &SweepArgs,
+    dist: BuiltinDisturbance,
+) -> Result<Vec<BuiltinDisturbance>, String> {
     let Some(fam) = a.family.family(dist)? else {
         return Ok(vec![dist]);
     };
@@ -257,12 +260,10 @@ fn scenarios(
     let sampled_dims = !(a.h.is_empty() && a.noise.is_empty() && a.u_sat.is_empty());
     let base = match mode {
         SimMode::Sampled(s) => *s,
-        SimMode::Continuous if sampled_dims => {
-            return Err(
-                "--h, --noise and --u-sat sweep a sampled [mode]: set kind = \"sampled\" in the config"
-                    .into(),
-            )
-        }
+        SimMode::Continuous if sampled_dims => return Err(
+            "--h, --noise and --u-sat sweep a sampled [mode]: set kind = \"sampled\" in the config"
+                .into(),
+        ),
         SimMode::Continuous => {
             return Ok(dists
                 .iter()
@@ -278,10 +279,14 @@ fn scenarios(
     let noises = dimension(&a.noise, base.noise, |v| (v != 0.0).then_some((v, seed)));
     let sats = dimension(&a.u_sat, base.u_sat, |v| (v != f64::INFINITY).then_some(v));
     if let Some(v) = a.noise.iter().find(|v| !(v.is_finite() && **v >= 0.0)) {
-        return Err(format!("--noise {v}: every amplitude must be finite and >= 0"));
+        return Err(format!(
+            "--noise {v}: every amplitude must be finite and >= 0"
+        ));
     }
     if let Some(v) = a.u_sat.iter().find(|v| v.is_nan() || **v <= 0.0) {
-        return Err(format!("--u-sat {v}: every saturation must be > 0 (inf: none)"));
+        return Err(format!(
+            "--u-sat {v}: every saturation must be > 0 (inf: none)"
+        ));
     }
     let mut out = Vec::new();
     for d in dists {
@@ -539,24 +544,25 @@ pub fn run(a: &SweepArgs) -> Result<(), String> {
             // The failures file is written alongside the rows: its writer
             // lives through the rows' staging and is staged right after.
             let mut failures_file = None;
-            files.stage("sweep", "csv", |p: &Path| {
-                let mut rows = create(p)?;
-                let fail_path = p.with_extension("failures.csv");
-                let mut failures = create(&fail_path)?;
-                let result = sweep_all(&mut Some(Writers {
-                    rows: &mut rows,
-                    failures: &mut failures,
-                }));
-                let flushed = failures.flush().map_err(|e| e.to_string());
-                failures_file = Some(fail_path.clone());
-                result.and(flushed)?;
-                rows.flush().map_err(|e| e.to_string())
-            })
-            .inspect_err(|_| {
-                if let Some(f) = &failures_file {
-                    let _ = std::fs::remove_file(f);
-                }
-            })?;
+            files
+                .stage("sweep", "csv", |p: &Path| {
+                    let mut rows = create(p)?;
+                    let fail_path = p.with_extension("failures.csv");
+                    let mut failures = create(&fail_path)?;
+                    let result = sweep_all(&mut Some(Writers {
+                        rows: &mut rows,
+                        failures: &mut failures,
+                    }));
+                    let flushed = failures.flush().map_err(|e| e.to_string());
+                    failures_file = Some(fail_path.clone());
+                    result.and(flushed)?;
+                    rows.flush().map_err(|e| e.to_string())
+                })
+                .inspect_err(|_| {
+                    if let Some(f) = &failures_file {
+                        let _ = std::fs::remove_file(f);
+                    }
+                })?;
             if let Some(f) = failures_file {
                 files.stage("sweep-failures", "csv", |p: &Path| {
                     std::fs::rename(&f, p).map_err(|e| {
@@ -612,10 +618,7 @@ pub fn run(a: &SweepArgs) -> Result<(), String> {
     println!("unsettled   = {}", r.unsettled);
     if r.n_failed > 0 {
         println!("failures    = {}", r.n_failed);
-        let by_kind: Vec<String> = counts
-            .iter()
-            .map(|(k, c)| format!("{k}: {c}"))
-            .collect();
+        let by_kind: Vec<String> = counts.iter().map(|(k, c)| format!("{k}: {c}")).collect();
         println!("  by reason: {}", by_kind.join(", "));
         for f in r.failures.iter().take(SHOWN_FAILURES) {
             println!("  {f}");

@@ -279,8 +279,18 @@ fn a_run_too_large_for_memory_is_refused_before_it_starts() {
     let small = linear_with(&d, "small.toml", "", "max_memory = \"1KiB\"");
     let o = ptc(&["simulate", &small, "--out", out.to_str().unwrap()]);
     let err = String::from_utf8_lossy(&o.stderr);
-    assert!(err.contains("max_steps = 5e6 needs") && err.contains("(limit 1.0 KiB)"), "{err}");
-    let o = ptc(&["simulate", &small, "--out", out.to_str().unwrap(), "--max-memory", "3GiB"]);
+    assert!(
+        err.contains("max_steps = 5e6 needs") && err.contains("(limit 1.0 KiB)"),
+        "{err}"
+    );
+    let o = ptc(&[
+        "simulate",
+        &small,
+        "--out",
+        out.to_str().unwrap(),
+        "--max-memory",
+        "3GiB",
+    ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let o = ptc(&["simulate", &p, "--max-memory", "2 parsecs"]);
     assert!(String::from_utf8_lossy(&o.stderr).contains("--max-memory \"2 parsecs\""));
@@ -306,7 +316,14 @@ fn a_grid_csv_is_streamed_whole_within_a_limit_that_could_not_hold_it() {
         .unwrap()
         .replace("t_end = 12.0\n", "");
     std::fs::write(&p, p_text).unwrap();
-    let o = ptc(&["simulate", &p, "--out", out.to_str().unwrap(), "--max-memory", "30MiB"]);
+    let o = ptc(&[
+        "simulate",
+        &p,
+        "--out",
+        out.to_str().unwrap(),
+        "--max-memory",
+        "30MiB",
+    ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let csv = std::fs::read_to_string(out.join("g.csv")).unwrap();
     let t: Vec<f64> = csv

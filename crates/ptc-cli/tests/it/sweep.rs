@@ -283,7 +283,11 @@ fn sweep_runs_every_state_under_every_sample_period_noise_and_saturation() {
     let d = tmp("sweep-sampled");
     let p = repo_root().join("examples/config/polyakov_sampled.toml");
     let base = std::fs::read_to_string(&p).unwrap();
-    let cfg = write_cfg(&d, "s.toml", &base.replace("\nt_end = 9.99\n", "\nt_end = 9.0\n"));
+    let cfg = write_cfg(
+        &d,
+        "s.toml",
+        &base.replace("\nt_end = 9.99\n", "\nt_end = 9.0\n"),
+    );
     let out = d.join("out");
     let o = ptc(&[
         "sweep",
@@ -303,9 +307,16 @@ fn sweep_runs_every_state_under_every_sample_period_noise_and_saturation() {
         out.to_str().unwrap(),
     ]);
     let stdout = String::from_utf8_lossy(&o.stdout);
-    assert!(o.status.success(), "{stdout}\n{}", String::from_utf8_lossy(&o.stderr));
+    assert!(
+        o.status.success(),
+        "{stdout}\n{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
     assert!(stdout.contains("states      = 32"), "{stdout}");
-    assert!(stdout.contains("1 disturbances x 8 samplings x 4 states"), "{stdout}");
+    assert!(
+        stdout.contains("1 disturbances x 8 samplings x 4 states"),
+        "{stdout}"
+    );
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("sweep.json")).unwrap()).unwrap();
     let sc = json["scenarios"].as_array().unwrap();
@@ -322,7 +333,14 @@ fn sweep_runs_every_state_under_every_sample_period_noise_and_saturation() {
     // sweep without the dimensions.
     let plain = d.join("plain");
     let o = ptc(&[
-        "sweep", &cfg, "--box=0.5,1.5,0.5,1.5", "--grid", "2", "--eps", "5e-2", "--out",
+        "sweep",
+        &cfg,
+        "--box=0.5,1.5,0.5,1.5",
+        "--grid",
+        "2",
+        "--eps",
+        "5e-2",
+        "--out",
         plain.to_str().unwrap(),
     ]);
     assert!(o.status.success());
@@ -331,7 +349,23 @@ fn sweep_runs_every_state_under_every_sample_period_noise_and_saturation() {
     assert_eq!(first, plain_csv.lines().collect::<Vec<_>>());
     // The dimensions need a sampled [mode].
     let cont = repo_root().join("examples/config/polyakov.toml");
-    let o = ptc(&["sweep", cont.to_str().unwrap(), "--box=0,1,0,1", "--grid", "2", "--h", "1e-3"]);
+    let o = ptc(&[
+        "sweep",
+        cont.to_str().unwrap(),
+        "--box=0,1,0,1",
+        "--grid",
+        "2",
+        "--h",
+        "1e-3",
+    ]);
     assert!(String::from_utf8_lossy(&o.stderr).contains("sampled"));
-    assert_one_line_error(&["sweep", &cfg, "--box=0,1,0,1", "--grid", "2", "--u-sat", "-1"]);
+    assert_one_line_error(&[
+        "sweep",
+        &cfg,
+        "--box=0,1,0,1",
+        "--grid",
+        "2",
+        "--u-sat",
+        "-1",
+    ]);
 }

@@ -96,19 +96,27 @@ pub fn memory_limit(max_memory: Option<&Bound<'_, PyAny>>) -> PyResult<u64> {
         return Ok(DEFAULT_MAX_MEMORY);
     };
     if obj.is_instance_of::<pyo3::types::PyBool>() {
-        return Err(value_err("max_memory", "expected a size in bytes or a string such as \"4GiB\", got a bool"));
+        return Err(value_err(
+            "max_memory",
+            "expected a size in bytes or a string such as \"4GiB\", got a bool",
+        ));
     }
     if let Ok(text) = obj.extract::<String>() {
         return parse_bytes(&text).map_err(|e| value_err("max_memory", e));
     }
     match obj.extract::<i128>() {
         Ok(b) if b >= 1 => Ok(u64::try_from(b).unwrap_or(u64::MAX)),
-        Ok(b) => Err(value_err("max_memory", format!("must be at least 1 byte, got {b}"))),
+        Ok(b) => Err(value_err(
+            "max_memory",
+            format!("must be at least 1 byte, got {b}"),
+        )),
         Err(_) => Err(value_err(
             "max_memory",
             format!(
                 "expected a size in bytes (int) or a string such as \"4GiB\", got {}",
-                obj.get_type().name().map_or_else(|_| "?".into(), |n| n.to_string())
+                obj.get_type()
+                    .name()
+                    .map_or_else(|_| "?".into(), |n| n.to_string())
             ),
         )),
     }

@@ -88,8 +88,8 @@ fn _simulate<'py>(
     let sampling = sim_mode(mode, h, noise, u_sat, divergence_bound, discretization)?;
     // Invalid options are the simulator's to report, naming the option.
     let span = opts.t_end - opts.t_start;
-    let valid = opts.validate().is_ok()
-        && sampling.sampling().is_none_or(|s| s.validate(span).is_ok());
+    let valid =
+        opts.validate().is_ok() && sampling.sampling().is_none_or(|s| s.validate(span).is_ok());
     if valid {
         check_memory(MemoryEstimate::run(ctrl.n(), &opts, &sampling), limit)?;
     }

@@ -62,7 +62,7 @@ impl<const N: usize> Kept<N> {
             mode: regime.name(),
         });
         let keep = sink.keep;
-        let kept = self.seen % self.stride == 0;
+        let kept = self.seen.is_multiple_of(self.stride);
         self.seen += 1;
         if !kept {
             self.last = Some(row);
@@ -73,7 +73,7 @@ impl<const N: usize> Kept<N> {
         if self.traj.len() > keep {
             // The rows kept are those seen at multiples of `stride`; keeping
             // every other one leaves the multiples of `2 stride`.
-            if self.traj.len() % 2 == 0 {
+            if self.traj.len().is_multiple_of(2) {
                 self.last = Some(row);
             }
             let tr = &mut self.traj;

@@ -263,6 +263,7 @@ pub fn parse_bytes(s: &str) -> Result<u64, String> {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used, clippy::indexing_slicing)]
 mod tests {
     use super::*;
     use crate::closed_loop::SampledOptions;

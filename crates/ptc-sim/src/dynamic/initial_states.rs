@@ -150,6 +150,7 @@ fn flatten<const N: usize>(states: Vec<nalgebra::SVector<f64, N>>) -> Vec<f64> {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used, clippy::indexing_slicing)]
 mod tests {
     use super::{grid_box, random_box};
 
@@ -174,7 +175,11 @@ mod tests {
         use super::BoxStates;
         let (lo, hi) = (vec![0.0, -1.0, 2.0], vec![1.0, 1.0, 5.0]);
         for per_axis in [1, 4] {
-            let b = BoxStates::Grid { lo: lo.clone(), hi: hi.clone(), per_axis };
+            let b = BoxStates::Grid {
+                lo: lo.clone(),
+                hi: hi.clone(),
+                per_axis,
+            };
             let whole = grid_box(&lo, &hi, per_axis).unwrap();
             assert_eq!(b.len() * 3, whole.len());
             let mut blocks = Vec::new();
@@ -183,12 +188,23 @@ mod tests {
             }
             assert_eq!(blocks, whole);
         }
-        let b = BoxStates::Random { lo: lo.clone(), hi: hi.clone(), count: 50, seed: 7 };
+        let b = BoxStates::Random {
+            lo: lo.clone(),
+            hi: hi.clone(),
+            count: 50,
+            seed: 7,
+        };
         let whole = random_box(&lo, &hi, 50, 7).unwrap();
         assert_eq!(b.rows(0, 50).unwrap(), whole);
         assert_eq!(b.rows(48, 10).unwrap(), whole[48 * 3..].to_vec());
         assert_eq!(b.rows(60, 10).unwrap(), Vec::<f64>::new());
-        assert!(BoxStates::Grid { lo: vec![0.0], hi: vec![], per_axis: 2 }.rows(0, 1).is_err());
+        assert!(BoxStates::Grid {
+            lo: vec![0.0],
+            hi: vec![],
+            per_axis: 2
+        }
+        .rows(0, 1)
+        .is_err());
     }
 
     #[test]

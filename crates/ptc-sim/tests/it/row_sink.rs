@@ -51,7 +51,7 @@ fn assert_thinned(kept: &[Owned], all: &[Owned], keep: usize) {
         .find(|s| all.len().div_ceil(*s) <= keep)
         .unwrap();
     let mut want: Vec<Owned> = all.iter().step_by(stride).cloned().collect();
-    if (all.len() - 1) % stride != 0 {
+    if !(all.len() - 1).is_multiple_of(stride) {
         want.push(all.last().unwrap().clone());
     }
     assert_eq!(kept, want.as_slice(), "stride {stride}");
