@@ -48,8 +48,8 @@ enum Command {
         /// Output directory.
         #[arg(long, default_value = "out")]
         out: PathBuf,
-        /// The memory the run may need for its results (overrides [output]
-        /// max_memory; default 2GiB): bytes or a size such as 4GiB.
+        /// The memory the run may need for its results (overrides output.max_memory;
+        /// default 2GiB): bytes or a size such as 4GiB.
         #[arg(long)]
         max_memory: Option<String>,
     },

@@ -50,14 +50,14 @@ pub struct SweepArgs {
     /// A disturbance family as a sweep dimension.
     #[command(flatten)]
     pub family: FamilyArgs,
-    /// Sample periods as a sweep dimension (sampled [mode]): h1,h2,...
+    /// Sample periods as a sweep dimension (sampled mode): h1,h2,...
     #[arg(long = "h", value_delimiter = ',', allow_hyphen_values = true)]
     pub h: Vec<f64>,
-    /// Measurement-noise amplitudes as a sweep dimension (sampled [mode],
+    /// Measurement-noise amplitudes as a sweep dimension (sampled mode,
     /// seeded by its noise_seed): a1,a2,... (0: none)
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
     pub noise: Vec<f64>,
-    /// Actuator saturations as a sweep dimension (sampled [mode]):
+    /// Actuator saturations as a sweep dimension (sampled mode):
     /// s1,s2,... (inf: none)
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
     pub u_sat: Vec<f64>,

@@ -152,11 +152,14 @@ def interrupted_after(call: Callable[[], object], delay: float = 0.3) -> float:
 
 @pytest.mark.parametrize("dist", [None, ptc.disturbance.sine(0.5, 2.0)], ids=["exact", "dopri"])
 def test_ctrl_c_stops_a_long_sampled_run(dist: ptc.Disturbance | None) -> None:
-    # 1.2e7 samples (seconds of work, ~1 GB recorded): one native run on a
-    # worker thread, the calling thread checking for signals every 50 ms.
+    # 1.2e7 samples (seconds of work, ~1 GB recorded, an estimated 2.3 GiB at
+    # the peak: above the default max_memory): one native run on a worker
+    # thread, the calling thread checking for signals every 50 ms.
     ctrl = examples.linear()
     late = interrupted_after(
-        lambda: ptc.simulate(ctrl, np.ones(3), 12.0, mode="sampled", h=1e-6, disturbance=dist)
+        lambda: ptc.simulate(
+            ctrl, np.ones(3), 12.0, mode="sampled", h=1e-6, disturbance=dist, max_memory="4GiB"
+        )
     )
     assert late < 0.5, f"the run stopped {late:.2f} s after Ctrl-C"
     # the module is usable afterwards

@@ -35,8 +35,8 @@ def test_max_memory_sets_the_limit_and_a_bad_value_names_it() -> None:
     # The default run (5e6 steps at most, n = 3) needs about 0.9 GiB.
     with pytest.raises(ValueError, match=r"max_steps = 5e6 needs .* \(limit 1\.0 MiB\)"):
         ptc.simulate(ctrl, x0, 12.0, max_memory="1MiB")
-    with pytest.raises(ValueError, match=r"grid_dt = 1e-7 needs"):
-        ptc.simulate(ctrl, x0, 12.0, grid_dt=1e-7)
+    with pytest.raises(ValueError, match=r"grid_dt = 2e-7 needs 12\.2 GiB"):
+        ptc.simulate(ctrl, x0, 12.0, grid_dt=2e-7)
     r = ptc.simulate(ctrl, x0, 12.0, max_memory=4 << 30)
     assert r.settling_time(1e-6) is not None
     for bad in (0, -5, "2 parsecs", 1.5, True):

@@ -35,6 +35,7 @@ __all__ = [
     "Reference",
     "TimeBaseGenerator",
     "__version__",
+    "_check_sweep_memory",
     "_family_members",
     "_has_python_law",
     "_run_cases",
