@@ -525,6 +525,7 @@ def simulate(
     method: str = "auto",
     plant: PlantModel | None = None,
     reference: Reference | Callable[[float], Any] | None = None,
+    max_memory: int | str | None = None,
 ) -> Any:
     """Simulate the closed loop from ``x0`` over ``[t_start, t_end]``.
 
@@ -606,6 +607,14 @@ def simulate(
     reference : Reference or callable, optional
         What the plant's output tracks (default: the origin).
 
+    max_memory : int or str, optional
+        The memory the run may need for its results, in bytes or a size such
+        as ``"4GiB"`` (``None``: 2 GiB). It is estimated before the run from
+        the grid points, the samples (sampled mode) and the recorded steps (at
+        most 5e6); a run above it raises ``ValueError`` naming the parameter
+        to change, instead of allocating until the process is killed (it does
+        not apply with ``plant`` or ``reference``).
+
     Returns
     -------
     SimulationResult or PlantSimulationResult
@@ -619,7 +628,8 @@ def simulate(
         (the simulator's message, naming it, e.g. ``divergence_bound``), a
         sampled-mode option (``h``, ``noise``, ``u_sat``,
         ``divergence_bound``, an implicit ``discretization``) given with
-        ``mode="continuous"``, or ``origin_cutoff`` with a plant or reference.
+        ``mode="continuous"``, ``origin_cutoff`` with a plant or reference, or
+        a run whose results need more than ``max_memory``.
     TypeError
         If ``plant`` is not a :mod:`ptc.plants` model, naming ``plant``.
     RuntimeError
@@ -646,7 +656,7 @@ def simulate(
     # Every argument, in the order of the parameters (`_simulate` has no defaults).
     data = _ptc._simulate(
         controller, x0, t_end, disturbance, mode, h, rtol, atol, t_start, origin_cutoff,
-        grid_dt, noise, u_sat, eps, divergence_bound, discretization, method
+        grid_dt, noise, u_sat, eps, divergence_bound, discretization, method, max_memory
     )
     return SimulationResult(data, _tc_of(controller), disturbance)
 
@@ -977,6 +987,7 @@ def sweep(
     chunk_size: int | None = None,
     plant: PlantModel | None = None,
     reference: Reference | None = None,
+    max_memory: int | str | None = None,
 ) -> SweepResult:
     """Simulate from every row of ``x0s`` and report the settling times.
 
@@ -1001,7 +1012,7 @@ def sweep(
     worker processes; the law and disturbance must then pickle (a lambda does
     not: such a sweep runs in this process). With a Dask ``client`` the
     states go in chunks of ``chunk_size`` to the cluster's workers, each chunk
-    on ``threads`` threads (default 1); the results come back in order, bit
+    on ``threads`` threads (default 1; ``0``: all the worker's cores); the results come back in order, bit
     for bit the local sweep's, and a chunk whose worker died is rerun
     elsewhere.
 
@@ -1020,7 +1031,7 @@ def sweep(
     ubst : float, optional
         The bound to report the slack against (e.g. ``Tc``).
     threads : int, optional
-        Threads for native runs (all cores if ``None``; at most
+        Threads for native runs (all cores if ``None`` or ``0``; at most
         ``min(4 x cores, m)``, a larger request is capped and the result's
         ``note`` says so).
     rtol, atol : float, default 1e-8, 1e-10
@@ -1061,6 +1072,11 @@ def sweep(
         and disturbances only.
     reference : Reference, optional
         A native :mod:`ptc.references` object to track.
+    max_memory : int or str, optional
+        The memory the sweep's results may need, in bytes or a size such as
+        ``"4GiB"`` (``None``: 2 GiB; about ``2 (16 n + 8 k + 40)`` bytes a run
+        for ``k`` thresholds); above it ``ValueError`` names it before any run
+        starts.
 
     Returns
     -------
@@ -1072,7 +1088,8 @@ def sweep(
     ValueError
         For invalid states or options (naming them), a sampled-mode option
         with ``mode="continuous"``, a ``client`` with a plant or reference, or
-        a ``client`` with a controller or disturbance that does not pickle.
+        a ``client`` with a controller or disturbance that does not pickle,
+        or results that need more than ``max_memory``.
     TypeError
         If ``plant`` or ``reference`` is of the wrong type, naming it.
 
@@ -1115,6 +1132,8 @@ def sweep(
     states = np.asarray(x0s, dtype=np.float64) if elsewhere or len(scenarios) > 1 else x0s
     m = int(np.shape(states)[0]) if np.ndim(states) == 2 else 1
     total = m * len(scenarios)
+    n_cols = int(np.shape(states)[1]) if np.ndim(states) == 2 else int(np.size(states))
+    _ptc._check_sweep_memory(n_cols, total, len(settle_eps) + 1, max_memory)
     report, close = _progress_of(progress, total)
 
     def args(sc: dict[str, Any], rows: Any, part_threads: int | None, cb: Any) -> dict[str, Any]:

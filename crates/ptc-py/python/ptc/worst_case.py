@@ -147,7 +147,7 @@ def worst_case(
         The bound for the slack (default: ``t0 + Tc`` of a predefined-time
         controller).
     threads : int, optional
-        Threads per batch of runs (all cores if ``None``).
+        Threads per batch of runs (all cores if ``None`` or ``0``).
     rtol, atol : float, default 1e-8, 1e-10
         The integration tolerances.
     origin_cutoff : float, optional

@@ -21,11 +21,12 @@
 //! | runs each under its own disturbance (a search's population) | [`run_cases`] |
 //! | the slowest-settling initial state (and disturbance) of a box | [`worst_case`] ([`SearchSpec`], [`WorstCase`]) |
 //! | why a build failed | [`LawError`], [`BuildError`] |
+//! | a run's or a sweep's memory, estimated before it starts, and the refusal | [`MemoryEstimate`], [`OverBudget`] |
 //! | a plant (serde: the `[plant]` table), validated | [`PlantSpec`], [`BuiltPlant`] |
 //! | a reference (serde: the `[reference]` table), validated; a user one | [`ReferenceSpec`], [`BuiltReference`], [`SliceReference`] |
 //! | a user plant in normal form on slices (Python callables) | [`SliceNormalForm`] |
 //! | a run with a plant: `x`, `u`, `v`, the error | [`PlantOutput`] ([`PlantSamples`]) |
-//! | a box of initial states for a sweep, row-major | [`grid_box`], [`random_box`] |
+//! | a box of initial states for a sweep, row-major | [`grid_box`], [`random_box`], [`BoxStates`] (a block at a time) |
 //!
 //! Building goes `spec.order(n)` (the order the laws agree on), then
 //! `spec.build(n)`, which monomorphises through [`with_n!`](crate::with_n)
@@ -55,6 +56,7 @@
 mod forward_law;
 
 mod any_law;
+mod budget;
 mod builtin_law;
 mod cases;
 mod controller;
@@ -79,6 +81,10 @@ mod sweep_output;
 mod worst_case;
 
 pub use any_law::AnyLaw;
+pub use budget::{
+    fmt_bytes, parse_bytes, sample_bytes, sweep_row_bytes, MemoryEstimate, DEFAULT_MAX_MEMORY,
+    STEP_EXTRAS,
+};
 pub use builtin_law::{BuiltLaw, LawSpec};
 pub use cases::run_cases;
 pub use controller::{ControllerInfo, DesignFn, DynController, Erased, StopFn};
@@ -87,8 +93,8 @@ pub use controller_spec::{
 };
 pub use dyn_law::DynLaw;
 pub use erasure::ProgressFn;
-pub use error::{BuildError, LawError, Part};
-pub use initial_states::{grid_box, random_box};
+pub use error::{BudgetDriver, BuildError, LawError, OverBudget, Part};
+pub use initial_states::{grid_box, random_box, BoxStates};
 pub use law_source::LawSource;
 pub use mode::SimMode;
 pub use mode_spec::ModeSpec;
