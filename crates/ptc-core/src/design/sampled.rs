@@ -445,7 +445,9 @@ fn check_nonnegative(name: &'static str, v: f64) -> Result<f64, Error> {
 }
 
 /// The gain cap `K = c Δ*/h` for a critical period `Δ*`, sample period `h`
-/// and safety factor `0 < c < 1`.
+/// and safety factor `0 < c < 1`; `f64::MAX` where it overflows, and
+/// [`Error::OutOfRange`] naming `h` where it underflows below
+/// `f64::MIN_POSITIVE` (no valid `kappa_max`).
 ///
 /// ```
 /// let k = ptc_core::design::sampled::kappa_cap(0.5, 1e-3, 0.5)?;
@@ -457,10 +459,16 @@ pub fn kappa_cap(delta_star: f64, h: f64, safety: f64) -> Result<f64, Error> {
     check_positive("h", h)?;
     check_safety(safety)?;
     let k = safety * delta_star / h;
-    if k.is_finite() {
-        Ok(k)
-    } else {
+    if !k.is_finite() {
         Ok(f64::MAX)
+    } else if k < f64::MIN_POSITIVE {
+        // An underflowed cap is no valid `kappa_max`.
+        Err(Error::OutOfRange {
+            name: "h",
+            range: "values with safety*delta_star/h >= MIN_POSITIVE",
+        })
+    } else {
+        Ok(k)
     }
 }
 

@@ -137,6 +137,18 @@ fn unstable_or_invalid_gains_are_rejected() {
         kappa_cap(0.5, 0.0, 0.5),
         Err(Error::NotPositive { name: "h" })
     ));
+    // c Δ*/h = 1e-2 · 1e-300 / 1e10 underflows: no valid kappa_max; at
+    // MIN_POSITIVE exactly (Δ* = MIN_POSITIVE, c/h = 0.5/0.5) it is kept;
+    // c Δ*/h = 0.5/5e-324 overflows to MAX.
+    assert!(matches!(
+        kappa_cap(1e-300, 1e10, 1e-2),
+        Err(Error::OutOfRange { name: "h", .. })
+    ));
+    assert_eq!(
+        kappa_cap(f64::MIN_POSITIVE, 0.5, 0.5).unwrap(),
+        f64::MIN_POSITIVE
+    );
+    assert_eq!(kappa_cap(1.0, 5e-324, 0.5).unwrap(), f64::MAX);
     let ctrl = examples::linear::<f64>().unwrap();
     let mut spec = SampledSpec::new(1e-3);
     spec.ball = -1.0;
