@@ -17,6 +17,7 @@ mod design_sampled;
 mod discrete;
 mod exact_q;
 mod fallback;
+mod fuzz;
 mod gain;
 mod gammas;
 mod laws;
