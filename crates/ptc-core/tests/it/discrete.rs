@@ -344,3 +344,34 @@ fn polyakov_implicit_loop_converges_at_a_coarse_period() {
         assert!(worst_after <= 1e-3, "x0 = {x0:?}: {worst_after:e}");
     }
 }
+
+/// `predict(x, u) = Φ(θh) x + Γ(θh) u` for the chain of three integrators,
+/// by the Taylor series of `exp(A s)` (exact: `A³ = 0`), `s = θ h`:
+/// `(x1 + s x2 + s²/2 x3 + s³/6 u, x2 + s x3 + s²/2 u, x3 + s u)`.
+#[test]
+fn predict_is_the_held_input_propagation() {
+    for theta in [1.0, 2.5] {
+        let h = 0.1;
+        let ic = ImplicitController::new(examples::linear::<f64>().unwrap(), h)
+            .unwrap()
+            .with_horizon(theta)
+            .unwrap();
+        let s = theta * h;
+        let (x, u) = (SVector::from([1.0, -2.0, 3.0]), 4.0);
+        let want = [
+            1.0 - 2.0 * s + 3.0 * s * s / 2.0 + u * s * s * s / 6.0,
+            -2.0 + 3.0 * s + u * s * s / 2.0,
+            3.0 + u * s,
+        ];
+        let got = ic.predict(&x, u);
+        for i in 0..3 {
+            // a few roundings of terms of size <= 4: 8 eps absolute
+            assert!(
+                (got[i] - want[i]).abs() <= 8.0 * 4.0 * f64::EPSILON,
+                "θ = {theta}, {i}: {} vs {}",
+                got[i],
+                want[i]
+            );
+        }
+    }
+}

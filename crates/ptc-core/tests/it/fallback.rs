@@ -17,3 +17,19 @@ fn the_nan_fallback_takes_the_sign_of_the_law() {
         assert!(d.saturation.nan_fallback, "{:?}", d.saturation);
     }
 }
+
+/// `Saturation::any` is the disjunction of its four flags.
+#[test]
+fn saturation_any_is_true_iff_a_flag_is_set() {
+    use ptc_core::Saturation;
+    assert!(!Saturation::default().any());
+    for i in 0..4 {
+        let s = Saturation {
+            kappa: i == 0,
+            output: i == 1,
+            nan_fallback: i == 2,
+            non_finite_state: i == 3,
+        };
+        assert!(s.any(), "flag {i}");
+    }
+}

@@ -591,3 +591,31 @@ fn aldana_lopez_fixed_pow_matches_powf_transcription() {
         }
     }
 }
+
+/// The Basin law's exponents `(n − n ε1)/(n − (i−1) ε1)` and
+/// `(n + n ε2)/(n + (i−1) ε2)` for Ex:Basin1 (`n = 3`, `ε1 = 3/22`,
+/// `ε2 = 1/6`), by hand: 19/22, 19/21, 19/20 and 7/6, 21/19, 21/20; and
+/// the declared `T_BBF`.
+#[test]
+fn basin_exponents_and_declared_ubst() {
+    let w = ptc_core::BasinLaw::<f64, 3>::new([3.0, 3.0, 1.0], 3.0 / 22.0, 1.0 / 6.0).unwrap();
+    assert_eq!(w.ubst_unscaled(), None);
+    let (lo, hi) = w.exponents();
+    let want_lo = [19.0 / 22.0, 19.0 / 21.0, 19.0 / 20.0];
+    let want_hi = [7.0 / 6.0, 21.0 / 19.0, 21.0 / 20.0];
+    for i in 0..3 {
+        // two roundings of ε and three operations: 4 ulps
+        assert!(
+            (lo[i] - want_lo[i]).abs() <= 4.0 * f64::EPSILON,
+            "{i}: {}",
+            lo[i]
+        );
+        assert!(
+            (hi[i] - want_hi[i]).abs() <= 4.0 * f64::EPSILON,
+            "{i}: {}",
+            hi[i]
+        );
+    }
+    let w = w.with_ubst(578.38).unwrap();
+    assert_eq!(w.ubst_unscaled(), Some(578.38));
+}
