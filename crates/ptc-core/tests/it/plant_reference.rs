@@ -106,3 +106,38 @@ fn bad_references() {
     assert!(!Reference::<f32, 2>::sample(&r, 1e8).is_finite());
     assert!(Reference::<f32, 2>::sample(&r, 10.0).is_finite());
 }
+
+/// The accessors return what was given, `is_finite` looks at all `n + 1`
+/// values, and the error messages name the parameter.
+#[test]
+fn accessors_finiteness_and_messages() {
+    use nalgebra::Vector2;
+    use ptc_core::plant::ReferenceSample;
+    let s = SineReference::new(2.0, 3.0, 0.5).unwrap();
+    assert_eq!(s.parameters(), (2.0, 3.0, 0.5));
+    let p = PolynomialReference::new([1.0, -2.0, 4.0]).unwrap();
+    assert_eq!(p.coeffs(), &[1.0, -2.0, 4.0]);
+    let ok = ReferenceSample {
+        lower: Vector2::new(1.0, 2.0),
+        top: 3.0,
+    };
+    assert!(ok.is_finite());
+    assert!(!ReferenceSample {
+        top: f64::NAN,
+        ..ok
+    }
+    .is_finite());
+    assert!(!ReferenceSample {
+        lower: Vector2::new(1.0, f64::INFINITY),
+        ..ok
+    }
+    .is_finite());
+    assert_eq!(
+        PlantError::NonFinite { name: "omega" }.to_string(),
+        "parameter `omega` must be finite"
+    );
+    assert_eq!(
+        PlantError::NotPositive { name: "g_min" }.to_string(),
+        "parameter `g_min` must be > 0"
+    );
+}

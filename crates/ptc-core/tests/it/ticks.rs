@@ -143,3 +143,20 @@ fn uptime_does_not_change_the_f32_loop() {
     // moves by more than a sample.
     assert!((absolute[2].1 - settle64).abs() > 1e-3 + 1e-9);
 }
+
+/// `diagnostics_at` takes the state as an array and agrees with
+/// `diagnostics`; the tick controller exposes its inner controller and
+/// its clock's rate.
+#[test]
+fn diagnostics_at_and_accessors() {
+    let c = examples::linear::<f64>().unwrap();
+    let x = [1.0, -2.0, 0.5];
+    for t in [0.0, 5.0, 10.0, 12.0] {
+        assert_eq!(c.diagnostics_at(t, x), c.diagnostics(t, &SVector::from(x)));
+    }
+    let tc = TickController::new(c, 250).unwrap();
+    assert_eq!(tc.clock().hz(), 250);
+    assert_eq!(tc.inner().gain().tc(), 10.0);
+    // Tc = 10 s at 250 Hz: 2500 ticks.
+    assert_eq!(tc.clock().window_ticks(), 2500);
+}
