@@ -82,8 +82,8 @@ fn param() -> impl Strategy<Value = f64> {
 }
 
 /// A time relative to a window `[t0, t0 + Tc)`: `Ok(frac)` means
-/// `t0 + frac · Tc` (computed in the controller's type), `Err(t)` an
-/// absolute time.
+/// `t0 + frac · Tc` (computed in the controller's type), except `Ok(2.0)`,
+/// the pole `t0 + Tc/η`; `Err(t)` an absolute time.
 fn time() -> impl Strategy<Value = Result<f64, f64>> {
     let fracs = [
         0.0,
@@ -113,7 +113,7 @@ fn samples<const N: usize>() -> impl Strategy<Value = Vec<(Result<f64, f64>, [f6
 /// the pole `t0 + tc/eta`) formed in `T`.
 fn at<T: Real>(t: Result<f64, f64>, t0: T, tc: T, eta: T) -> T {
     match t {
-        Ok(f) if f == 2.0 => t0 + tc / eta,
+        Ok(2.0) => t0 + tc / eta,
         Ok(f) => t0 + T::of_f64(f) * tc,
         Err(t) => T::of_f64(t),
     }
@@ -326,12 +326,12 @@ fn basin_case<T: Real>(
         return Ok(());
     };
     let w = w.with_ubst(T::of_f64(tbbf)).unwrap_or(w);
-    let w = w.clone().with_rho(T::of_f64(rho)).unwrap_or(w);
-    check_autonomous(w.clone(), u_max, samples)?;
+    let w = w.with_rho(T::of_f64(rho)).unwrap_or(w);
+    check_autonomous(w, u_max, samples)?;
     let Some(gn) = gain::<T>(g.0, g.1, g.2, g.3, g.4) else {
         return Ok(());
     };
-    check_predefined(gn, w.clone(), w, u_max, samples)
+    check_predefined(gn, w, w, u_max, samples)
 }
 
 fn aldana_case<T: Real>(
@@ -356,11 +356,11 @@ fn aldana_case<T: Real>(
     let Ok(w) = AldanaLopezLaw::<T>::new(params) else {
         return Ok(());
     };
-    check_autonomous(w.clone(), u_max, samples)?;
+    check_autonomous(w, u_max, samples)?;
     let Some(gn) = gain::<T>(g.0, g.1, g.2, g.3, g.4) else {
         return Ok(());
     };
-    check_predefined(gn, w.clone(), w, u_max, samples)
+    check_predefined(gn, w, w, u_max, samples)
 }
 
 /// Aldana-López parameters: Ex:Polyakov's (`α1 = α2 = 4`, `β1 = β2 = 1/4`,
@@ -618,7 +618,7 @@ proptest! {
     fn fuzz_design_helpers(tc in param(), alpha in param(), t_f in param(), t_hat in param(), target in param(),
                            h in param(), safety in param()) {
         if let Ok(e) = design::eta(alpha, t_f) {
-            prop_assert!(e >= f64::MIN_POSITIVE && e <= 1.0, "eta = {e}");
+            prop_assert!((f64::MIN_POSITIVE..=1.0).contains(&e), "eta = {e}");
             if let Ok(g) = TimeBaseGenerator::new(tc, alpha, e) {
                 prop_assert!(g.eta() == e);
             }
