@@ -9,7 +9,7 @@
 //! `t0 + Tc/η`, where `κ` has its pole). The contract checked: a
 //! constructor returns a typed error or a value whose `control()` is finite,
 //! within `±u_max`, equal to `diagnostics().u`, and nothing panics
-//! (docs/method.md §4.3, the output stage).
+//! (docs/method.md §7.3, the output stage).
 //!
 //! Each property runs proptest's default case count (256, or
 //! `PROPTEST_CASES`); each case evaluates several states and times.
