@@ -226,10 +226,18 @@ fn paper_examples_designs() {
         assert!((d.delta_star - ds).abs() <= 1e-9 * ds, "{d:?} vs {ds}");
         assert!((d.kappa_cap - 0.5 * ds / h).abs() <= 1e-9 * d.kappa_cap);
         assert!((d.t_cap - (10.0 - 1.0 / d.kappa_cap)).abs() < 1e-9);
+        // the documented time_to_ball = t_K + samples_to_ball · h, and
+        // within_window = (time_to_ball <= t0 + Tc), with samples > 0
+        assert!(d.samples_to_ball > 0, "{d:?}");
+        assert_eq!(d.time_to_ball, d.t_cap + d.samples_to_ball as f64 * h);
+        assert_eq!(d.within_window, d.time_to_ball <= 10.0);
+        assert_eq!(d.delta, d.kappa_cap * h);
         // Ex:Basin1: measured; the cap binds well below the bound 5.03e4.
         let d = design(&examples::basin::<f64>().unwrap(), &spec).unwrap();
         assert!(!d.proved && d.capped && d.within_window, "{d:?}");
         assert!(d.kappa_cap * h <= 0.5 * d.delta_star * (1.0 + 1e-12));
+        assert!(d.samples_to_ball > 0, "{d:?}");
+        assert_eq!(d.time_to_ball, d.t_cap + d.samples_to_ball as f64 * h);
         // Ex:Polyakov with its disturbance bound.
         spec.disturbance = 1.0;
         let d = design(&examples::polyakov::<f64>().unwrap(), &spec).unwrap();
