@@ -137,6 +137,18 @@ fn unstable_or_invalid_gains_are_rejected() {
         kappa_cap(0.5, 0.0, 0.5),
         Err(Error::NotPositive { name: "h" })
     ));
+    // c Δ*/h = 1e-2 · 1e-300 / 1e10 underflows: no valid kappa_max; at
+    // MIN_POSITIVE exactly (Δ* = MIN_POSITIVE, c/h = 0.5/0.5) it is kept;
+    // c Δ*/h = 0.5/5e-324 overflows to MAX.
+    assert!(matches!(
+        kappa_cap(1e-300, 1e10, 1e-2),
+        Err(Error::OutOfRange { name: "h", .. })
+    ));
+    assert_eq!(
+        kappa_cap(f64::MIN_POSITIVE, 0.5, 0.5).unwrap(),
+        f64::MIN_POSITIVE
+    );
+    assert_eq!(kappa_cap(1.0, 5e-324, 0.5).unwrap(), f64::MAX);
     let ctrl = examples::linear::<f64>().unwrap();
     let mut spec = SampledSpec::new(1e-3);
     spec.ball = -1.0;
@@ -214,10 +226,18 @@ fn paper_examples_designs() {
         assert!((d.delta_star - ds).abs() <= 1e-9 * ds, "{d:?} vs {ds}");
         assert!((d.kappa_cap - 0.5 * ds / h).abs() <= 1e-9 * d.kappa_cap);
         assert!((d.t_cap - (10.0 - 1.0 / d.kappa_cap)).abs() < 1e-9);
+        // the documented time_to_ball = t_K + samples_to_ball · h, and
+        // within_window = (time_to_ball <= t0 + Tc), with samples > 0
+        assert!(d.samples_to_ball > 0, "{d:?}");
+        assert_eq!(d.time_to_ball, d.t_cap + d.samples_to_ball as f64 * h);
+        assert_eq!(d.within_window, d.time_to_ball <= 10.0);
+        assert_eq!(d.delta, d.kappa_cap * h);
         // Ex:Basin1: measured; the cap binds well below the bound 5.03e4.
         let d = design(&examples::basin::<f64>().unwrap(), &spec).unwrap();
         assert!(!d.proved && d.capped && d.within_window, "{d:?}");
         assert!(d.kappa_cap * h <= 0.5 * d.delta_star * (1.0 + 1e-12));
+        assert!(d.samples_to_ball > 0, "{d:?}");
+        assert_eq!(d.time_to_ball, d.t_cap + d.samples_to_ball as f64 * h);
         // Ex:Polyakov with its disturbance bound.
         spec.disturbance = 1.0;
         let d = design(&examples::polyakov::<f64>().unwrap(), &spec).unwrap();
