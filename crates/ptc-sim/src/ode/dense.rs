@@ -14,6 +14,8 @@ pub enum DenseOrder {
     Dopri4,
     /// The 7th-order continuous extension of DOP853.
     Dop7,
+    /// The 3rd-order continuous extension of RODAS.
+    Rodas3,
 }
 
 /// The interpolant of one accepted step `[t_old, t_new]`, `h = t_new − t_old`.
@@ -37,6 +39,11 @@ pub enum DenseOrder {
 ///
 /// a polynomial of degree 7 with local error `O(h⁸)` ([`DenseOrder::Dop7`]);
 /// with `P ≡ 0` it is the cubic Hermite interpolant ([`DenseOrder::Hermite3`]).
+///
+/// For RODAS, with its dense coefficients `K₁`, `K₂` (`rodas.rs`):
+/// `u(θ) = θ₁·y_old + θ·(y_new + θ₁·(K₁ + θ·K₂))
+///       = r₁ + θ·(r₂ + θ₁·(K₁ + θ·K₂))`, of order 3 ([`DenseOrder::Rodas3`]).
+///
 /// `u(0) = y_old` and `u(1) = y_new` are returned exactly.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DenseOutput<const N: usize> {
@@ -108,6 +115,32 @@ impl<const N: usize> DenseOutput<N> {
         d
     }
 
+    /// The RODAS interpolant from the step ends and its dense coefficients
+    /// `K₁`, `K₂` (kept in `r₃`, `r₄`).
+    pub(crate) fn rodas(
+        t_old: f64,
+        t_new: f64,
+        h: f64,
+        y_old: &SVector<f64, N>,
+        y_new: &SVector<f64, N>,
+        k: &[SVector<f64, N>; 2],
+    ) -> Self {
+        let [k1, k2] = k;
+        Self {
+            t_old,
+            t_new,
+            h,
+            y_old: *y_old,
+            y_new: *y_new,
+            r2: y_new - y_old,
+            r3: *k1,
+            r4: *k2,
+            r5: SVector::zeros(),
+            r6_8: [SVector::zeros(); 3],
+            order: DenseOrder::Rodas3,
+        }
+    }
+
     /// Upgrades a [`DenseOrder::Hermite3`] interpolant to the 7th-order one.
     pub(crate) fn set_high_order(&mut self, r: &[SVector<f64, N>; 4]) {
         let [r5, r6, r7, r8] = r;
@@ -162,6 +195,9 @@ impl<const N: usize> DenseOutput<N> {
                     + (self.r2 + (self.r3 + (self.r4 + self.r5 * theta1) * theta) * theta1) * theta
             }
             DenseOrder::Hermite3 => {
+                self.y_old + (self.r2 + (self.r3 + self.r4 * theta) * theta1) * theta
+            }
+            DenseOrder::Rodas3 => {
                 self.y_old + (self.r2 + (self.r3 + self.r4 * theta) * theta1) * theta
             }
             DenseOrder::Dop7 => {

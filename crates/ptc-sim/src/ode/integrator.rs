@@ -8,8 +8,10 @@ use super::dop853;
 use super::dopri5::trial_step;
 use super::error::{NonFiniteKind, OdeError};
 use super::events::{detect, locate, Event, EventHit};
+use super::jacobian::{self, Derivatives};
 use super::method::Method;
 use super::options::{cancelled, Options, CANCEL_CHECK_INTERVAL};
+use super::rodas;
 use super::stats::Stats;
 use super::step_size::{error_norm, initial_step, ErrorOrder, StepSizeController};
 use super::{Control, OdeSystem, Outcome, StepView};
@@ -22,6 +24,7 @@ fn all_finite<const N: usize>(v: &SVector<f64, N>) -> bool {
 fn error_order(method: Method) -> ErrorOrder {
     match method {
         Method::Dop853 => ErrorOrder::Eight,
+        Method::Rodas => ErrorOrder::Four,
         Method::Dopri5 | Method::Auto => ErrorOrder::Five,
     }
 }
@@ -43,12 +46,30 @@ enum StepData<const N: usize> {
     Dopri5(SVector<f64, N>),
     /// DOP853: the stages (`k₁₃` filled in once evaluated).
     Dop853(dop853::Stages<N>),
+    /// RODAS: the dense coefficients `K₁`, `K₂`.
+    Rodas([SVector<f64, N>; 2]),
+}
+
+impl<const N: usize> Attempt<N> {
+    /// A trial that could not be formed (a non-finite Jacobian, a singular
+    /// `I/(hγ) − J`): rejected like a non-finite step.
+    fn failed(y: &SVector<f64, N>) -> Self {
+        Self {
+            y_new: *y,
+            f_new: SVector::zeros(),
+            err: f64::INFINITY,
+            finite: false,
+            data: StepData::Rodas([SVector::zeros(); 2]),
+        }
+    }
 }
 
 /// Adaptive Dormand–Prince 5(4) integrator (`DOPRI5`) for `y' = f(t, y)`,
 /// `y ∈ ℝᴺ`, forward in time; with [`Options::method`] =
 /// [`Method::Dop853`] (or [`Method::Auto`] at a tight tolerance) it steps
-/// with Dormand–Prince 8(5,3) (`DOP853`) instead, behind the same interface.
+/// with Dormand–Prince 8(5,3) (`DOP853`) instead, with [`Method::Rodas`]
+/// (or [`Method::Auto`] on a stiff stretch) with the Rosenbrock method
+/// RODAS, behind the same interface.
 ///
 /// The integrator owns the current state `(t, y)`, the FSAL derivative
 /// `f(t, y)`, the proposed next step size, the step-size controller history and the
@@ -66,9 +87,12 @@ pub struct Dopri5<const N: usize> {
     /// The pair each (re)start begins with (`options.method` resolved).
     start_method: Method,
     /// Hairer's stiffness counters of DOP853 under [`Method::Auto`]:
-    /// stiff steps, and non-stiff steps in a row.
+    /// stiff steps, and non-stiff steps in a row (under RODAS: steps in a
+    /// row that DOP853 could take stably).
     stiff_steps: u32,
     non_stiff_steps: u32,
+    /// RODAS' `∂f/∂y`, `∂f/∂t` at the current `(t, y)`, once formed.
+    jac: Option<Derivatives<N>>,
     atol: SVector<f64, N>,
     rtol: SVector<f64, N>,
     t: f64,
@@ -116,6 +140,7 @@ impl<const N: usize> Dopri5<N> {
             start_method: method,
             stiff_steps: 0,
             non_stiff_steps: 0,
+            jac: None,
             atol: options.atol.to_vector(),
             rtol: options.rtol.to_vector(),
             options,
@@ -192,6 +217,7 @@ impl<const N: usize> Dopri5<N> {
     /// to the previous one without a stop in between). Keeps the step size.
     pub fn invalidate_derivative(&mut self) {
         self.f_valid = false;
+        self.jac = None;
     }
 
     /// Restarts from a new state `(t, y)` (e.g. the last good state carried
@@ -212,6 +238,7 @@ impl<const N: usize> Dopri5<N> {
         self.t = t;
         self.y = y;
         self.f_valid = false;
+        self.jac = None;
         self.need_h = true;
         self.next_stop = 0;
         self.dense = None;
@@ -319,9 +346,8 @@ impl<const N: usize> Dopri5<N> {
     /// Under [`Method::Auto`], Hairer's stiffness test on a DOP853 step
     /// whose error passed: `|hλ| > 6.1` counts as stiff, 6 non-stiff steps
     /// in a row clear the count, and 15 stiff steps make the integrator
-    /// switch to Dormand–Prince 5(4) (its cost at the stability limit is
-    /// lower: 6 evaluations for `|hλ| ≈ 3.3` against 12 for `6.1`, and its
-    /// rejected steps are cheaper) until the next restart.
+    /// switch to RODAS, whose step is not bounded by stability (until it
+    /// finds the problem non-stiff again, or the next restart).
     fn watch_stiffness(&mut self, h: f64, trial: &dop853::Trial<N>, k13: &SVector<f64, N>) {
         if self.options.method != Method::Auto {
             return;
@@ -340,20 +366,98 @@ impl<const N: usize> Dopri5<N> {
         }
     }
 
-    /// One trial step of size `h` ending at `t_new` with the resolved pair.
+    /// Under [`Method::Auto`], on an accepted RODAS step: a step that
+    /// DOP853 could take stably (`h·‖J‖∞ ≤ 6.1`; `‖J‖∞` bounds the
+    /// spectral radius) counts as non-stiff, any other clears the count.
+    fn watch_non_stiffness(&mut self, h: f64) {
+        if self.options.method != Method::Auto {
+            return;
+        }
+        let norm = self.jac.as_ref().map_or(f64::INFINITY, |d| {
+            d.dfdy
+                .row_iter()
+                .map(|r| r.iter().map(|v| v.abs()).sum::<f64>())
+                .fold(0.0, f64::max)
+        });
+        if h * norm <= dop853::STIFF_H_LAMBDA {
+            self.non_stiff_steps = self.non_stiff_steps.saturating_add(1);
+        } else {
+            self.non_stiff_steps = 0;
+        }
+    }
+
+    /// One RODAS trial step (see [`attempt`](Self::attempt)): the Jacobian
+    /// at `(t, y)` is formed once per starting point (rejected attempts
+    /// reuse it), `∂f/∂t` looking no further than `target`.
+    fn attempt_rodas<S: OdeSystem<N> + ?Sized>(
+        &mut self,
+        sys: &mut S,
+        h: f64,
+        t_new: f64,
+        target: f64,
+        fixed: bool,
+    ) -> Attempt<N> {
+        let d = match self.jac {
+            Some(d) => d,
+            None => {
+                let Some(d) =
+                    jacobian::derivatives(sys, self.t, &self.y, &self.f, target, &mut self.stats)
+                else {
+                    return Attempt::failed(&self.y);
+                };
+                self.jac = Some(d);
+                d
+            }
+        };
+        let Some(trial) =
+            rodas::trial_step(sys, self.t, &self.y, &self.f, &d, h, t_new, &mut self.stats)
+        else {
+            return Attempt::failed(&self.y);
+        };
+        let mut finite = all_finite(&trial.y_new);
+        let mut err = if finite && !fixed {
+            error_norm(&trial.y_err, &self.y, &trial.y_new, &self.atol, &self.rtol)
+        } else {
+            f64::INFINITY
+        };
+        let mut f_new = SVector::zeros();
+        if finite && (fixed || err <= 1.0) {
+            f_new = sys.rhs(t_new, &trial.y_new);
+            self.stats.rhs_evals = self.stats.rhs_evals.saturating_add(1);
+            if !all_finite(&f_new) {
+                finite = false;
+                err = f64::INFINITY;
+            } else if !fixed {
+                self.watch_non_stiffness(h);
+            }
+        }
+        Attempt {
+            y_new: trial.y_new,
+            f_new,
+            err,
+            finite,
+            data: StepData::Rodas(trial.dense),
+        }
+    }
+
+    /// One trial step of size `h` ending at `t_new` with the resolved
+    /// method (`target` is the end of the current stretch: `t_new` on the
+    /// last step before it).
     ///
     /// Dormand–Prince 5(4) evaluates `f(t_new, y_new)` in every attempt
-    /// (its 7th stage); DOP853 only once the error passes (or always in
-    /// fixed-step mode), and a non-finite `f(t_new, y_new)` then counts as a
-    /// non-finite trial.
+    /// (its 7th stage); DOP853 and RODAS only once the error passes (or
+    /// always in fixed-step mode), and a non-finite `f(t_new, y_new)` then
+    /// counts as a non-finite trial.
     fn attempt<S: OdeSystem<N> + ?Sized>(
         &mut self,
         sys: &mut S,
         h: f64,
         t_new: f64,
+        target: f64,
         fixed: bool,
     ) -> Attempt<N> {
         match self.method {
+            Method::Rodas => self.attempt_rodas(sys, h, t_new, target, fixed),
             Method::Dop853 => {
                 let trial =
                     dop853::trial_step(sys, self.t, &self.y, &self.f, h, t_new, &mut self.stats);
@@ -500,7 +604,7 @@ impl<const N: usize> Dopri5<N> {
                 return self.underflow(h);
             }
             let t_new = if last { target } else { self.t + h };
-            let attempt = self.attempt(sys, h, t_new, fixed);
+            let attempt = self.attempt(sys, h, t_new, target, fixed);
             let finite = attempt.finite;
             if fixed {
                 if !finite {
@@ -534,7 +638,13 @@ impl<const N: usize> Dopri5<N> {
             let trial_y_new = attempt.y_new;
             let trial_f_new = attempt.f_new;
 
+            // The Jacobian belonged to the step's start.
+            self.jac = None;
             let (mut dense, pending) = match &attempt.data {
+                StepData::Rodas(k) => (
+                    DenseOutput::rodas(self.t, t_new, h, &self.y, &trial_y_new, k),
+                    None,
+                ),
                 StepData::Dopri5(r5) => (
                     DenseOutput::new(
                         self.t,
@@ -646,8 +756,14 @@ impl<const N: usize> Dopri5<N> {
             };
             self.dense = Some(dense);
             if self.stiff_steps >= dop853::STIFF_STEPS && self.method == Method::Dop853 {
-                self.switch_to(Method::Dopri5);
+                self.switch_to(Method::Rodas);
                 self.stats.stiff_switches = self.stats.stiff_switches.saturating_add(1);
+            } else if self.method == Method::Rodas
+                && self.start_method != Method::Rodas
+                && self.non_stiff_steps >= dop853::STIFF_STEPS
+            {
+                self.switch_to(self.start_method);
+                self.stats.non_stiff_switches = self.stats.non_stiff_switches.saturating_add(1);
             }
 
             if let Some(term) = terminal {

@@ -1,9 +1,10 @@
-//! Which Runge–Kutta pair the integrator steps with.
+//! Which method (Runge–Kutta pair or Rosenbrock method) the integrator
+//! steps with.
 
 use core::fmt;
 use core::str::FromStr;
 
-/// The Runge–Kutta pair of the adaptive integrator ([`Options::method`](super::Options::method)).
+/// The method of the adaptive integrator ([`Options::method`](super::Options::method)).
 ///
 /// * [`Method::Dopri5`]: Dormand–Prince 5(4), 6 evaluations per step
 ///   attempt (FSAL), 4th-order dense output at no extra cost. Best at
@@ -28,6 +29,8 @@ pub enum Method {
     Dopri5,
     /// Dormand–Prince 8(5,3) (Hairer's `DOP853`).
     Dop853,
+    /// The Rosenbrock method RODAS 4(3) (Hairer's `rodas.f`).
+    Rodas,
 }
 
 /// [`Method::Auto`] takes [`Method::Dop853`] when the smallest relative
@@ -58,17 +61,18 @@ impl Method {
     }
 
     /// The name used in configuration files and the Python API
-    /// (`"auto"`, `"dopri5"`, `"dop853"`).
+    /// (`"auto"`, `"dopri5"`, `"dop853"`, `"rodas"`).
     pub fn name(self) -> &'static str {
         match self {
             Self::Auto => "auto",
             Self::Dopri5 => "dopri5",
             Self::Dop853 => "dop853",
+            Self::Rodas => "rodas",
         }
     }
 
     /// All methods, in the order of [`name`](Self::name)'s documentation.
-    pub const ALL: [Self; 3] = [Self::Auto, Self::Dopri5, Self::Dop853];
+    pub const ALL: [Self; 4] = [Self::Auto, Self::Dopri5, Self::Dop853, Self::Rodas];
 }
 
 impl fmt::Display for Method {
@@ -83,7 +87,7 @@ pub struct UnknownMethod;
 
 impl fmt::Display for UnknownMethod {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str("unknown method (expected \"auto\", \"dopri5\" or \"dop853\")")
+        f.write_str("unknown method (expected \"auto\", \"dopri5\", \"dop853\" or \"rodas\")")
     }
 }
 
@@ -115,6 +119,7 @@ mod tests {
         assert_eq!(Method::Auto.resolve(1e-6), Method::Dopri5);
         assert_eq!(Method::Dopri5.resolve(1e-12), Method::Dopri5);
         assert_eq!(Method::Dop853.resolve(1e-3), Method::Dop853);
+        assert_eq!(Method::Rodas.resolve(1e-12), Method::Rodas);
     }
 
     #[test]
@@ -124,6 +129,7 @@ mod tests {
             assert_eq!(m.to_string(), m.name());
         }
         assert_eq!(" DOP853 ".parse::<Method>(), Ok(Method::Dop853));
+        assert_eq!("Rodas".parse::<Method>(), Ok(Method::Rodas));
         assert_eq!("rk45".parse::<Method>(), Err(UnknownMethod));
     }
 }

@@ -2,10 +2,13 @@
 //! Dormand–Prince 8(5,3) as [`Method::Dop853`]) with dense output, hard stop
 //! times and events.
 //!
-//! DOP853 (Hairer's `dop853.f`, see `dop853.rs`) runs behind the same
-//! stepping interface: the same hard stops, events, observer and errors;
-//! only the stages, the error norm, the controller's exponent (1/8) and the
-//! interpolant (order 7) differ.
+//! DOP853 (Hairer's `dop853.f`, see `dop853.rs`) and the Rosenbrock method
+//! RODAS (Hairer's `rodas.f`, see `rodas.rs`, [`Method::Rodas`], for stiff
+//! stretches) run behind the same stepping interface: the same hard stops,
+//! events, observer and errors; only the stages, the error norm, the
+//! controller's exponent (1/8, 1/4) and the interpolant (order 7, 3)
+//! differ. RODAS also needs the Jacobian `∂f/∂y`
+//! ([`OdeSystem::jacobian`], forward differences by default).
 //!
 //! Method: explicit Runge–Kutta pair of Dormand and Prince (1980), orders 5
 //! (propagated, "local extrapolation") and 4 (embedded error estimate),
@@ -49,12 +52,15 @@ mod error;
 mod events;
 mod grid;
 mod integrator;
+mod jacobian;
+mod lu;
 mod method;
 mod options;
+mod rodas;
 mod stats;
 mod step_size;
 
-use nalgebra::SVector;
+use nalgebra::{SMatrix, SVector};
 
 pub use dense::{DenseOrder, DenseOutput};
 pub use error::{NonFiniteKind, OdeError};
@@ -74,6 +80,16 @@ pub use stats::Stats;
 pub trait OdeSystem<const N: usize> {
     /// Evaluates `f(t, y)`.
     fn rhs(&mut self, t: f64, y: &SVector<f64, N>) -> SVector<f64, N>;
+
+    /// The Jacobian `J = ∂f/∂y (t, y)`, if the system knows it in closed
+    /// form; `None` (the default) makes [`Method::Rodas`] form it by forward
+    /// differences, `J e_j ≈ (f(t, y + δ_j e_j) − f(t, y))/δ_j` with
+    /// `δ_j = sqrt(ε·max(1e-5, |y_j|))` (`N` evaluations of `f`). The
+    /// explicit pairs never ask for it.
+    fn jacobian(&mut self, t: f64, y: &SVector<f64, N>) -> Option<SMatrix<f64, N, N>> {
+        let _ = (t, y);
+        None
+    }
 }
 
 impl<const N: usize, F> OdeSystem<N> for F

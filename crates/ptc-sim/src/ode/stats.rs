@@ -10,6 +10,12 @@
 /// With DOP853 an attempt costs 11, an accepted step (or an attempt whose
 /// error passed) 1 more for `f(t_new, y_new)`, and a 7th-order dense output 3
 /// more (`dense_evals`).
+///
+/// With RODAS an attempt costs 5 evaluations and one LU factorisation, an
+/// accepted step 1 more for `f(t_new, y_new)`, and every step that starts
+/// from a new point one Jacobian (`jacobian_evals`; by forward differences
+/// `N + 1` evaluations, counted in both `rhs_evals` and
+/// `jacobian_rhs_evals`).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Stats {
     /// Number of evaluations of the right-hand side `f(t, y)`.
@@ -30,10 +36,21 @@ pub struct Stats {
     /// themselves (DOP853's three extra stages per interpolant built; 0 for
     /// Dormand–Prince 5(4)).
     pub dense_evals: usize,
-    /// Switches from DOP853 to Dormand–Prince 5(4) on detected stiffness
+    /// Switches from DOP853 to RODAS on detected stiffness
     /// ([`Method::Auto`](super::Method::Auto) only; each restart begins with
     /// DOP853 again).
     pub stiff_switches: usize,
+    /// Jacobians `∂f/∂y` (with `∂f/∂t`) formed by RODAS, one per step that
+    /// starts from a new point.
+    pub jacobian_evals: usize,
+    /// Right-hand-side evaluations spent on finite-difference Jacobians and
+    /// time derivatives (included in `rhs_evals`).
+    pub jacobian_rhs_evals: usize,
+    /// LU factorisations of RODAS' `I/(hγ) − J`, one per step attempt.
+    pub lu_decompositions: usize,
+    /// Switches from RODAS back to the explicit pair on detected
+    /// non-stiffness ([`Method::Auto`](super::Method::Auto) only).
+    pub non_stiff_switches: usize,
     /// Number of evaluations of event functions `g(t, y)`.
     pub event_evals: usize,
 }

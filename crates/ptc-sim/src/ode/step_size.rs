@@ -49,12 +49,18 @@ const ERR_ACC_FLOOR_ROOT: f64 = 0.398_107_170_553_497_3;
 /// `(1e-2)^(1/8) = 10^(−1/4)`: the same floor as an eighth root (DOP853).
 const ERR_ACC_FLOOR_ROOT8: f64 = 0.562_341_325_190_349_1;
 
+/// `(1e-2)^(1/4) = 10^(−1/2)`: the same floor as a fourth root (RODAS).
+const ERR_ACC_FLOOR_ROOT4: f64 = 0.316_227_766_016_837_9;
+
 /// The exponents of the controller for a pair whose error norm behaves as
-/// `O(h^(1/q))`: `q = 1/5` for Dormand–Prince 5(4), `q = 1/8` for DOP853
-/// (Hairer: `expo1 = 1/5 − 0.75·beta` in `DOPRI5`, `1/8 − 0.2·beta` in
-/// `DOP853`).
+/// `O(h^(1/q))`: `q = 1/5` for Dormand–Prince 5(4), `q = 1/8` for DOP853,
+/// `q = 1/4` for RODAS (Hairer: `expo1 = 1/5 − 0.75·beta` in `DOPRI5`,
+/// `1/8 − 0.2·beta` in `DOP853`; `rodas.f` uses `1/4` without `beta`, and
+/// the weight 0.75 of `DOPRI5` is taken for a nonzero `beta`).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) enum ErrorOrder {
+    /// Error `O(h⁴)`, `q = 1/4`.
+    Four,
     /// Error `O(h⁵)`, `q = 1/5`.
     Five,
     /// Error `O(h⁸)`, `q = 1/8`.
@@ -65,6 +71,7 @@ impl ErrorOrder {
     /// `q`.
     pub(crate) fn q(self) -> f64 {
         match self {
+            Self::Four => 0.25,
             Self::Five => 0.2,
             Self::Eight => 0.125,
         }
@@ -73,7 +80,7 @@ impl ErrorOrder {
     /// The weight of `beta` in `expo1 = q − weight·beta`.
     fn beta_weight(self) -> f64 {
         match self {
-            Self::Five => 0.75,
+            Self::Four | Self::Five => 0.75,
             Self::Eight => 0.2,
         }
     }
@@ -81,6 +88,7 @@ impl ErrorOrder {
     /// `(1e-2)^q`.
     fn floor_root(self) -> f64 {
         match self {
+            Self::Four => ERR_ACC_FLOOR_ROOT4,
             Self::Five => ERR_ACC_FLOOR_ROOT,
             Self::Eight => ERR_ACC_FLOOR_ROOT8,
         }
@@ -268,6 +276,15 @@ mod tests {
         let z = SVector::<f64, 2>::zeros();
         assert_eq!(error_norm(&z, &z, &z, &z, &rtol), 0.0);
         assert_eq!(error_norm(&e, &z, &z, &z, &rtol), f64::INFINITY);
+    }
+
+    /// The floors are `(1e-2)^q`.
+    #[test]
+    fn floor_roots_are_powers_of_the_floor() {
+        for o in [ErrorOrder::Four, ErrorOrder::Five, ErrorOrder::Eight] {
+            let want = 1e-2_f64.powf(o.q());
+            assert!((o.floor_root() - want).abs() < 1e-15, "{o:?}");
+        }
     }
 
     #[test]
