@@ -68,8 +68,7 @@ impl<const N: usize> Attempt<N> {
 /// `y ∈ ℝᴺ`, forward in time; with [`Options::method`] =
 /// [`Method::Dop853`] (or [`Method::Auto`] at a tight tolerance) it steps
 /// with Dormand–Prince 8(5,3) (`DOP853`) instead, with [`Method::Rodas`]
-/// (or [`Method::Auto`] on a stiff stretch) with the Rosenbrock method
-/// RODAS, behind the same interface.
+/// with the Rosenbrock method RODAS, behind the same interface.
 ///
 /// The integrator owns the current state `(t, y)`, the FSAL derivative
 /// `f(t, y)`, the proposed next step size, the step-size controller history and the
@@ -87,8 +86,7 @@ pub struct Dopri5<const N: usize> {
     /// The pair each (re)start begins with (`options.method` resolved).
     start_method: Method,
     /// Hairer's stiffness counters of DOP853 under [`Method::Auto`]:
-    /// stiff steps, and non-stiff steps in a row (under RODAS: steps in a
-    /// row that DOP853 could take stably).
+    /// stiff steps, and non-stiff steps in a row.
     stiff_steps: u32,
     non_stiff_steps: u32,
     /// RODAS' `∂f/∂y`, `∂f/∂t` at the current `(t, y)`, once formed.
@@ -346,8 +344,11 @@ impl<const N: usize> Dopri5<N> {
     /// Under [`Method::Auto`], Hairer's stiffness test on a DOP853 step
     /// whose error passed: `|hλ| > 6.1` counts as stiff, 6 non-stiff steps
     /// in a row clear the count, and 15 stiff steps make the integrator
-    /// switch to RODAS, whose step is not bounded by stability (until it
-    /// finds the problem non-stiff again, or the next restart).
+    /// switch to Dormand–Prince 5(4) (its cost at the stability limit is
+    /// lower: 6 evaluations for `|hλ| ≈ 3.3` against 12 for `6.1`, and its
+    /// rejected steps are cheaper) until the next restart. (Not to RODAS:
+    /// on the paper's closed loops its steps past convergence are limited
+    /// by accuracy, not stability, and cost more; see [`Method`].)
     fn watch_stiffness(&mut self, h: f64, trial: &dop853::Trial<N>, k13: &SVector<f64, N>) {
         if self.options.method != Method::Auto {
             return;
@@ -363,26 +364,6 @@ impl<const N: usize> Dopri5<N> {
                     self.stiff_steps = 0;
                 }
             }
-        }
-    }
-
-    /// Under [`Method::Auto`], on an accepted RODAS step: a step that
-    /// DOP853 could take stably (`h·‖J‖∞ ≤ 6.1`; `‖J‖∞` bounds the
-    /// spectral radius) counts as non-stiff, any other clears the count.
-    fn watch_non_stiffness(&mut self, h: f64) {
-        if self.options.method != Method::Auto {
-            return;
-        }
-        let norm = self.jac.as_ref().map_or(f64::INFINITY, |d| {
-            d.dfdy
-                .row_iter()
-                .map(|r| r.iter().map(|v| v.abs()).sum::<f64>())
-                .fold(0.0, f64::max)
-        });
-        if h * norm <= dop853::STIFF_H_LAMBDA {
-            self.non_stiff_steps = self.non_stiff_steps.saturating_add(1);
-        } else {
-            self.non_stiff_steps = 0;
         }
     }
 
@@ -427,8 +408,6 @@ impl<const N: usize> Dopri5<N> {
             if !all_finite(&f_new) {
                 finite = false;
                 err = f64::INFINITY;
-            } else if !fixed {
-                self.watch_non_stiffness(h);
             }
         }
         Attempt {
@@ -756,14 +735,8 @@ impl<const N: usize> Dopri5<N> {
             };
             self.dense = Some(dense);
             if self.stiff_steps >= dop853::STIFF_STEPS && self.method == Method::Dop853 {
-                self.switch_to(Method::Rodas);
+                self.switch_to(Method::Dopri5);
                 self.stats.stiff_switches = self.stats.stiff_switches.saturating_add(1);
-            } else if self.method == Method::Rodas
-                && self.start_method != Method::Rodas
-                && self.non_stiff_steps >= dop853::STIFF_STEPS
-            {
-                self.switch_to(self.start_method);
-                self.stats.non_stiff_switches = self.stats.non_stiff_switches.saturating_add(1);
             }
 
             if let Some(term) = terminal {

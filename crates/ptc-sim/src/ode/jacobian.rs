@@ -94,7 +94,8 @@ mod tests {
     /// `|f''| δ / 2` plus rounding `ε |f| / δ`), hence the `1e-7` bound.
     #[test]
     fn forward_differences_match_the_analytic_derivatives() {
-        let mut f = |t: f64, y: &SVector<f64, 2>| SVector::<f64, 2>::new(y[0] * y[1] + t * t, y[0].sin());
+        let mut f =
+            |t: f64, y: &SVector<f64, 2>| SVector::<f64, 2>::new(y[0] * y[1] + t * t, y[0].sin());
         let (t, y) = (1.5, SVector::<f64, 2>::new(0.7, -2.0));
         let f0 = f(t, &y);
         let mut stats = Stats::default();

@@ -61,7 +61,9 @@ impl<const N: usize> Lu<N> {
                 }
             }
         }
-        lu.iter().all(|v| v.is_finite()).then_some(Self { lu, perm })
+        lu.iter()
+            .all(|v| v.is_finite())
+            .then_some(Self { lu, perm })
     }
 
     /// `x` with `A x = b`: the permutation, forward substitution with `L`,

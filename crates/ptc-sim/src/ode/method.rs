@@ -14,11 +14,25 @@ use core::str::FromStr;
 ///   evaluations per step attempt plus 1 (FSAL) per accepted step, a 7th-order
 ///   dense output for 3 more evaluations per step that needs it. Best at tight
 ///   tolerances on smooth stretches: its error falls as `h⁸`.
+/// * [`Method::Rodas`]: the Rosenbrock method RODAS of Hairer and Wanner
+///   (order 4(3), L-stable, stiffly accurate), 5 evaluations and one LU
+///   factorisation of `I/(hγ) − J` per step attempt, plus 1 evaluation per
+///   accepted step and one Jacobian per step (`N + 1` evaluations by
+///   forward differences); 3rd-order dense output at no extra cost. Best on
+///   stiff problems whose solution is smooth at the tolerance asked for
+///   (its step is not bounded by stability). On the paper's closed loops
+///   at rtol 1e-10 it costs 2–50× the evaluations of the explicit pairs:
+///   its order is low for the smooth stretches, and past convergence,
+///   where the law is stiff, its steps are limited by accuracy (the state
+///   sits at the atol level while the gain `κ(t)` varies on the time scale
+///   `Tc − t`), not by stability, so it takes about as many steps as
+///   Dormand–Prince 5(4) at its stability limit (docs/method.md §7).
 /// * [`Method::Auto`]: [`Method::Dop853`] if the relative tolerance is below
 ///   [`AUTO_DOP853_BELOW`], [`Method::Dopri5`] otherwise
 ///   ([`resolve`](Self::resolve)); starting with DOP853 it switches to
 ///   Dormand–Prince 5(4) when Hairer's stiffness test fires (15 steps at the
-///   stability limit, `|hλ| > 6.1`), until the next restart.
+///   stability limit, `|hλ| > 6.1`), until the next restart. It never picks
+///   RODAS, for the reason above.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum Method {
     /// Pick by tolerance (see [`resolve`](Self::resolve)).

@@ -166,7 +166,11 @@ mod tests {
             let mut stats = Stats::default();
             let tr = trial_step(&mut f, 0.0, &y, &f0, &d, 1.0, 1.0, &mut stats).unwrap();
             let exact = lambda.exp();
-            assert!((tr.y_new[0] - exact).abs() < bound, "{lambda}: {}", tr.y_new[0]);
+            assert!(
+                (tr.y_new[0] - exact).abs() < bound,
+                "{lambda}: {}",
+                tr.y_new[0]
+            );
             assert_eq!(stats.rhs_evals, 5);
         }
     }

@@ -36,7 +36,7 @@ pub struct Stats {
     /// themselves (DOP853's three extra stages per interpolant built; 0 for
     /// Dormand–Prince 5(4)).
     pub dense_evals: usize,
-    /// Switches from DOP853 to RODAS on detected stiffness
+    /// Switches from DOP853 to Dormand–Prince 5(4) on detected stiffness
     /// ([`Method::Auto`](super::Method::Auto) only; each restart begins with
     /// DOP853 again).
     pub stiff_switches: usize,
@@ -48,9 +48,6 @@ pub struct Stats {
     pub jacobian_rhs_evals: usize,
     /// LU factorisations of RODAS' `I/(hγ) − J`, one per step attempt.
     pub lu_decompositions: usize,
-    /// Switches from RODAS back to the explicit pair on detected
-    /// non-stiffness ([`Method::Auto`](super::Method::Auto) only).
-    pub non_stiff_switches: usize,
     /// Number of evaluations of event functions `g(t, y)`.
     pub event_evals: usize,
 }

@@ -20,6 +20,7 @@ mod ode_dop853;
 mod ode_errors;
 mod ode_events;
 mod ode_order;
+mod ode_rodas;
 mod ode_stops;
 mod paper_claims;
 mod plants;
