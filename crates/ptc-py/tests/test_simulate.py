@@ -140,6 +140,9 @@ def test_method_selects_the_integrator_pair() -> None:
     assert runs["dop853"].stats["rhs_evals"] < runs["dopri5"].stats["rhs_evals"]
     assert runs["auto"].settling == runs["dop853"].settling
     assert runs["auto"].stats == runs["dop853"].stats
+    rodas = ptc.simulate(examples.linear(), LINEAR_X0[0], 12.0, method="rodas")
+    assert rodas.settling[1e-6] is not None
+    assert abs(rodas.settling[1e-6] - t8) <= 1e-10 * t8
     default = ptc.simulate(examples.linear(), LINEAR_X0[0], 12.0)
     assert default.stats == runs["auto"].stats
     # Looser than 1e-7: "auto" is Dormand-Prince 5(4).

@@ -31,8 +31,8 @@ pub struct SimSettings {
     pub h_max: Option<f64>,
     /// Largest number of steps.
     pub max_steps: Option<usize>,
-    /// The integrator's Runge–Kutta pair: `"auto"` (default), `"dopri5"`
-    /// or `"dop853"` ([`Method`]).
+    /// The integrator's method: `"auto"` (default), `"dopri5"`, `"dop853"`
+    /// or `"rodas"` ([`Method`]).
     pub method: Option<String>,
 }
 

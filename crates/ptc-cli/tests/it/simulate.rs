@@ -201,15 +201,15 @@ fn an_output_name_with_a_directory_part_is_rejected() {
     assert!(!out.exists());
 }
 
-/// `[sim] method` selects the integrator pair: both settle Ex:Linear at the
-/// same time (to 1e-10 relative), with different work; an unknown name is a
+/// `[sim] method` selects the integrator: all settle Ex:Linear at the same
+/// time (to 1e-10 relative), with different work; an unknown name is a
 /// one-line error naming the key.
 #[test]
 fn the_sim_method_key_selects_the_pair() {
     let d = tmp("method");
     let base = std::fs::read_to_string(repo_root().join("examples/config/linear.toml")).unwrap();
     let mut runs = Vec::new();
-    for m in ["dopri5", "dop853", "auto"] {
+    for m in ["dopri5", "dop853", "auto", "rodas"] {
         let p = write_cfg(
             &d,
             &format!("{m}.toml"),
@@ -228,10 +228,11 @@ fn the_sim_method_key_selects_the_pair() {
         let evals = j["stats"]["rhs_evals"].as_u64().unwrap();
         runs.push((t6, evals));
     }
-    let [(t5, n5), (t8, n8), (ta, na)] = runs[..] else {
+    let [(t5, n5), (t8, n8), (ta, na), (tr, _)] = runs[..] else {
         panic!("{runs:?}")
     };
     assert!((t5 - t8).abs() < 1e-10 * t5, "{t5} vs {t8}");
+    assert!((tr - t8).abs() < 1e-10 * t8, "rodas: {tr} vs {t8}");
     assert!(n8 < n5, "{n8} vs {n5}");
     // rtol = 1e-10: auto is DOP853.
     assert_eq!((ta, na), (t8, n8));

@@ -598,8 +598,8 @@ def _simulate(
     ``"non_finite_state"``, ``"control_overflow"``, ``"state_overflow"``; ``component`` 0-based or
     ``None``; ``x`` an array; ``message``), and ``None`` otherwise.
 
-    ``method``: ``"auto"``, ``"dopri5"`` or ``"dop853"`` (``ValueError``
-    naming ``method`` otherwise).
+    ``method``: ``"auto"``, ``"dopri5"``, ``"dop853"`` or ``"rodas"``
+    (``ValueError`` naming ``method`` otherwise).
     """
 
 def _sweep(

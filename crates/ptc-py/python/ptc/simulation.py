@@ -374,9 +374,12 @@ def simulate(
     * ``mode="continuous"``: the ideal (Filippov) simulator, adaptive
       Dormand-Prince with tolerances ``rtol``/``atol``, switch times hit
       exactly, sliding handled with the equivalent control. ``method``:
-      the Runge-Kutta pair, ``"auto"`` (the default: DOP853 when
+      the integrator, ``"auto"`` (the default: DOP853 when
       ``rtol < 5e-9``, so at the default tolerances, else Dormand-Prince
-      5(4)), ``"dopri5"`` or ``"dop853"`` (``ValueError`` otherwise).
+      5(4)), ``"dopri5"``, ``"dop853"`` or ``"rodas"`` (the Rosenbrock
+      method RODAS, for stiff problems with smooth solutions; it costs
+      more on the paper's examples, docs/method.md section 7.9)
+      (``ValueError`` otherwise).
       ``origin_cutoff``: once ``||x||_2 <= origin_cutoff`` (and the law can
       hold the origin) the state is set to 0 and held there.
     * ``mode="sampled"``: what firmware does; requires ``h`` (the control

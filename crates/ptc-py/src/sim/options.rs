@@ -27,8 +27,8 @@ pub fn run_options(
     }
 }
 
-/// The integrator pair named `name` (`"auto"`, `"dopri5"`, `"dop853"`);
-/// a `ValueError` naming `method` otherwise.
+/// The integrator named `name` (`"auto"`, `"dopri5"`, `"dop853"`,
+/// `"rodas"`); a `ValueError` naming `method` otherwise.
 pub fn method_of(name: &str) -> PyResult<Method> {
     name.parse::<Method>()
         .map_err(|e| value_err("method", format!("{e}, got {name:?}")))

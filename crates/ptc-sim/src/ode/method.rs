@@ -21,12 +21,12 @@ use core::str::FromStr;
 ///   forward differences); 3rd-order dense output at no extra cost. Best on
 ///   stiff problems whose solution is smooth at the tolerance asked for
 ///   (its step is not bounded by stability). On the paper's closed loops
-///   at rtol 1e-10 it costs 2–50× the evaluations of the explicit pairs:
+///   at rtol 1e-10 it costs 3–53× the evaluations of [`Method::Auto`]:
 ///   its order is low for the smooth stretches, and past convergence,
 ///   where the law is stiff, its steps are limited by accuracy (the state
 ///   sits at the atol level while the gain `κ(t)` varies on the time scale
 ///   `Tc − t`), not by stability, so it takes about as many steps as
-///   Dormand–Prince 5(4) at its stability limit (docs/method.md §7).
+///   Dormand–Prince 5(4) at its stability limit (docs/method.md §7.9).
 /// * [`Method::Auto`]: [`Method::Dop853`] if the relative tolerance is below
 ///   [`AUTO_DOP853_BELOW`], [`Method::Dopri5`] otherwise
 ///   ([`resolve`](Self::resolve)); starting with DOP853 it switches to

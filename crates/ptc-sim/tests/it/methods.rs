@@ -147,3 +147,61 @@ fn basin_past_convergence_switches_on_stiffness() {
         assert_eq!(auto.settling_time(1e-6), d8.settling_time(1e-6));
     }
 }
+
+/// The paper's examples under RODAS (hard stops at the law switch, the
+/// settle events, the step-size collapse before `Tc` on Ex:Linear, the
+/// Filippov sliding of Ex:Polyakov's sign law): its settling times against
+/// the default run's (`Method::Auto`) and against the rtol-1e-13 DOP853
+/// reference. Measured: within 1.3e-12 relative of the default on
+/// Ex:Linear and Ex:Polyakov; on Ex:Basin1 within 2e-9 at 1e-3, and at the
+/// 1e-6 crossing, where atol dominates and the default itself is off the
+/// reference by up to 1.6e-8 (`basin_under_both_pairs`), within 8.6e-9 of
+/// the reference (up to 2e-8 from the default).
+#[test]
+fn paper_examples_under_rodas() {
+    fn compare<C, D, const N: usize>(
+        what: &str,
+        ctrl: &C,
+        dist: &D,
+        x0: [f64; N],
+        t_end: f64,
+        cutoff: Option<f64>,
+        against_reference: bool,
+    ) where
+        C: SwitchingController<f64, N>,
+        D: Disturbance,
+    {
+        let default = run(ctrl, dist, x0, t_end, cutoff, Method::Auto, 1e-10);
+        let rodas = run(ctrl, dist, x0, t_end, cutoff, Method::Rodas, 1e-10);
+        let reference = run(ctrl, dist, x0, t_end, cutoff, Method::Dop853, 1e-13);
+        let (d3, d6) = (rel(rodas.0, default.0), rel(rodas.1, default.1));
+        let r6 = rel(rodas.1, reference.1);
+        eprintln!(
+            "{what} {x0:?} rodas: t3 rel diff {d3:.1e}, t6 rel diff {d6:.1e} (to the reference {r6:.1e}), evals {} vs {}",
+            rodas.2, default.2
+        );
+        assert!(d3 < 1e-8, "{what} {x0:?}: {d3:e}");
+        if against_reference {
+            assert!(r6 < 2e-8, "{what} {x0:?}: {r6:e}");
+        } else {
+            assert!(d6 < 1e-8, "{what} {x0:?}: {d6:e}");
+        }
+    }
+    let lin = examples::linear::<f64>().unwrap();
+    let zero = BuiltinDisturbance::Zero;
+    for x0 in [LINEAR_X0[0], LINEAR_X0[1]] {
+        compare("linear", &lin, &zero, x0, 12.0, None, false);
+    }
+    let red = examples::polyakov::<f64>().unwrap();
+    let aut = examples::polyakov_autonomous::<f64>().unwrap();
+    for x0 in POLYAKOV_X0 {
+        compare("polyakov redesigned", &red, &sine(), x0, 12.0, None, false);
+        compare("polyakov autonomous", &aut, &sine(), x0, 12.0, None, false);
+    }
+    let red = examples::basin::<f64>().unwrap();
+    let aut = examples::basin_autonomous::<f64>().unwrap();
+    for x0 in BASIN_X0 {
+        compare("basin redesigned", &red, &zero, x0, 70.0, Some(1e-12), true);
+        compare("basin autonomous", &aut, &zero, x0, 70.0, Some(1e-12), true);
+    }
+}
