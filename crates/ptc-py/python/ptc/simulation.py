@@ -598,10 +598,12 @@ def simulate(
         paper's law); ``"implicit"`` holds the control that solves
         ``u = C(t_k + theta h, Phi x_k + Gamma u)``, which converges where the
         explicit loop diverges near ``Tc`` (docs/sampled.md).
-    method : {"auto", "dopri5", "dop853"}, default "auto"
-        The Runge-Kutta pair of the continuous simulator (``"auto"``: DOP853
-        when ``rtol < 5e-9``, so at the default tolerances, else
-        Dormand-Prince 5(4)).
+    method : {"auto", "dopri5", "dop853", "rodas"}, default "auto"
+        The integrator of the continuous simulator (``"auto"``: DOP853 when
+        ``rtol < 5e-9``, so at the default tolerances, else Dormand-Prince
+        5(4); ``"rodas"``: the Rosenbrock method RODAS, for stiff problems
+        with smooth solutions, which costs more on the paper's examples,
+        docs/method.md section 7.9).
     plant : ptc.plants.PlantModel, optional
         The plant to drive (default: the chain of integrators).
     reference : Reference or callable, optional

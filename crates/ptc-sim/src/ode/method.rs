@@ -1,9 +1,10 @@
-//! Which Runge–Kutta pair the integrator steps with.
+//! Which method (Runge–Kutta pair or Rosenbrock method) the integrator
+//! steps with.
 
 use core::fmt;
 use core::str::FromStr;
 
-/// The Runge–Kutta pair of the adaptive integrator ([`Options::method`](super::Options::method)).
+/// The method of the adaptive integrator ([`Options::method`](super::Options::method)).
 ///
 /// * [`Method::Dopri5`]: Dormand–Prince 5(4), 6 evaluations per step
 ///   attempt (FSAL), 4th-order dense output at no extra cost. Best at
@@ -13,11 +14,25 @@ use core::str::FromStr;
 ///   evaluations per step attempt plus 1 (FSAL) per accepted step, a 7th-order
 ///   dense output for 3 more evaluations per step that needs it. Best at tight
 ///   tolerances on smooth stretches: its error falls as `h⁸`.
+/// * [`Method::Rodas`]: the Rosenbrock method RODAS of Hairer and Wanner
+///   (order 4(3), L-stable, stiffly accurate), 5 evaluations and one LU
+///   factorisation of `I/(hγ) − J` per step attempt, plus 1 evaluation per
+///   accepted step and one Jacobian per step (`N + 1` evaluations by
+///   forward differences); 3rd-order dense output at no extra cost. Best on
+///   stiff problems whose solution is smooth at the tolerance asked for
+///   (its step is not bounded by stability). On the paper's closed loops
+///   at rtol 1e-10 it costs 3–53× the evaluations of [`Method::Auto`]:
+///   its order is low for the smooth stretches, and past convergence,
+///   where the law is stiff, its steps are limited by accuracy (the state
+///   sits at the atol level while the gain `κ(t)` varies on the time scale
+///   `Tc − t`), not by stability, so it takes about as many steps as
+///   Dormand–Prince 5(4) at its stability limit (docs/method.md §7.9).
 /// * [`Method::Auto`]: [`Method::Dop853`] if the relative tolerance is below
 ///   [`AUTO_DOP853_BELOW`], [`Method::Dopri5`] otherwise
 ///   ([`resolve`](Self::resolve)); starting with DOP853 it switches to
 ///   Dormand–Prince 5(4) when Hairer's stiffness test fires (15 steps at the
-///   stability limit, `|hλ| > 6.1`), until the next restart.
+///   stability limit, `|hλ| > 6.1`), until the next restart. It never picks
+///   RODAS, for the reason above.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum Method {
     /// Pick by tolerance (see [`resolve`](Self::resolve)).
@@ -28,6 +43,8 @@ pub enum Method {
     Dopri5,
     /// Dormand–Prince 8(5,3) (Hairer's `DOP853`).
     Dop853,
+    /// The Rosenbrock method RODAS 4(3) (Hairer's `rodas.f`).
+    Rodas,
 }
 
 /// [`Method::Auto`] takes [`Method::Dop853`] when the smallest relative
@@ -58,17 +75,18 @@ impl Method {
     }
 
     /// The name used in configuration files and the Python API
-    /// (`"auto"`, `"dopri5"`, `"dop853"`).
+    /// (`"auto"`, `"dopri5"`, `"dop853"`, `"rodas"`).
     pub fn name(self) -> &'static str {
         match self {
             Self::Auto => "auto",
             Self::Dopri5 => "dopri5",
             Self::Dop853 => "dop853",
+            Self::Rodas => "rodas",
         }
     }
 
     /// All methods, in the order of [`name`](Self::name)'s documentation.
-    pub const ALL: [Self; 3] = [Self::Auto, Self::Dopri5, Self::Dop853];
+    pub const ALL: [Self; 4] = [Self::Auto, Self::Dopri5, Self::Dop853, Self::Rodas];
 }
 
 impl fmt::Display for Method {
@@ -83,7 +101,7 @@ pub struct UnknownMethod;
 
 impl fmt::Display for UnknownMethod {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str("unknown method (expected \"auto\", \"dopri5\" or \"dop853\")")
+        f.write_str("unknown method (expected \"auto\", \"dopri5\", \"dop853\" or \"rodas\")")
     }
 }
 
@@ -115,6 +133,7 @@ mod tests {
         assert_eq!(Method::Auto.resolve(1e-6), Method::Dopri5);
         assert_eq!(Method::Dopri5.resolve(1e-12), Method::Dopri5);
         assert_eq!(Method::Dop853.resolve(1e-3), Method::Dop853);
+        assert_eq!(Method::Rodas.resolve(1e-12), Method::Rodas);
     }
 
     #[test]
@@ -124,6 +143,7 @@ mod tests {
             assert_eq!(m.to_string(), m.name());
         }
         assert_eq!(" DOP853 ".parse::<Method>(), Ok(Method::Dop853));
+        assert_eq!("Rodas".parse::<Method>(), Ok(Method::Rodas));
         assert_eq!("rk45".parse::<Method>(), Err(UnknownMethod));
     }
 }
