@@ -1233,17 +1233,162 @@ class Plant:
         chains: int = 1,
         max_condition: float | None = None,
     ) -> Plant:
-        """TBD"""
+        """Build the normal-form plant ``x_i' = x_{i+1}``, ``x_n' = f(t, x) + g(t, x)(u + delta)``.
+
+        With ``chains = m >= 2``, the plant is ``m`` chains of order ``n``
+        (the state chain-major, of length ``m n``) with
+        ``y^(n) = f(t, x) + G(t, x) u + delta``; the feedback is
+        ``u = G^-1 (v - f)`` (docs/method.md §9.4).
+
+        Parameters
+        ----------
+        f, g : callable
+            Python callables ``(t, x) -> float`` (one chain), or ``f`` returning
+            ``m`` values and ``g`` an ``(m, m)`` array (``m`` chains).
+        g_min : float
+            The declared lower bound ``g_min > 0`` of ``|g|`` (of
+            ``1/|G^-1|_1`` for several chains).
+        n : int
+            The order of each chain.
+        chains : int, default 1
+            The number ``m`` of chains.
+        max_condition : float, optional
+            The largest accepted ``cond_1(G)`` (default ``2**42``).
+
+        Returns
+        -------
+        Plant
+            The plant.
+
+        Raises
+        ------
+        TypeError
+            If ``f`` or ``g`` is not callable, naming it.
+        ValueError
+            If ``g_min`` is not positive and finite (naming ``g_min``), or ``n``,
+            ``chains`` or ``max_condition`` is out of range.
+
+        Examples
+        --------
+        >>> from ptc import _ptc
+        >>> p = _ptc.Plant.normal_form(lambda t, x: 0.0, lambda t, x: 2.0, 0.5, 2)
+        >>> p.kind
+        'normal_form'
+        """
     def dynamics(
         self, t: float, x: Sequence[float], u: Sequence[float], delta: float = 0.0
     ) -> npt.NDArray[np.float64]:
-        """TBD"""
+        """Evaluate the plant's own dynamics ``x' = F(t, x, u, delta)``.
+
+        Parameters
+        ----------
+        t : float
+            The time.
+        x : list of float
+            The plant's state.
+        u : list of float
+            The plant's input, one value per chain.
+        delta : float, default 0.0
+            The matched disturbance.
+
+        Returns
+        -------
+        numpy.ndarray
+            ``x'``.
+
+        Raises
+        ------
+        ValueError
+            For a state or input of the wrong length.
+
+        Examples
+        --------
+        >>> from ptc import _ptc
+        >>> p = _ptc.Plant.linear([[0.0, 1.0], [0.0, 0.0]], [0.0, 2.0])
+        >>> p.dynamics(0.0, [1.0, 2.0], [3.0])
+        array([2., 6.])
+        """
     def to_chain(self, t: float, x: Sequence[float]) -> npt.NDArray[np.float64]:
-        """TBD"""
+        """Map the plant state ``x`` to the chain coordinates ``z = Z(t, x)``.
+
+        Parameters
+        ----------
+        t : float
+            The time.
+        x : list of float
+            The plant's state.
+
+        Returns
+        -------
+        numpy.ndarray
+            ``z``, chain-major for several chains.
+
+        Raises
+        ------
+        ValueError
+            For a state of the wrong length.
+
+        Examples
+        --------
+        >>> from ptc import _ptc
+        >>> p = _ptc.Plant.linear([[0.0, 1.0], [0.0, 0.0]], [0.0, 2.0])
+        >>> p.to_chain(0.0, [1.0, 2.0])
+        array([0.5, 1. ])
+        """
     def feedback(self, t: float, x: Sequence[float], v: Sequence[float]) -> npt.NDArray[np.float64]:
-        """TBD"""
+        """Compute the plant inputs ``u = U(t, x, v)`` that make the chains' inputs ``v``.
+
+        Parameters
+        ----------
+        t : float
+            The time.
+        x : list of float
+            The plant's state.
+        v : list of float
+            The chain controllers' outputs, one per chain.
+
+        Returns
+        -------
+        numpy.ndarray
+            ``u``, one value per chain.
+
+        Raises
+        ------
+        RuntimeError
+            Where the feedback is undefined (``|g| < g_min``, a singular
+            decoupling matrix).
+
+        Examples
+        --------
+        >>> from ptc import _ptc
+        >>> p = _ptc.Plant.linear([[0.0, 1.0], [0.0, 0.0]], [0.0, 2.0])
+        >>> p.feedback(0.0, [1.0, 2.0], [4.0])
+        array([4.])
+        """
     def reference_scale(self, n: int) -> float:
-        """TBD"""
+        """Return the factor ``s`` with which a reference on ``x_1`` enters the chain, ``z_1 = s x_1``.
+
+        Parameters
+        ----------
+        n : int
+            The order of the chains.
+
+        Returns
+        -------
+        float
+            ``s``: 1 but for a linear plant.
+
+        Raises
+        ------
+        ValueError
+            When ``x_1`` is not a flat output.
+
+        Examples
+        --------
+        >>> from ptc import _ptc
+        >>> _ptc.Plant.chain().reference_scale(2)
+        1.0
+        """
     @property
     def kind(self) -> str:
         """The plant's kind: ``"chain"``, ``"linear"``, ``"dc_motor"``, ``"pendulum"``, ``"two_link_arm"`` or ``"normal_form"``."""
@@ -1395,10 +1540,11 @@ def _simulate_plant(
     """
 
 def _check_sweep_memory(n: int, runs: int, thresholds: int, max_memory: int | str | None) -> None:
-    """Raises ``ValueError`` naming ``max_memory`` when a sweep of ``runs``
-    runs of order ``n`` with ``thresholds`` settling thresholds would need
-    more memory for its results than ``max_memory`` (bytes, or a size such as
-    ``"4GiB"``; ``None``: 2 GiB)."""
+    """Checks that a sweep of `runs` runs of order `n` with `thresholds`
+    settling thresholds fits in `max_memory`
+    ([`ptc_sim::dynamic::MemoryEstimate::sweep`]); a `ValueError` naming
+    `max_memory` otherwise.
+    """
 
 def _simulate(
     controller: PredefinedTimeController | AutonomousController,
@@ -1424,9 +1570,9 @@ def _simulate(
     defaults and passes every argument; the dict becomes a
     ``ptc.SimulationResult``).
 
-    A run with native laws and disturbance releases the GIL and checks for
-    signals (taking the GIL back briefly) at most every 50 ms: Ctrl-C
-    cancels it (``KeyboardInterrupt``).
+    A run with native laws and disturbance releases the GIL and goes on a
+    worker thread while the calling thread checks for signals every 50 ms:
+    Ctrl-C cancels it (``KeyboardInterrupt``).
 
     ``divergence_bound`` (sampled mode only; ``ValueError`` with
     ``mode="continuous"``, or when not ``> 0``): a sampled run stops as
@@ -1437,8 +1583,8 @@ def _simulate(
     ``"non_finite_state"``, ``"control_overflow"``, ``"state_overflow"``; ``component`` 0-based or
     ``None``; ``x`` an array; ``message``), and ``None`` otherwise.
 
-    ``method``: ``"auto"``, ``"dopri5"``, ``"dop853"`` or ``"rodas"``
-    (``ValueError`` naming ``method`` otherwise).
+    ``method``: ``"auto"``, ``"dopri5"`` or ``"dop853"`` (``ValueError``
+    naming ``method`` otherwise).
     """
 
 def _sweep(

@@ -278,8 +278,9 @@ class Linear(PlantModel):
 
 
 class NormalForm(PlantModel):
-    """``x_i' = x_{i+1}``, ``x_n' = f(t, x) + g(t, x) (u + delta)``: a
-    feedback-linearizable plant of order ``n`` given by Python callables; with
+    """A feedback-linearizable plant ``x_n' = f(t, x) + g(t, x) (u + delta)`` of Python callables.
+
+    ``x_i' = x_{i+1}`` for ``i < n``: the normal form of order ``n``; with
     ``chains = m >= 2``, the multivariable normal form of ``m`` chains.
 
     **Several chains.** The state is chain-major, ``x = (y_1, y_1', ...,
