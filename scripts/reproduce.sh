@@ -4,6 +4,7 @@
 # Installs what it needs on a fresh Debian machine with rustup: a TrueType
 # font for the figures' text (fonts-dejavu-core), only if missing.
 # Usage: scripts/reproduce.sh [OUT_DIR]   (default: out/)
+# The PNG figures are also copied to docs/figures/, where the README shows them.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 OUT="${1:-out}"
@@ -40,7 +41,11 @@ fi
 cargo build --release -p ptc-cli --bin ptc
 TARGET_DIR="${CARGO_TARGET_DIR:-target}"
 "$TARGET_DIR/release/ptc" reproduce --out "$OUT"
+# The README shows the PNG figures from docs/figures/: refresh those copies.
+mkdir -p docs/figures
+cp "$OUT"/fig_*.png docs/figures/
 echo
 echo "figures: $OUT/fig_linear.png, $OUT/fig_basin.png, $OUT/fig_polyakov.png (and .svg)"
 echo "table:   $OUT/summary.md   (machine-readable: $OUT/summary.json)"
 echo "plants:  $OUT/fig_dc_motor_linear.png, fig_dc_motor_basin, fig_pendulum, fig_two_link_arm; $OUT/plants.md"
+echo "copies:  docs/figures/fig_*.png (shown by the README)"

@@ -69,7 +69,7 @@ pub fn figure(
     let edata: Vec<&[f64]> = errors.iter().map(|e| e.y.as_slice()).collect();
     let panels = vec![
         Panel {
-            title: format!("{title}: plant state"),
+            title: "plant state".into(),
             y_label: "x".into(),
             series: series(&s.x, s.n, &xl),
             scale: Scale::Linear,
@@ -77,7 +77,7 @@ pub fn figure(
             t_range,
         },
         Panel {
-            title: format!("{title}: plant input"),
+            title: "plant input".into(),
             y_label: "u".into(),
             series: series(&s.u, s.m, &ul),
             scale: Scale::Linear,
@@ -85,7 +85,7 @@ pub fn figure(
             t_range,
         },
         Panel {
-            title: format!("{title}: tracking error x - x_r (symlog)"),
+            title: "tracking error x - x_r (symlog)".into(),
             y_label: "error".into(),
             scale: Scale::symlog_for(&edata, 13.0, 1e-13),
             series: errors,

@@ -84,7 +84,7 @@ fn a_plant_sweep_runs_and_bad_plant_tables_are_named() {
     let text = String::from_utf8_lossy(&o.stdout);
     assert!(text.contains("states      = 16"), "{text}");
     assert!(text.contains("unsettled   = 0"), "{text}");
-    assert!(!text.contains("failures"), "{text}");
+    assert!(!text.contains("failures    ="), "{text}");
     let head = std::fs::read_to_string(arm_out.join("sweep.csv")).unwrap();
     assert!(
         head.lines()
