@@ -145,7 +145,7 @@ def test_bound_errors_x0_beyond_and_continuous_mode() -> None:
 
 
 def test_divergence_is_a_frozen_picklable_value() -> None:
-    assert "Divergence" in ptc.__all__ and ptc.Divergence is ptc.simulation.Divergence
+    assert "Divergence" in ptc.__all__ and ptc.Divergence is ptc.divergence.Divergence
     r = sampled(examples.polyakov_autonomous(), POLYAKOV_X0, 1.0)
     d = r.divergence
     assert d is not None

@@ -34,7 +34,11 @@ MODULES = [
     "ptc.plants",
     "ptc.plotting",
     "ptc.references",
+    "ptc.divergence",
     "ptc.simulation",
+    "ptc.sweep_result",
+    "ptc.sweeps",
+    "ptc.trajectory",
     "ptc.worst_case",
 ]
 

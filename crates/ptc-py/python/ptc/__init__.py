@@ -59,9 +59,13 @@ from ._ptc import (
     q_inverse,
     q_matrix,
 )
+from .divergence import Divergence
 from .laws import *  # noqa: F403  (every law class of ptc.laws, listed in laws.__all__)
 from .plant_result import PlantSimulationResult
-from .simulation import Divergence, Failures, SimulationResult, SweepResult, Trajectory, simulate, sweep
+from .simulation import SimulationResult, simulate
+from .sweep_result import Failures, SweepResult
+from .sweeps import sweep
+from .trajectory import Trajectory
 from .worst_case import WorstCase, worst_case
 
 __all__ = [
