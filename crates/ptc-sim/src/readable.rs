@@ -7,9 +7,22 @@
 //! `[1e-5, 1e16)`, [`norm`] falls back to the scaled norm, and [`state`]
 //! prints at most [`STATE_ITEMS`] components.
 
-use crate::sweep::scaled_norm;
 use core::fmt;
 use nalgebra::SVector;
+
+/// `‖x‖₂` computed as `m · sqrt(Σ (x_i / m)²)` with `m = max |x_i|`, so that
+/// it does not overflow for components above `1e154` (nor underflow below
+/// `1e-154`); NaN if a component is NaN, inf if one is infinite.
+pub fn scaled_norm(x: &[f64]) -> f64 {
+    let m = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    if x.iter().any(|v| v.is_nan()) {
+        return f64::NAN;
+    }
+    if m == 0.0 || !m.is_finite() {
+        return m;
+    }
+    m * x.iter().map(|v| (v / m) * (v / m)).sum::<f64>().sqrt()
+}
 
 /// How many components of a state [`state`] prints (then `...`).
 pub const STATE_ITEMS: usize = 4;

@@ -14,7 +14,8 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 mod columns;
 mod failure;
 
-pub use columns::{scaled_norm, RunColumns, RunRecord};
+pub use crate::readable::scaled_norm;
+pub use columns::{RunColumns, RunRecord};
 pub use failure::{FailedRun, FailureKind};
 
 /// The default relative tolerance of a sweep (looser than a single run's

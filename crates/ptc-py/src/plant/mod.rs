@@ -5,6 +5,7 @@
 //! `ptc.plants` and `ptc.references` wrap them in the documented classes.
 
 pub mod plant_class;
+pub mod plant_errors;
 pub mod reference_class;
 pub mod user_calls;
 

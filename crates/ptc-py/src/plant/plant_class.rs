@@ -1,30 +1,12 @@
 //! `ptc._ptc.Plant`: a plant the simulators run, validated at construction.
 
+use super::plant_errors::{plant_err, run_err};
 use super::user_calls::{PyMultiNormalForm, PyNormalForm};
 use crate::errors::{type_err, value_err};
-use crate::sim::simulate_plant::run_err;
 use numpy::PyArray1;
 use ptc_sim::dynamic::{BuiltPlant, DcMotorTable, PendulumTable, PlantSpec, TwoLinkArmTable};
-use ptc_sim::plant::PlantError;
-use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use std::sync::Arc;
-
-/// A plant rejected at construction as `ValueError`, naming the argument.
-pub fn plant_err(e: PlantError) -> PyErr {
-    match e {
-        PlantError::DimensionMismatch {
-            what,
-            have,
-            expected,
-        } => value_err(what, format!("has {have} values but {expected} are needed")),
-        PlantError::Parameter { name, value, must } => {
-            value_err(name, format!("= {value} must be {must}"))
-        }
-        PlantError::Core(c) => PyValueError::new_err(c.to_string()),
-        other => PyValueError::new_err(other.to_string()),
-    }
-}
 
 /// A plant the simulators run; build one with :mod:`ptc.plants`.
 ///

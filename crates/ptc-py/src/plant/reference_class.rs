@@ -1,7 +1,7 @@
 //! `ptc._ptc.Reference`: what a tracking run follows, validated at
 //! construction.
 
-use super::plant_class::plant_err;
+use super::plant_errors::plant_err;
 use super::user_calls::PyReferenceFn;
 use crate::errors::type_err;
 use ptc_sim::dynamic::{BuiltReference, ReferenceSpec};

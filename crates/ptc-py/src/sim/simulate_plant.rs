@@ -4,44 +4,19 @@
 
 use crate::arrays::array_out;
 use crate::controller::controller_of;
-use crate::errors::{sim_err, value_err};
+use crate::errors::value_err;
 use crate::pending;
-use crate::plant::plant_class::{plant_err, PyPlant};
+use crate::plant::plant_class::PyPlant;
+use crate::plant::plant_errors::run_err;
 use crate::plant::reference_class::PyReference;
-use crate::plant::user_calls::user_exception;
 use crate::sim::disturbances::disturbance_of;
 use crate::sim::interruption::interruptible_with;
 use crate::sim::options::{method_of, run_options, sim_mode};
 use crate::sim::sim_disturbance::SimDisturbance;
 use ptc_sim::closed_loop::SimOptions;
 use ptc_sim::dynamic::{BuiltReference, PlantSamples};
-use ptc_sim::plant::{PlantError, PlantRunError};
-use pyo3::exceptions::PyRuntimeError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
-
-/// A plant run's failure as a Python exception: the user callable's own
-/// exception unchanged; `ValueError` for dimensions and parameters;
-/// `RuntimeError` for a condition met during the run (`|g| < g_min`, a
-/// singular decoupling matrix, a non-finite reference).
-pub(crate) fn run_err(py: Python<'_>, e: PlantRunError) -> PyErr {
-    if let Some(p) = pending::take() {
-        return p;
-    }
-    match e {
-        PlantRunError::Sim(e) => sim_err(e),
-        PlantRunError::User(u) => {
-            user_exception(py, &u).unwrap_or_else(|| PyRuntimeError::new_err(u.to_string()))
-        }
-        PlantRunError::Plant(
-            e @ (PlantError::GainBelowMin { .. }
-            | PlantError::SingularDecoupling { .. }
-            | PlantError::IllConditionedDecoupling { .. }
-            | PlantError::NonFiniteReference { .. }),
-        ) => PyRuntimeError::new_err(e.to_string()),
-        PlantRunError::Plant(e) => plant_err(e),
-    }
-}
 
 /// The samples as a dict of arrays.
 fn samples_dict<'py>(py: Python<'py>, s: PlantSamples) -> PyResult<Bound<'py, PyDict>> {

@@ -200,7 +200,7 @@ impl BudgetDriver {
 
 impl fmt::Display for OverBudget {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let needs = super::budget::fmt_bytes(self.needs);
+        let needs = super::bytes::fmt_bytes(self.needs);
         let (name, value) = (self.driver.name(), self.value);
         if self.refused_by_system {
             write!(
@@ -212,7 +212,7 @@ impl fmt::Display for OverBudget {
             write!(
                 f,
                 "{name} = {value:e} needs {needs} of memory for its results (limit {}): {}",
-                super::budget::fmt_bytes(self.limit),
+                super::bytes::fmt_bytes(self.limit),
                 self.driver.advice(),
             )
         }

@@ -58,6 +58,7 @@ mod forward_law;
 mod any_law;
 mod budget;
 mod builtin_law;
+mod bytes;
 mod cases;
 mod controller;
 mod controller_spec;
@@ -81,11 +82,9 @@ mod sweep_output;
 mod worst_case;
 
 pub use any_law::AnyLaw;
-pub use budget::{
-    fmt_bytes, parse_bytes, sample_bytes, sweep_row_bytes, MemoryEstimate, DEFAULT_MAX_MEMORY,
-    STEP_EXTRAS,
-};
+pub use budget::{sample_bytes, sweep_row_bytes, MemoryEstimate, DEFAULT_MAX_MEMORY, STEP_EXTRAS};
 pub use builtin_law::{BuiltLaw, LawSpec};
+pub use bytes::{fmt_bytes, parse_bytes};
 pub use cases::run_cases;
 pub use controller::{ControllerInfo, DesignFn, DynController, Erased, StopFn};
 pub use controller_spec::{

@@ -3,21 +3,8 @@
 
 use super::failure::{FailedRun, FailureKind};
 use crate::closed_loop::{SimError, SimResult};
+use crate::readable::scaled_norm;
 use core::fmt::Display;
-
-/// `‖x‖₂` computed as `m · sqrt(Σ (x_i / m)²)` with `m = max |x_i|`, so that
-/// it does not overflow for components above `1e154` (nor underflow below
-/// `1e-154`); NaN if a component is NaN, inf if one is infinite.
-pub fn scaled_norm(x: &[f64]) -> f64 {
-    let m = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-    if x.iter().any(|v| v.is_nan()) {
-        return f64::NAN;
-    }
-    if m == 0.0 || !m.is_finite() {
-        return m;
-    }
-    m * x.iter().map(|v| (v / m) * (v / m)).sum::<f64>().sqrt()
-}
 
 /// What one run of a sweep leaves.
 #[derive(Debug, Clone, PartialEq)]
