@@ -13,7 +13,7 @@ import numpy as np
 import numpy.typing as npt
 
 from . import _ptc
-from ._args import integer
+from ._args import integer, reals
 from ._ptc import Disturbance, Reference
 from ._types import _Controller, _Dist
 from .plants import PlantModel
@@ -224,7 +224,7 @@ def sweep(
     m = int(np.shape(states)[0]) if np.ndim(states) == 2 else 1
     total = m * len(scenarios)
     n_cols = int(np.shape(states)[1]) if np.ndim(states) == 2 else int(np.size(states))
-    _ptc._check_sweep_memory(n_cols, total, len(settle_eps) + 1, max_memory)
+    _ptc._check_sweep_memory(n_cols, total, len(reals("settle_eps", settle_eps)) + 1, max_memory)
     report, close = _progress_of(progress, total)
 
     def args(sc: dict[str, Any], rows: Any, part_threads: int | None, cb: Any) -> dict[str, Any]:
