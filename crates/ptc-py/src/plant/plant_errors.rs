@@ -1,5 +1,5 @@
 //! A plant's errors as Python exceptions: rejected at construction
-//! ([`plant_err`]) or met during a run ([`run_err`]).
+//! ([`plant_err`]) or met during a run (`run_err`).
 
 use super::user_calls::user_exception;
 use crate::errors::{sim_err, value_err};
