@@ -224,7 +224,8 @@ def sweep(
     m = int(np.shape(states)[0]) if np.ndim(states) == 2 else 1
     total = m * len(scenarios)
     n_cols = int(np.shape(states)[1]) if np.ndim(states) == 2 else int(np.size(states))
-    _ptc._check_sweep_memory(n_cols, total, len(reals("settle_eps", settle_eps)) + 1, max_memory)
+    settle_eps = reals("settle_eps", settle_eps)
+    _ptc._check_sweep_memory(n_cols, total, len(settle_eps) + 1, max_memory)
     report, close = _progress_of(progress, total)
 
     def args(sc: dict[str, Any], rows: Any, part_threads: int | None, cb: Any) -> dict[str, Any]:

@@ -110,8 +110,9 @@ pub trait DynController: Send + Sync {
         mode: &SimMode,
     ) -> Result<PlantOutput, PlantRunError>;
 
-    /// [`DynController::sweep`] of a single-chain `plant` tracking
-    /// `reference` ([`crate::plant::sweep_plant`]; settling on `‖e‖₂`).
+    /// [`DynController::sweep`] of a `plant` tracking `reference`
+    /// ([`crate::plant::sweep_plant`], or [`crate::plant::sweep_multi`] for
+    /// several chains; settling on `‖e‖₂`, `max_j ‖e_j‖₂` for several).
     #[allow(clippy::too_many_arguments)]
     fn sweep_plant(
         &self,
