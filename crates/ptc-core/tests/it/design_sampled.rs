@@ -245,6 +245,25 @@ fn paper_examples_designs() {
     }
 }
 
+/// A period so long that `c Δ*/h` falls below the initial gain: the cap is
+/// clamped up to `κ(t0) = η/(α Tc)` (`0.1` for Ex:Linear, `Tc = 10`,
+/// `α = η = 1`), which the gain has from `t0` on, so `t_K = t0`; the base
+/// loop at `κ(t0) h = 0.75 Δ*` is still stable, so the design stands.
+#[test]
+fn cap_below_the_initial_gain_is_raised_to_it() {
+    let g = SVector::from([-257.25, -114.75, -18.0]);
+    let ds = critical_period_linear(&g).unwrap();
+    let kappa0 = 1.0 / (1.0 * 10.0);
+    let h = 0.75 * ds / kappa0;
+    let mut spec = SampledSpec::new(h);
+    spec.ball = 1e-2;
+    let d = design(&examples::linear::<f64>().unwrap(), &spec).unwrap();
+    assert!(0.5 * ds / h < kappa0, "the raw cap must be below κ(t0)");
+    assert!((d.kappa_cap - kappa0).abs() <= 1e-15, "{d:?}");
+    assert!(d.capped && d.t_cap.abs() <= 1e-12, "{d:?}");
+    assert!((d.delta - 0.75 * ds).abs() <= 1e-12 * ds, "{d:?}");
+}
+
 #[test]
 fn noise_lowers_the_linear_cap_to_its_ball() {
     let ctrl = examples::linear::<f64>().unwrap();
