@@ -223,7 +223,16 @@ fn main() {
     println!("|---:|---:|---:|---:|---:|");
     for th in [1, threads] {
         let start = Instant::now();
-        let r = sweep(&bas, &zero, &x0s, &opts, 1e-3, Some(65.0), Some(th), None).expect("sweep");
+        let r = sweep(
+            &bas,
+            &zero,
+            &x0s,
+            &opts,
+            ptc_sim::sweep::SweepSettings::new(1e-3)
+                .with_ubst(65.0)
+                .with_threads(th),
+        )
+        .expect("sweep");
         let s = start.elapsed().as_secs_f64();
         println!(
             "| {th} | {s:.3} | {:.0} | {} | {:?} |",

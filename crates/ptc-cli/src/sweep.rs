@@ -11,7 +11,7 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use ptc_sim::closed_loop::SampledOptions;
 use ptc_sim::disturbance::{BuiltinDisturbance, DisturbanceFamily};
 use ptc_sim::dynamic::{self, BoxStates, SimMode, SweepOutput};
-use ptc_sim::sweep::FailureKind;
+use ptc_sim::sweep::{FailureKind, SweepSettings};
 use std::io::{IsTerminal, Write};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -474,6 +474,12 @@ pub fn run(a: &SweepArgs) -> Result<(), String> {
     };
     let mut thresholds = Vec::new();
     let mut sweep_all = |out: &mut Option<Writers<'_>>| -> Result<(), String> {
+        let settings = SweepSettings {
+            eps: a.eps,
+            ubst,
+            threads: a.threads,
+            progress: Some(&progress),
+        };
         for (s, sc) in scenarios.iter().enumerate() {
             for first_state in (0..per_scenario).step_by(STREAM_CHUNK) {
                 let chunk = states.rows(first_state, STREAM_CHUNK)?;
@@ -488,10 +494,7 @@ pub fn run(a: &SweepArgs) -> Result<(), String> {
                         &chunk,
                         &opts,
                         &sc.mode,
-                        a.eps,
-                        ubst,
-                        a.threads,
-                        Some(&progress),
+                        settings,
                     )
                 } else {
                     dynamic::sweep(
@@ -500,10 +503,7 @@ pub fn run(a: &SweepArgs) -> Result<(), String> {
                         &chunk,
                         &opts,
                         &sc.mode,
-                        a.eps,
-                        ubst,
-                        a.threads,
-                        Some(&progress),
+                        settings,
                     )
                 }
                 .map_err(|e| format!("sweep failed: {e}"))?;

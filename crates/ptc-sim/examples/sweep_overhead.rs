@@ -40,7 +40,15 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         }
         single = single.min(start.elapsed().as_secs_f64());
         let start = Instant::now();
-        let r = sweep(&ctrl, &dist, &x0s, &opts, 1e-6, Some(65.0), Some(1), None)?;
+        let r = sweep(
+            &ctrl,
+            &dist,
+            &x0s,
+            &opts,
+            ptc_sim::sweep::SweepSettings::new(1e-6)
+                .with_ubst(65.0)
+                .with_threads(1),
+        )?;
         swept = swept.min(start.elapsed().as_secs_f64());
         assert_eq!(settled, count - r.unsettled);
     }

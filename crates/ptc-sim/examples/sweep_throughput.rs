@@ -34,10 +34,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             &BuiltinDisturbance::Zero,
             &x0s,
             &opts,
-            1e-6,
-            Some(65.0),
-            Some(threads),
-            None,
+            ptc_sim::sweep::SweepSettings::new(1e-6)
+                .with_ubst(65.0)
+                .with_threads(threads),
         )?;
         let secs = start.elapsed().as_secs_f64();
         println!(

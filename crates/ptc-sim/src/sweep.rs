@@ -13,10 +13,12 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 
 mod columns;
 mod failure;
+mod settings;
 
 pub use crate::readable::scaled_norm;
 pub use columns::{RunColumns, RunRecord};
 pub use failure::{FailedRun, FailureKind};
+pub use settings::{Progress, SweepSettings};
 
 /// The default relative tolerance of a sweep (looser than a single run's
 /// [`DEFAULT_RTOL`](crate::closed_loop::DEFAULT_RTOL): a settling time at
@@ -174,28 +176,25 @@ pub fn random_box<const N: usize>(
         .collect()
 }
 
-/// Simulates every initial state (in parallel over `threads` threads, all
-/// cores if `None`) and reports the empirical least UBST for `eps`. A
-/// request for more threads than [`ThreadCount::for_machine`] allows is
-/// capped, with a note in the result.
-/// `progress(done, total)` is called as runs finish (from worker threads).
-#[allow(clippy::too_many_arguments)]
+/// Simulates every initial state (in parallel over `settings.threads`
+/// threads, all cores if `None`) and reports the empirical least UBST for
+/// `settings.eps`. A request for more threads than
+/// [`ThreadCount::for_machine`] allows is capped, with a note in the result.
+/// `settings.progress(done, total)` is called as runs finish (from worker
+/// threads).
 pub fn sweep<C, D, const N: usize>(
     ctrl: &C,
     dist: &D,
     x0s: &[SVector<f64, N>],
     opts: &SimOptions,
-    eps: f64,
-    ubst: Option<f64>,
-    threads: Option<usize>,
-    progress: Option<&(dyn Fn(usize, usize) + Sync)>,
+    settings: SweepSettings<'_>,
 ) -> Result<SweepResult<N>, String>
 where
     C: SwitchingController<f64, N> + Sync + ?Sized,
     D: Disturbance + ?Sized,
 {
-    let opts = sweep_options(opts, eps)?;
-    sweep_runs(x0s, eps, &opts.settle_eps, ubst, threads, progress, |x0| {
+    let opts = sweep_options(opts, settings.eps)?;
+    sweep_runs(x0s, &opts.settle_eps, settings, |x0| {
         simulate(ctrl, dist, x0, &opts)
     })
 }
@@ -206,25 +205,21 @@ where
 /// ([`SimResult::divergence`]) counts as failed, its message giving when
 /// and why, and has no settling time. Invalid sampling options (`h`,
 /// noise, `u_sat`) are an error of the whole sweep.
-#[allow(clippy::too_many_arguments)]
 pub fn sweep_sampled<C, D, const N: usize>(
     ctrl: &C,
     dist: &D,
     x0s: &[SVector<f64, N>],
     opts: &SimOptions,
     sampled: &SampledOptions,
-    eps: f64,
-    ubst: Option<f64>,
-    threads: Option<usize>,
-    progress: Option<&(dyn Fn(usize, usize) + Sync)>,
+    settings: SweepSettings<'_>,
 ) -> Result<SweepResult<N>, String>
 where
     C: SwitchingController<f64, N> + Sync + ?Sized,
     D: Disturbance + ?Sized,
 {
-    let opts = sweep_options(opts, eps)?;
+    let opts = sweep_options(opts, settings.eps)?;
     sampled.validate(opts.t_end - opts.t_start)?;
-    sweep_runs(x0s, eps, &opts.settle_eps, ubst, threads, progress, |x0| {
+    sweep_runs(x0s, &opts.settle_eps, settings, |x0| {
         simulate_sampled(ctrl, dist, x0, &opts, sampled)
     })
 }
@@ -233,25 +228,19 @@ where
 /// thresholds (appended to `opts.settle_eps` if missing: the thresholds of
 /// [`RunColumns::settle_at`], in that order), no step log, no output grid.
 /// A sweep of any run `run(x0, opts)` over `x0s` (e.g. a plant's closed
-/// loop, [`crate::plant`]): `opts` with `eps` among its settling thresholds
-/// and nothing recorded, in parallel as [`sweep`].
-#[allow(clippy::too_many_arguments)]
+/// loop, [`crate::plant`]): `opts` with `settings.eps` among its settling
+/// thresholds and nothing recorded, in parallel as [`sweep`].
 pub fn sweep_with<const N: usize, F>(
     x0s: &[SVector<f64, N>],
     opts: &SimOptions,
-    eps: f64,
-    ubst: Option<f64>,
-    threads: Option<usize>,
-    progress: Option<&(dyn Fn(usize, usize) + Sync)>,
+    settings: SweepSettings<'_>,
     run: F,
 ) -> Result<SweepResult<N>, String>
 where
     F: Fn(SVector<f64, N>, &SimOptions) -> Result<SimResult<N>, SimError> + Sync,
 {
-    let opts = sweep_options(opts, eps)?;
-    sweep_runs(x0s, eps, &opts.settle_eps, ubst, threads, progress, |x0| {
-        run(x0, &opts)
-    })
+    let opts = sweep_options(opts, settings.eps)?;
+    sweep_runs(x0s, &opts.settle_eps, settings, |x0| run(x0, &opts))
 }
 
 fn sweep_options(opts: &SimOptions, eps: f64) -> Result<SimOptions, String> {
@@ -267,21 +256,19 @@ fn sweep_options(opts: &SimOptions, eps: f64) -> Result<SimOptions, String> {
 }
 
 /// Runs `run` on every initial state (as [`sweep`]) in blocks of
-/// [`SWEEP_BLOCK`], and gathers the settling times for `eps` and the other
-/// thresholds of `settle_eps`; a run that failed or diverged is a failure.
+/// [`SWEEP_BLOCK`], and gathers the settling times for `settings.eps` and
+/// the other thresholds of `settle_eps`; a run that failed or diverged is a
+/// failure.
 fn sweep_runs<const N: usize, F>(
     x0s: &[SVector<f64, N>],
-    eps: f64,
     settle_eps: &[f64],
-    ubst: Option<f64>,
-    threads: Option<usize>,
-    progress: Option<&(dyn Fn(usize, usize) + Sync)>,
+    settings: SweepSettings<'_>,
     run: F,
 ) -> Result<SweepResult<N>, String>
 where
     F: Fn(SVector<f64, N>) -> Result<SimResult<N>, SimError> + Sync,
 {
-    sweep_record_runs(x0s, eps, settle_eps, ubst, threads, progress, |x0| {
+    sweep_record_runs(x0s, settle_eps, settings, |x0| {
         RunRecord::of_run(&run(*x0), settle_eps, |e| {
             format!("x0 = {}: {e}", crate::readable::state(x0.as_slice()))
         })
@@ -290,41 +277,38 @@ where
 
 /// A sweep of any run that leaves a [`RunRecord`] (e.g. a plant of several
 /// chains, [`crate::plant::sweep_multi`]): `record(x0, opts)` with `opts`
-/// having `eps` among its settling thresholds (the record's `settle_at` in
-/// the order of `opts.settle_eps`) and nothing recorded, in parallel as
-/// [`sweep`].
-#[allow(clippy::too_many_arguments)]
+/// having `settings.eps` among its settling thresholds (the record's
+/// `settle_at` in the order of `opts.settle_eps`) and nothing recorded, in
+/// parallel as [`sweep`].
 pub fn sweep_records<const N: usize, F>(
     x0s: &[SVector<f64, N>],
     opts: &SimOptions,
-    eps: f64,
-    ubst: Option<f64>,
-    threads: Option<usize>,
-    progress: Option<&(dyn Fn(usize, usize) + Sync)>,
+    settings: SweepSettings<'_>,
     record: F,
 ) -> Result<SweepResult<N>, String>
 where
     F: Fn(&SVector<f64, N>, &SimOptions) -> RunRecord + Sync,
 {
-    let opts = sweep_options(opts, eps)?;
-    sweep_record_runs(x0s, eps, &opts.settle_eps, ubst, threads, progress, |x0| {
-        record(x0, &opts)
-    })
+    let opts = sweep_options(opts, settings.eps)?;
+    sweep_record_runs(x0s, &opts.settle_eps, settings, |x0| record(x0, &opts))
 }
 
 /// [`sweep_runs`] on the runs' records.
 fn sweep_record_runs<const N: usize, F>(
     x0s: &[SVector<f64, N>],
-    eps: f64,
     settle_eps: &[f64],
-    ubst: Option<f64>,
-    threads: Option<usize>,
-    progress: Option<&(dyn Fn(usize, usize) + Sync)>,
+    settings: SweepSettings<'_>,
     record: F,
 ) -> Result<SweepResult<N>, String>
 where
     F: Fn(&SVector<f64, N>) -> RunRecord + Sync,
 {
+    let SweepSettings {
+        eps,
+        ubst,
+        threads,
+        progress,
+    } = settings;
     let done = AtomicUsize::new(0);
     let total = x0s.len();
     let count = threads.map(|n| ThreadCount::for_machine(n, total));

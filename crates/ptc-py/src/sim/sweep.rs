@@ -17,7 +17,7 @@ use ptc_sim::disturbance::{BuiltinDisturbance, Disturbance};
 use ptc_sim::dynamic::{
     record_of_output, run_cases, BuiltPlant, BuiltReference, DynController, SimMode, SweepOutput,
 };
-use ptc_sim::sweep::{FailureKind, RunColumns, ThreadCount, MAX_FAILURES};
+use ptc_sim::sweep::{FailureKind, RunColumns, SweepSettings, ThreadCount, MAX_FAILURES};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
@@ -244,10 +244,14 @@ fn chunked_sweep(
         let (ctrl, dist, opts, mode, eps) = (job.ctrl, job.dist, job.opts, job.mode, job.eps);
         let plant = job.plant;
         let part = py
-            .detach(|| match plant {
-                None => ctrl.sweep(dist, chunk, opts, mode, eps, None, threads, None),
-                Some((p, r)) => {
-                    ctrl.sweep_plant(p, r, dist, chunk, opts, mode, eps, None, threads, None)
+            .detach(|| {
+                let settings = SweepSettings {
+                    threads,
+                    ..SweepSettings::new(eps)
+                };
+                match plant {
+                    None => ctrl.sweep(dist, chunk, opts, mode, settings),
+                    Some((p, r)) => ctrl.sweep_plant(p, r, dist, chunk, opts, mode, settings),
                 }
             })
             .map_err(PyValueError::new_err)?;

@@ -1,7 +1,7 @@
 //! [`DynController`]: a controller of run-time order `n`, and [`Erased`],
 //! which makes one of any `SwitchingController<f64, N>`.
 
-use super::erasure::{vector, ProgressFn};
+use super::erasure::vector;
 use super::mode::SimMode;
 use super::output::RunOutput;
 use super::plant_output::PlantOutput;
@@ -11,6 +11,7 @@ use super::sweep_output::SweepOutput;
 use crate::closed_loop::{SimError, SimOptions};
 use crate::disturbance::Disturbance;
 use crate::plant::PlantRunError;
+use crate::sweep::SweepSettings;
 use nalgebra::SVector;
 use ptc_core::design::sampled::{SampledDesign, SampledSpec};
 use ptc_core::{Diagnostics, SwitchingController};
@@ -80,19 +81,14 @@ pub trait DynController: Send + Sync {
 
     /// [`crate::sweep::sweep`] (continuous `mode`) or
     /// [`crate::sweep::sweep_sampled`] (sampled `mode`) over the rows of
-    /// `x0s` (row-major, `n` columns), in parallel over `threads` threads
-    /// (all cores if `None`).
-    #[allow(clippy::too_many_arguments)]
+    /// `x0s` (row-major, `n` columns), in parallel as `settings` asks.
     fn sweep(
         &self,
         dist: &dyn Disturbance,
         x0s: &[f64],
         opts: &SimOptions,
         mode: &SimMode,
-        eps: f64,
-        ubst: Option<f64>,
-        threads: Option<usize>,
-        progress: Option<ProgressFn<'_>>,
+        settings: SweepSettings<'_>,
     ) -> Result<SweepOutput, String>;
 
     /// One closed-loop run of `plant` from its state `x0` (length
@@ -122,10 +118,7 @@ pub trait DynController: Send + Sync {
         x0s: &[f64],
         opts: &SimOptions,
         mode: &SimMode,
-        eps: f64,
-        ubst: Option<f64>,
-        threads: Option<usize>,
-        progress: Option<ProgressFn<'_>>,
+        settings: SweepSettings<'_>,
     ) -> Result<SweepOutput, String>;
 
     /// The sampling-aware design of this controller's explicit ZOH loop
@@ -245,10 +238,7 @@ where
         x0s: &[f64],
         opts: &SimOptions,
         mode: &SimMode,
-        eps: f64,
-        ubst: Option<f64>,
-        threads: Option<usize>,
-        progress: Option<ProgressFn<'_>>,
+        settings: SweepSettings<'_>,
     ) -> Result<SweepOutput, String> {
         if !x0s.len().is_multiple_of(N) {
             return Err(format!(
@@ -258,12 +248,10 @@ where
         }
         let states: Vec<SVector<f64, N>> = x0s.chunks_exact(N).map(vector::<N>).collect();
         let r = match mode {
-            SimMode::Continuous => crate::sweep::sweep(
-                &self.ctrl, dist, &states, opts, eps, ubst, threads, progress,
-            )?,
-            SimMode::Sampled(s) => crate::sweep::sweep_sampled(
-                &self.ctrl, dist, &states, opts, s, eps, ubst, threads, progress,
-            )?,
+            SimMode::Continuous => crate::sweep::sweep(&self.ctrl, dist, &states, opts, settings)?,
+            SimMode::Sampled(s) => {
+                crate::sweep::sweep_sampled(&self.ctrl, dist, &states, opts, s, settings)?
+            }
         };
         Ok(SweepOutput::from_result(r))
     }
@@ -288,13 +276,10 @@ where
         x0s: &[f64],
         opts: &SimOptions,
         mode: &SimMode,
-        eps: f64,
-        ubst: Option<f64>,
-        threads: Option<usize>,
-        progress: Option<ProgressFn<'_>>,
+        settings: SweepSettings<'_>,
     ) -> Result<SweepOutput, String> {
         super::plant_run::sweep_at::<C, N>(
-            &self.ctrl, plant, reference, dist, x0s, opts, mode, eps, ubst, threads, progress,
+            &self.ctrl, plant, reference, dist, x0s, opts, mode, settings,
         )
     }
 

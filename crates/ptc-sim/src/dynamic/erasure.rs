@@ -1,10 +1,7 @@
 //! What order erasure shares between the erased controller and the runs it
-//! forwards to: a slice as a fixed-size vector, and the progress callback.
+//! forwards to: a slice as a fixed-size vector.
 
 use nalgebra::SVector;
-
-/// A progress callback `progress(done, total)` (called from worker threads).
-pub type ProgressFn<'a> = &'a (dyn Fn(usize, usize) + Sync);
 
 /// A slice as an `SVector` (zeros past its end).
 #[inline]

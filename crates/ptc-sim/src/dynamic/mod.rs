@@ -91,7 +91,6 @@ pub use controller_spec::{
     ControllerKind, ControllerSpec, EtaSpec, GainSpec, PostLaw, PostLawSpec,
 };
 pub use dyn_law::DynLaw;
-pub use erasure::ProgressFn;
 pub use error::{BudgetDriver, BuildError, LawError, OverBudget, Part};
 pub use initial_states::{grid_box, random_box, BoxStates};
 pub use law_source::LawSource;

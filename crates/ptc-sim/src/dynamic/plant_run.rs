@@ -5,7 +5,7 @@
 //! [`DynController::sweep_plant`]: super::DynController::sweep_plant
 //! [`Erased`]: super::Erased
 
-use super::erasure::{vector, ProgressFn};
+use super::erasure::vector;
 use super::mode::SimMode;
 use super::plant_output::PlantOutput;
 use super::plant_spec::{linear, BuiltPlant};
@@ -18,6 +18,7 @@ use crate::plant::{
     simulate_arm, simulate_multi, simulate_plant, simulate_plant_sampled, sweep_multi, sweep_plant,
     Chain, NormalFormPlant, Plant, PlantError, PlantRunError,
 };
+use crate::sweep::SweepSettings;
 use nalgebra::{SVector, Vector4};
 use ptc_core::SwitchingController;
 
@@ -156,10 +157,7 @@ pub(crate) fn sweep_at<C, const N: usize>(
     x0s: &[f64],
     opts: &SimOptions,
     mode: &SimMode,
-    eps: f64,
-    ubst: Option<f64>,
-    threads: Option<usize>,
-    progress: Option<ProgressFn<'_>>,
+    settings: SweepSettings<'_>,
 ) -> Result<SweepOutput, String>
 where
     C: SwitchingController<f64, N> + Sync + ?Sized,
@@ -188,10 +186,7 @@ where
                         &states,
                         opts,
                         mode.sampling(),
-                        eps,
-                        ubst,
-                        threads,
-                        progress,
+                        settings,
                     )
                 })
                 .ok_or_else(|| several_chains().to_string())?
@@ -212,10 +207,7 @@ where
             &states,
             opts,
             mode.sampling(),
-            eps,
-            ubst,
-            threads,
-            progress,
+            settings,
         )
         .map_err(|m| PlantRunError::Sim(crate::closed_loop::SimError::InvalidInput(m)))
     })

@@ -1,7 +1,6 @@
 //! The order-erased entry points: [`simulate`] and [`sweep`].
 
 use super::controller::DynController;
-use super::erasure::ProgressFn;
 use super::mode::SimMode;
 use super::output::RunOutput;
 use super::plant_output::PlantOutput;
@@ -11,6 +10,7 @@ use super::sweep_output::SweepOutput;
 use crate::closed_loop::{SimError, SimOptions};
 use crate::disturbance::Disturbance;
 use crate::plant::PlantRunError;
+use crate::sweep::SweepSettings;
 
 /// One closed-loop run of `ctrl` from `x0` (length `ctrl.n()`) under `dist`,
 /// with the simulator `mode`: the same run, bit for bit, as
@@ -54,12 +54,9 @@ pub fn sweep(
     x0s: &[f64],
     opts: &SimOptions,
     mode: &SimMode,
-    eps: f64,
-    ubst: Option<f64>,
-    threads: Option<usize>,
-    progress: Option<ProgressFn<'_>>,
+    settings: SweepSettings<'_>,
 ) -> Result<SweepOutput, String> {
-    ctrl.sweep(dist, x0s, opts, mode, eps, ubst, threads, progress)
+    ctrl.sweep(dist, x0s, opts, mode, settings)
 }
 
 /// One closed-loop run of `plant` from its state `x0`, tracking `reference`
@@ -88,12 +85,7 @@ pub fn sweep_plant(
     x0s: &[f64],
     opts: &SimOptions,
     mode: &SimMode,
-    eps: f64,
-    ubst: Option<f64>,
-    threads: Option<usize>,
-    progress: Option<ProgressFn<'_>>,
+    settings: SweepSettings<'_>,
 ) -> Result<SweepOutput, String> {
-    ctrl.sweep_plant(
-        plant, reference, dist, x0s, opts, mode, eps, ubst, threads, progress,
-    )
+    ctrl.sweep_plant(plant, reference, dist, x0s, opts, mode, settings)
 }

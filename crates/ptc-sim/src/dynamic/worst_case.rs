@@ -344,10 +344,7 @@ mod tests {
             &x0s,
             &opts,
             &SimMode::Continuous,
-            1e-6,
-            None,
-            None,
-            None,
+            crate::sweep::SweepSettings::new(1e-6),
         )
         .unwrap();
         let t = w.settling_time.unwrap();

@@ -28,7 +28,9 @@ use super::two_link_arm::TwoLinkArm;
 use crate::closed_loop::{SampledOptions, SimError, SimOptions};
 use crate::disturbance::{uniform_pm1, Disturbance};
 use crate::ode::{Control, Dopri5, Options, Outcome};
-use crate::sweep::{scaled_norm, sweep_records, FailureKind, RunRecord, SweepResult};
+use crate::sweep::{
+    scaled_norm, sweep_records, FailureKind, RunRecord, SweepResult, SweepSettings,
+};
 use nalgebra::{SVector, Vector2, Vector4};
 use ptc_core::SwitchingController;
 use std::cell::RefCell;
@@ -509,10 +511,7 @@ pub fn sweep_multi<C, R, D, const N: usize, const S: usize>(
     x0s: &[SVector<f64, S>],
     opts: &SimOptions,
     sampling: Option<&SampledOptions>,
-    eps: f64,
-    ubst: Option<f64>,
-    threads: Option<usize>,
-    progress: Option<&(dyn Fn(usize, usize) + Sync)>,
+    settings: SweepSettings<'_>,
 ) -> Result<SweepResult<S>, String>
 where
     C: SwitchingController<f64, N> + Sync + ?Sized,
@@ -527,7 +526,7 @@ where
         }
         .to_string());
     }
-    sweep_records(x0s, opts, eps, ubst, threads, progress, |x0, o| {
+    sweep_records(x0s, opts, settings, |x0, o| {
         let r = simulate_multi(plant, ctrls, references, dist, x0.as_slice(), o, sampling);
         multi_record(&r, o, x0.as_slice())
     })

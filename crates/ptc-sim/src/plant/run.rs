@@ -10,7 +10,7 @@ use crate::closed_loop::{
     simulate_on, simulate_sampled_on, SampledOptions, SimError, SimOptions, SimResult, Trajectory,
 };
 use crate::disturbance::Disturbance;
-use crate::sweep::{sweep_with, SweepResult};
+use crate::sweep::{sweep_with, SweepResult, SweepSettings};
 use nalgebra::SVector;
 use ptc_core::SwitchingController;
 
@@ -147,7 +147,7 @@ where
     checked(&lp, Ok(out))
 }
 
-/// The settling times (on `‖e‖₂ <= eps`) of the plant states `x0s`, in
+/// The settling times (on `‖e‖₂ <= settings.eps`) of the plant states `x0s`, in
 /// parallel ([`crate::sweep::sweep_with`]): continuous mode when `sampling`
 /// is `None`; a plant fault fails that run (with its message).
 #[allow(clippy::too_many_arguments)]
@@ -159,10 +159,7 @@ pub fn sweep_plant<C, P, R, D, const N: usize>(
     x0s: &[SVector<f64, N>],
     opts: &SimOptions,
     sampling: Option<&SampledOptions>,
-    eps: f64,
-    ubst: Option<f64>,
-    threads: Option<usize>,
-    progress: Option<&(dyn Fn(usize, usize) + Sync)>,
+    settings: SweepSettings<'_>,
 ) -> Result<SweepResult<N>, String>
 where
     C: SwitchingController<f64, N> + Sync + ?Sized,
@@ -171,7 +168,7 @@ where
     D: Disturbance + ?Sized,
 {
     Tracking::new::<N>(plant, reference).map_err(|e| e.to_string())?;
-    sweep_with(x0s, opts, eps, ubst, threads, progress, |x0, o| {
+    sweep_with(x0s, opts, settings, |x0, o| {
         let lp = Tracking::new::<N>(plant, reference)
             .map_err(|e| SimError::InvalidInput(e.to_string()))?;
         let r = match sampling {

@@ -232,10 +232,12 @@ fn a_sweep_of_several_chains_settles_as_the_single_runs() {
             &x0s,
             &o,
             sampling.as_ref(),
-            eps,
-            Some(2.0),
-            Some(1),
-            None,
+            ptc_sim::sweep::SweepSettings {
+                eps,
+                ubst: Some(2.0),
+                threads: Some(1),
+                progress: None,
+            },
         )
         .unwrap();
         assert_eq!(s.n_failed, 0, "{:?}", s.failures);

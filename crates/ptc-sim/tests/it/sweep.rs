@@ -73,10 +73,9 @@ fn basin_sweep_stays_below_tc_with_any_thread_count() {
             &BuiltinDisturbance::Zero,
             &x0s,
             &opts,
-            1e-6,
-            Some(65.0),
-            Some(threads),
-            None,
+            ptc_sim::sweep::SweepSettings::new(1e-6)
+                .with_ubst(65.0)
+                .with_threads(threads),
         )
         .unwrap()
     };
@@ -129,10 +128,9 @@ fn every_failed_run_is_counted_and_the_first_messages_kept() {
             &BuiltinDisturbance::Zero,
             &x0s,
             &opts,
-            1e-6,
-            Some(65.0),
-            Some(threads),
-            None,
+            ptc_sim::sweep::SweepSettings::new(1e-6)
+                .with_ubst(65.0)
+                .with_threads(threads),
         )
         .unwrap();
         assert_eq!(r.n_failed, 25);
@@ -195,10 +193,12 @@ fn thread_count_is_capped_by_cores_and_states() {
             &BuiltinDisturbance::Zero,
             &x0s,
             &opts,
-            1e-6,
-            Some(65.0),
-            threads,
-            None,
+            ptc_sim::sweep::SweepSettings {
+                eps: 1e-6,
+                ubst: Some(65.0),
+                threads,
+                progress: None,
+            },
         )
         .unwrap()
     };
@@ -224,7 +224,16 @@ fn the_per_run_columns_are_each_runs_own_values() {
         ..SimOptions::new(0.0, 66.0)
     };
     let dist = BuiltinDisturbance::Zero;
-    let r = sweep(&ctrl, &dist, &x0s, &opts, 1e-6, Some(65.0), Some(2), None).unwrap();
+    let r = sweep(
+        &ctrl,
+        &dist,
+        &x0s,
+        &opts,
+        ptc_sim::sweep::SweepSettings::new(1e-6)
+            .with_ubst(65.0)
+            .with_threads(2),
+    )
+    .unwrap();
     // The sweep's eps is appended to the thresholds.
     assert_eq!(r.runs.settle_eps, [1e-2, 1e-4, 1e-6]);
     assert_eq!(r.runs.len(), 6);

@@ -246,10 +246,9 @@ fn a_plant_sweep_settles_every_state() {
         &x0s,
         &SimOptions::new(0.0, 11.0),
         &SimMode::Continuous,
-        1e-6,
-        Some(10.0),
-        Some(1),
-        None,
+        crate::sweep::SweepSettings::new(1e-6)
+            .with_ubst(10.0)
+            .with_threads(1),
     )
     .unwrap();
     assert_eq!(s.n_failed, 0, "{:?}", s.failures);
@@ -273,10 +272,12 @@ fn an_arm_sweep_runs_every_state_of_the_plant() {
             &x0s,
             &SimOptions::new(0.0, 11.0),
             &mode,
-            eps,
-            Some(10.0),
-            Some(1),
-            None,
+            crate::sweep::SweepSettings {
+                eps,
+                ubst: Some(10.0),
+                threads: Some(1),
+                progress: None,
+            },
         )
         .unwrap();
         assert_eq!(s.n_failed, 0, "{:?}", s.failures);
@@ -293,10 +294,12 @@ fn an_arm_sweep_runs_every_state_of_the_plant() {
         &[0.0; 6],
         &SimOptions::new(0.0, 1.0),
         &SimMode::Continuous,
-        1e-6,
-        None,
-        Some(1),
-        None,
+        crate::sweep::SweepSettings {
+            eps: 1e-6,
+            ubst: None,
+            threads: Some(1),
+            progress: None,
+        },
     );
     assert!(bad.is_err_and(|m| m.contains("plant states of 4 values")));
 }

@@ -123,10 +123,9 @@ fn the_erased_run_is_the_generic_run_ex_polyakov() {
         &x0s,
         &opts,
         &SimMode::Continuous,
-        1e-3,
-        Some(10.0),
-        Some(1),
-        None,
+        crate::sweep::SweepSettings::new(1e-3)
+            .with_ubst(10.0)
+            .with_threads(1),
     )
     .unwrap();
     let states: Vec<SVector<f64, 2>> = examples::POLYAKOV_X0
@@ -138,10 +137,9 @@ fn the_erased_run_is_the_generic_run_ex_polyakov() {
         &dist,
         &states,
         &opts,
-        1e-3,
-        Some(10.0),
-        Some(1),
-        None,
+        crate::sweep::SweepSettings::new(1e-3)
+            .with_ubst(10.0)
+            .with_threads(1),
     )
     .unwrap();
     assert_eq!(got, SweepOutput::from_result(generic));
@@ -179,10 +177,9 @@ fn polyakov_sampled_sweep(discretization: Discretization) -> (SweepOutput, Sweep
         &x0s,
         &opts,
         &SimMode::Sampled(sampled),
-        2e-2,
-        Some(10.0),
-        Some(2),
-        None,
+        crate::sweep::SweepSettings::new(2e-2)
+            .with_ubst(10.0)
+            .with_threads(2),
     )
     .unwrap();
     let generic = crate::sweep::sweep_sampled(
@@ -191,10 +188,9 @@ fn polyakov_sampled_sweep(discretization: Discretization) -> (SweepOutput, Sweep
         &states,
         &opts,
         &sampled,
-        2e-2,
-        Some(10.0),
-        Some(1),
-        None,
+        crate::sweep::SweepSettings::new(2e-2)
+            .with_ubst(10.0)
+            .with_threads(1),
     )
     .unwrap();
     (got, SweepOutput::from_result(generic))
