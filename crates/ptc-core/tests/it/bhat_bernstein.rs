@@ -160,3 +160,10 @@ proptest! {
         prop_assert!((lhs - rhs).abs() <= tol, "{} vs {} (tol {})", lhs, rhs, tol);
     }
 }
+
+#[test]
+fn exponent_is_the_one_built_with() {
+    for a in [0.25, 0.5, 0.9] {
+        assert_eq!(BhatBernsteinLaw::<f64, 2>::new(a).unwrap().exponent(), a);
+    }
+}

@@ -6,10 +6,10 @@
 use nalgebra::{SMatrix, SVector};
 use proptest::prelude::*;
 use ptc_core::design::sampled::{
-    char_poly, contraction, critical_period_linear, design, is_schur, kappa_cap,
-    linear_loop_is_stable, loop_matrix, zoh_step, SampledSpec,
+    char_poly, contraction, cover_initial, critical_period_linear, design, is_schur, kappa_cap,
+    linear_loop_is_stable, loop_matrix, probe_loop, zoh_step, SampledSpec,
 };
-use ptc_core::{examples, Error};
+use ptc_core::{examples, Controller, Error};
 
 /// `ρ` of `z² − tr z + det` in closed form.
 fn rho2(tr: f64, det: f64) -> f64 {
@@ -335,4 +335,60 @@ fn initial_radius_raises_the_guarantee_radius() {
     assert_eq!(d.kappa_cap, plain.kappa_cap);
     // The samples of the run: ⌈(t_K − t0)/h⌉.
     assert_eq!(c.samples, (d.t_cap / 1e-3).ceil() as u32);
+}
+
+/// The ball of [`probe_loop`] is closed (`‖y‖∞ <= ball`): with `υ ≡ 0` the
+/// first-order loop holds every probe where it starts, and the probes of
+/// scale 1 (all of size 1 for `n = 1`) start on the ball's boundary, so they
+/// are inside from the first sample on.
+#[test]
+fn probes_on_the_ball_boundary_are_inside() {
+    let o = probe_loop::<1>(&|_| 0.0, 0.1, 1.0, 1.0, 0.0, 0.0, 8);
+    assert!(o.converged && !o.diverged, "{o:?}");
+    assert_eq!(o.samples_to_ball, 0);
+    assert_eq!(o.peak, 1.0);
+    // Just outside: every sample of a scale-1 probe is out of the ball.
+    let o = probe_loop::<1>(&|_| 0.0, 0.1, 1.0, 1.0 - 1e-12, 0.0, 0.0, 8);
+    assert!(!o.converged && o.samples_to_ball == 8, "{o:?}");
+}
+
+/// `cover_initial` with measurement noise against the loop its doc states,
+/// written out here: `x_{j+1} = Φ(h) x_j + Γ(h) C(t_j, x_j + ν_j)` with the
+/// alternating `ν_j = (−1)^j a (1, −1, 1)` from the probes `R0 s d`
+/// (`d = ±e_i, ±(1, 1, 1), ±(1, −1, 1)`, `s = 1, 0.1, 0.01`). The same
+/// operations in the same order: equal to the last bit. A constant error
+/// moves the linear loop elsewhere by far more than that.
+#[test]
+fn initial_cover_applies_the_alternating_noise() {
+    let ctrl = examples::linear::<f64>().unwrap();
+    let (h, t_cap, r0, a) = (1e-2, 0.5, 1.0, 0.1);
+    let alt = SVector::from([1.0, -1.0, 1.0]);
+    let mut dirs = Vec::new();
+    for i in 0..3 {
+        let mut e = SVector::<f64, 3>::zeros();
+        e[i] = 1.0;
+        dirs.extend([e, -e]);
+    }
+    let ones = SVector::from([1.0, 1.0, 1.0]);
+    dirs.extend([ones, -ones, alt, -alt]);
+    let run = |alternating: bool| {
+        let mut worst = 0.0f64;
+        for s in [1.0, 0.1, 0.01] {
+            for d in &dirs {
+                let mut x = d * (r0 * s);
+                for j in 0..50u32 {
+                    let nu = if alternating && j % 2 == 1 { -a } else { a };
+                    let u = ctrl.control(j as f64 * h, &(x + alt * nu));
+                    x = zoh_step(&x, u, h);
+                }
+                worst = worst.max(x.amax());
+            }
+        }
+        worst
+    };
+    let c = cover_initial(&ctrl, t_cap, h, r0, a, 0.0);
+    assert_eq!(c.samples, 50);
+    assert!(!c.diverged);
+    assert_eq!(c.radius_at_cap, run(true));
+    assert!((c.radius_at_cap - run(false)).abs() > 1e-6, "{c:?}");
 }
