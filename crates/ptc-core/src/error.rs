@@ -108,6 +108,23 @@ pub(crate) fn check_positive<T: crate::real::Real>(name: &'static str, v: T) -> 
     }
 }
 
+/// Checks that `v` is finite and `>= 0` (`OutOfRange` with `[0, inf)`).
+pub(crate) fn check_nonnegative<T: crate::real::Real>(
+    name: &'static str,
+    v: T,
+) -> Result<T, Error> {
+    if !v.finite() {
+        Err(Error::NonFinite { name })
+    } else if v < T::zero() {
+        Err(Error::OutOfRange {
+            name,
+            range: "[0, inf)",
+        })
+    } else {
+        Ok(v)
+    }
+}
+
 /// Checks that `v` is finite.
 pub(crate) fn check_finite<T: crate::real::Real>(name: &'static str, v: T) -> Result<T, Error> {
     if v.finite() {
