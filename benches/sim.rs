@@ -9,7 +9,10 @@
 //! pendulum, a native normal form) and on the chain from the same chain
 //! state, and gives the ratios of wall time and RHS evaluations.
 //!
-//! `cargo bench -p ptc-benches --bench sim`
+//! `cargo bench -p ptc-benches --bench sim`; `-- plants` runs the plants
+//! section only (`-- plants=motor`, `-- plants=pendulum`: one plant) and
+//! `-- reps=K` takes the best of `K` runs (1 under a profiler:
+//! `valgrind --tool=callgrind <bench binary> plants=motor reps=1`).
 #![allow(
     clippy::unwrap_used,
     clippy::expect_used,
@@ -136,8 +139,9 @@ fn plant_row(name: &str, plant: (f64, usize), chain: &Timing) {
     );
 }
 
-/// The plants section (see the crate docs).
-fn plants(reps: usize) {
+/// The plants section (see the crate docs): the DC motor's rows if `with_motor`,
+/// the pendulum's if `with_pendulum`.
+fn plants(reps: usize, with_motor: bool, with_pendulum: bool) {
     println!("\n## Plants: the same closed loop through the plant's coordinates and on the chain (best of {reps})\n");
     println!(
         "| run | plant wall ms | plant RHS | chain wall ms | chain RHS | wall ratio | RHS ratio |"
@@ -147,7 +151,10 @@ fn plants(reps: usize) {
     // Ex:Linear on the DC motor from x0 = T⁻¹ z0, against the chain from z0.
     let lin = examples::linear::<f64>().unwrap();
     let motor = DcMotor::example().plant().unwrap();
-    for z0 in [[1.0, 0.0, 0.0], [50.0, 50.0, 50.0]] {
+    for z0 in [[1.0, 0.0, 0.0], [50.0, 50.0, 50.0]]
+        .into_iter()
+        .filter(|_| with_motor)
+    {
         let x0 = motor.to_plant(0.0, &SVector::from(z0));
         let p = time_plant(&lin, &motor, &zero, x0, 12.0, reps);
         let c = time_sim(&lin, &zero, z0, 12.0, reps);
@@ -167,7 +174,10 @@ fn plants(reps: usize) {
         period: 5.0,
         phase: 0.0,
     };
-    for x0 in [[1.0, 1.0], [3.0, -2.0]] {
+    for x0 in [[1.0, 1.0], [3.0, -2.0]]
+        .into_iter()
+        .filter(|_| with_pendulum)
+    {
         let p = time_plant(&pol, &pend, &torque, SVector::from(x0), 12.0, reps);
         let c = time_sim(&pol, &at_chain, x0, 12.0, reps);
         plant_row(&format!("Ex:Polyakov, pendulum, x0 = {x0:?}"), p, &c);
@@ -178,7 +188,16 @@ fn plants(reps: usize) {
 const LINEAR_WINDOW_END: f64 = 9.999;
 
 fn main() {
-    let reps = 5;
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let reps = args
+        .iter()
+        .find_map(|a| a.strip_prefix("reps=")?.parse().ok())
+        .unwrap_or(5);
+    let only = args.iter().find_map(|a| a.strip_prefix("plants"));
+    if let Some(which) = only {
+        plants(reps, which != "=pendulum", which != "=motor");
+        return;
+    }
     println!("## Continuous mode, rtol {DEFAULT_RTOL:e}, atol {DEFAULT_ATOL:e} (best of {reps})\n");
     println!("| example | x0 | t_end | wall ms | RHS evals | steps | settle(1e-6) | rejected |");
     println!("|---|---|---:|---:|---:|---:|---:|---:|");
@@ -210,7 +229,7 @@ fn main() {
     let name = "Ex:Polyakov_autonomous";
     rows(name, &pol_auto, &sine, &examples::POLYAKOV_X0, 15.0, reps);
 
-    plants(reps);
+    plants(reps, true, true);
 
     let count = 256;
     let x0s = random_box([-10.0, -10.0, -10.0], [10.0, 10.0, 10.0], count, 1);

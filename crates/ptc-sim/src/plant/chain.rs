@@ -55,6 +55,10 @@ impl<const N: usize> Plant<N> for Chain {
     ) -> Result<SVector<f64, N>, PlantFault> {
         Ok(crate::closed_loop::chain(z, v + delta))
     }
+    /// `true`: the chain with `z = x`, `u = v`.
+    fn closed_loop_is_chain(&self) -> bool {
+        true
+    }
     fn reference_scale(&self) -> Result<f64, PlantError> {
         Ok(1.0)
     }

@@ -15,9 +15,13 @@ type Zoh<const N: usize> = (SMatrix<f64, N, N>, SVector<f64, N>);
 /// bounds `|δ|` itself, docs/method.md §9.2).
 ///
 /// In continuous mode the closed loop is `z' = T (A x + b (u + δ))` at
-/// `x = T⁻¹ z`, evaluated as `z' = (T A T⁻¹) z + (T b)(u + δ)` with the two
-/// fixed products computed once (the plant's dynamics pushed through `T`). A reference is on `x_1`, which must then be a flat output
-/// (`z_1 = x_1/γ`, the first row of `T` is `(1/γ, 0, …, 0)`).
+/// `x = T⁻¹ z` under `u = v − k·z`: `T A T⁻¹` is the companion matrix with
+/// last row `kᵀ` and `T b = e_n` (docs/method.md §9.2), so
+/// `z' = (z_2, …, z_n, v + δ)`, the chain itself, and it is evaluated as
+/// the chain's shift ([`Plant::chain_rhs`]); `x = T⁻¹ z` and `u` are formed
+/// only where the run records them. A reference is on `x_1`, which must then
+/// be a flat output (`z_1 = x_1/γ`, the first row of `T` is
+/// `(1/γ, 0, …, 0)`).
 ///
 /// The sampled loop steps it exactly ([`Plant::exact_step`]): `x⁺ = Φ x + Γ u`
 /// with `Φ = e^{A h}`, `Γ = ∫₀ʰ e^{A s} ds b` (docs/method.md §9.2), computed
@@ -25,10 +29,6 @@ type Zoh<const N: usize> = (SMatrix<f64, N, N>, SVector<f64, N>);
 #[derive(Debug, Clone)]
 pub struct Linear<const N: usize> {
     core: LinearPlant<f64, N>,
-    /// `T A T⁻¹` (the companion matrix, up to rounding).
-    tat: SMatrix<f64, N, N>,
-    /// `T b` (`e_n`, up to rounding).
-    tb: SVector<f64, N>,
     /// `(h, Φ, Γ)` of the first period stepped (`None`: not representable).
     zoh: OnceLock<(f64, Option<Zoh<N>>)>,
 }
@@ -44,12 +44,8 @@ impl<const N: usize> Linear<N> {
     /// uncontrollable or ill-conditioned pair, a non-finite entry.
     pub fn new(a: SMatrix<f64, N, N>, b: SVector<f64, N>) -> Result<Self, PlantError> {
         let core = LinearPlant::new(a, b)?;
-        let tat = core.transform() * core.a() * core.inverse_transform();
-        let tb = core.transform() * core.b();
         Ok(Self {
             core,
-            tat,
-            tb,
             zoh: OnceLock::new(),
         })
     }
@@ -102,6 +98,9 @@ impl<const N: usize> Plant<N> for Linear<N> {
     ) -> Result<f64, PlantFault> {
         Ok(delta)
     }
+    /// `z' = T A T⁻¹ z + T b (v − k·z + δ) = (z_2, …, z_n, v + δ)`: the
+    /// companion rows cancel `k·z` exactly (see the type's docs), so the
+    /// closed loop is the chain's shift, with no product by `T` per call.
     #[inline]
     fn chain_rhs(
         &self,
@@ -110,8 +109,11 @@ impl<const N: usize> Plant<N> for Linear<N> {
         v: f64,
         delta: f64,
     ) -> Result<SVector<f64, N>, PlantFault> {
-        let u = v - self.core.feedback_gain().dot(z);
-        Ok(self.tat * z + self.tb * (u + delta))
+        Ok(crate::closed_loop::chain(z, v + delta))
+    }
+    /// `true`: `u = v − k·z` makes `z' = (z_2, …, z_n, v + δ)` exactly.
+    fn closed_loop_is_chain(&self) -> bool {
+        true
     }
     fn exact_step(&self, _t: f64, x: &SVector<f64, N>, u: f64, h: f64) -> Option<SVector<f64, N>> {
         let (a, b) = (self.core.a(), self.core.b());
@@ -154,9 +156,14 @@ mod tests {
         let z = Vector3::new(0.3, -0.2, 0.9);
         let (v, d) = (1.7, -0.4);
         let zd = p.chain_rhs(0.0, &z, v, d).unwrap();
-        // The chain: (z2, z3, v + δ); T has entries of order 1, so 1e-14.
-        let expect = Vector3::new(-0.2, 0.9, v + d);
-        assert!((zd - expect).amax() < 1e-13, "{zd} vs {expect}");
+        assert_eq!(zd, Vector3::new(-0.2, 0.9, v + d));
+        // The identity it rests on: the plant's own dynamics pushed through
+        // T under the feedback, z' = T (A x + b (u + δ)) at x = T⁻¹ z,
+        // u = v − k·z, is the chain (T, k of order 1: rounding ~1e-15).
+        let x = p.to_plant(0.0, &z);
+        let u = p.feedback(0.0, &x, v).unwrap();
+        let pushed = p.core().transform() * p.dynamics(0.0, &x, u, d).unwrap();
+        assert!((pushed - zd).amax() < 1e-13, "{pushed} vs {zd}");
         // z1 = x1 / γ with γ = e1ᵀ A² b = 1·1·2 = 2.
         assert!((p.reference_scale().unwrap() - 0.5).abs() < 1e-15);
         // x2 as the first state is not flat: swap x1 and x3.

@@ -49,6 +49,17 @@ pub trait Plant<const N: usize>: Sync {
         delta: f64,
     ) -> Result<SVector<f64, N>, PlantFault>;
 
+    /// `true` when the closed loop in chain coordinates is the chain itself
+    /// with the disturbance unscaled, for every `t` and `z`:
+    /// [`Plant::chain_rhs`]`(t, z, v, δ) = (z_2, …, z_n, v + δ)`,
+    /// [`Plant::chain_disturbance`]`(t, x, δ) = δ`, and neither fails. A
+    /// continuous run without a reference then integrates the chain's own
+    /// right-hand side, and forms `x = Z⁻¹(t, z)` and `u` only where it
+    /// records them. `false` unless a plant declares it.
+    fn closed_loop_is_chain(&self) -> bool {
+        false
+    }
+
     /// `1/γ` with `z_1 = x_1/γ`: the factor that puts a reference on `x_1`
     /// on the chain (1 when `z_1 = x_1`). An error when `x_1` is not a flat
     /// output of relative degree `n` ([`PlantError::ReferenceOutput`]).

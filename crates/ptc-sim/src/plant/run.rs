@@ -7,7 +7,8 @@ use super::plant_trait::Plant;
 use super::reference::Reference;
 use super::tracking::Tracking;
 use crate::closed_loop::{
-    simulate_on, simulate_sampled_on, SampledOptions, SimError, SimOptions, SimResult, Trajectory,
+    simulate_on, simulate_sampled_on, IntegratorChain, SampledOptions, SimError, SimOptions,
+    SimResult, Trajectory,
 };
 use crate::disturbance::Disturbance;
 use crate::sweep::{sweep_with, SweepResult};
@@ -90,6 +91,30 @@ fn plant_result<const N: usize>(
     }
 }
 
+/// The continuous run of `lp` from `e0`: on the chain's own right-hand side
+/// ([`IntegratorChain`]) when the closed loop is the chain
+/// ([`Tracking::is_chain`]: the same `e'`, `π` and run, without the plant
+/// per evaluation), else on the plant's dynamics pushed through its map.
+fn continuous<C, P, R, D, const N: usize>(
+    ctrl: &C,
+    lp: &Tracking<'_, P, R>,
+    dist: &D,
+    e0: SVector<f64, N>,
+    opts: &SimOptions,
+) -> Result<SimResult<N>, SimError>
+where
+    C: SwitchingController<f64, N> + ?Sized,
+    P: Plant<N> + ?Sized,
+    R: Reference + ?Sized,
+    D: Disturbance + ?Sized,
+{
+    if lp.is_chain::<N>() {
+        simulate_on(ctrl, &IntegratorChain, dist, e0, opts)
+    } else {
+        simulate_on(ctrl, lp, dist, e0, opts)
+    }
+}
+
 /// The continuous closed loop of `plant` from its state `x0` under
 /// `ctrl`, tracking `reference` (`None`: regulation to the origin of the
 /// chain coordinates), with the matched disturbance `dist`: the simulator
@@ -112,7 +137,7 @@ where
 {
     let lp = Tracking::new::<N>(plant, reference)?;
     let e0 = crate::closed_loop::HeldPlant::error(&lp, opts.t_start, &x0);
-    let r = simulate_on(ctrl, &lp, dist, e0, opts);
+    let r = continuous(ctrl, &lp, dist, e0, opts);
     let sim = checked(&lp, r)?;
     let x_end = lp.plant_state(opts.t_end.min(f64::MAX), &sim.x_end);
     let out = plant_result(sim, |tr| from_chain_samples(&lp, tr), x_end);
@@ -177,7 +202,7 @@ where
         let r = match sampling {
             None => {
                 let e0 = crate::closed_loop::HeldPlant::error(&lp, o.t_start, &x0);
-                simulate_on(ctrl, &lp, dist, e0, o)
+                continuous(ctrl, &lp, dist, e0, o)
             }
             Some(s) => simulate_sampled_on(ctrl, &lp, dist, x0, o, s),
         };

@@ -51,6 +51,16 @@ impl<'a, P: ?Sized, R: ?Sized> Tracking<'a, P, R> {
         })
     }
 
+    /// `true` for regulation (no reference) of a plant whose closed loop
+    /// is the chain ([`Plant::closed_loop_is_chain`]): then `e = z` and
+    /// `e' = (e_2, …, e_n, w + δ)`, the chain's own right-hand side.
+    pub fn is_chain<const N: usize>(&self) -> bool
+    where
+        P: Plant<N>,
+    {
+        self.reference.is_none() && self.plant.closed_loop_is_chain()
+    }
+
     /// The first fault of the run (a user error or a named condition).
     pub fn fault(&self) -> Option<&PlantFault> {
         self.fault.get()
@@ -140,16 +150,23 @@ impl<P: ?Sized, R: Reference + ?Sized> Tracking<'_, P, R> {
 impl<P: Plant<N> + ?Sized, R: Reference + ?Sized, const N: usize> ChainDynamics<N>
     for Tracking<'_, P, R>
 {
+    /// `e' = Z'(t, e + R) − R'` with `v = ρ + w`; under regulation
+    /// (`R ≡ 0`) `e` is the chain state itself, `e' = Z'(t, e)` with `v = w`.
+    #[inline]
     fn rhs(&self, t: f64, e: &SVector<f64, N>, w: f64, delta: f64) -> SVector<f64, N> {
-        let (r, rd) = self.reference_at(t);
-        let rho = rd.iter().next_back().copied().unwrap_or(0.0);
-        match self.plant.chain_rhs(t, &(e + r), rho + w, delta) {
-            Ok(zd) => zd - rd,
-            Err(f) => {
-                self.record(f);
-                SVector::repeat(f64::NAN)
-            }
-        }
+        let zd = if self.reference.is_none() {
+            self.plant.chain_rhs(t, e, w, delta)
+        } else {
+            let (r, rd) = self.reference_at(t);
+            let rho = rd.iter().next_back().copied().unwrap_or(0.0);
+            self.plant
+                .chain_rhs(t, &(e + r), rho + w, delta)
+                .map(|zd| zd - rd)
+        };
+        zd.unwrap_or_else(|f| {
+            self.record(f);
+            SVector::repeat(f64::NAN)
+        })
     }
 
     fn chain_disturbance(&self, t: f64, e: &SVector<f64, N>, delta: f64) -> f64 {

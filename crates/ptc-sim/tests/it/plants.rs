@@ -8,7 +8,7 @@ use ptc_sim::closed_loop::{simulate, SampledOptions, SimOptions};
 use ptc_sim::disturbance::BuiltinDisturbance;
 use ptc_sim::plant::{
     simulate_arm, simulate_plant, simulate_plant_sampled, Chain, DcMotor, NormalFormPlant,
-    Pendulum, PlantError, PlantRunError, Polynomial, Sine, TwoLinkArm,
+    Pendulum, Plant, PlantError, PlantFault, PlantRunError, Polynomial, Sine, TwoLinkArm,
 };
 
 fn opts(t_end: f64) -> SimOptions {
@@ -307,4 +307,181 @@ fn bad_input_gets_named_errors() {
         r,
         Err(PlantRunError::Plant(PlantError::NonFiniteReference { .. }))
     ));
+}
+
+/// A linear plant with its closed loop in chain coordinates computed the
+/// general way, the plant's own dynamics pushed through `T` under the
+/// feedback: `z' = T (A x + b (U(x, v) + δ))` at `x = T⁻¹ z`. It does not
+/// declare [`Plant::closed_loop_is_chain`], so every run takes the general
+/// path (the plant evaluated per right-hand side).
+struct PushedThrough<const N: usize>(ptc_sim::plant::Linear<N>);
+
+impl<const N: usize> Plant<N> for PushedThrough<N> {
+    fn dynamics(
+        &self,
+        t: f64,
+        x: &SVector<f64, N>,
+        u: f64,
+        delta: f64,
+    ) -> Result<SVector<f64, N>, PlantFault> {
+        self.0.dynamics(t, x, u, delta)
+    }
+    fn to_chain(&self, t: f64, x: &SVector<f64, N>) -> SVector<f64, N> {
+        self.0.to_chain(t, x)
+    }
+    fn to_plant(&self, t: f64, z: &SVector<f64, N>) -> SVector<f64, N> {
+        self.0.to_plant(t, z)
+    }
+    fn feedback(&self, t: f64, x: &SVector<f64, N>, v: f64) -> Result<f64, PlantFault> {
+        self.0.feedback(t, x, v)
+    }
+    fn chain_input(&self, t: f64, x: &SVector<f64, N>, u: f64) -> Result<f64, PlantFault> {
+        self.0.chain_input(t, x, u)
+    }
+    fn chain_disturbance(
+        &self,
+        t: f64,
+        x: &SVector<f64, N>,
+        delta: f64,
+    ) -> Result<f64, PlantFault> {
+        self.0.chain_disturbance(t, x, delta)
+    }
+    fn chain_rhs(
+        &self,
+        t: f64,
+        z: &SVector<f64, N>,
+        v: f64,
+        delta: f64,
+    ) -> Result<SVector<f64, N>, PlantFault> {
+        let x = self.0.to_plant(t, z);
+        let u = self.0.feedback(t, &x, v)?;
+        Ok(self.0.core().transform() * self.0.dynamics(t, &x, u, delta)?)
+    }
+    fn reference_scale(&self) -> Result<f64, PlantError> {
+        self.0.reference_scale()
+    }
+}
+
+/// The worked 2×2 of docs/method.md §9.2 (`x1' = x1 + 2 x2 + u`,
+/// `x2' = 3 x1 + 4 x2`), not in chain form.
+fn linear_2x2() -> ptc_sim::plant::Linear<2> {
+    let a = nalgebra::Matrix2::new(1.0, 2.0, 3.0, 4.0);
+    ptc_sim::plant::Linear::new(a, Vector2::new(1.0, 0.0)).unwrap()
+}
+
+#[test]
+fn linear_regulation_runs_the_chain_itself() {
+    // The DC motor under Ex:Linear from x0 against the chain from z0 = T x0:
+    // the same run, to the last bit, in the controller's coordinates.
+    let motor = DcMotor::example().plant().unwrap();
+    let ctrl = examples::linear::<f64>().unwrap();
+    let x0 = motor.to_plant(0.0, &Vector3::new(50.0, 50.0, 50.0));
+    let o = opts(12.0);
+    let none = None::<&Polynomial>;
+    let p = simulate_plant(&ctrl, &motor, none, &BuiltinDisturbance::Zero, x0, &o).unwrap();
+    let z0 = motor.to_chain(0.0, &x0);
+    let chain = simulate(&ctrl, &BuiltinDisturbance::Zero, z0, &o).unwrap();
+    assert_eq!(p.sim.steps.x, chain.steps.x);
+    assert_eq!(p.sim.steps.u, chain.steps.u);
+    assert_eq!(p.sim.settling, chain.settling);
+    assert_eq!(p.sim.stats.ode.rhs_evals, chain.stats.ode.rhs_evals);
+    // The plant's terms are formed from it: x = T⁻¹ z, u = v − k·z.
+    let k = motor.core().feedback_gain();
+    for ((x, z), (u, v)) in p
+        .steps
+        .x
+        .iter()
+        .zip(&chain.steps.x)
+        .zip(p.steps.u.iter().zip(&chain.steps.u))
+    {
+        assert_eq!(*x, motor.to_plant(0.0, z));
+        assert_eq!(*u, v - k.dot(&motor.to_chain(0.0, x)));
+    }
+
+    // The sign law on a 2×2 plant under a disturbance: sliding (Filippov)
+    // through the plant is the chain's sliding, π = δ.
+    let plant = linear_2x2();
+    let pol = examples::polyakov::<f64>().unwrap();
+    let dist = BuiltinDisturbance::Sine {
+        amplitude: examples::POLYAKOV_L,
+        period: 5.0,
+        phase: 0.0,
+    };
+    let x0 = Vector2::new(0.5, -1.0);
+    let p = simulate_plant(&pol, &plant, none, &dist, x0, &opts(15.0)).unwrap();
+    let chain = simulate(&pol, &dist, plant.to_chain(0.0, &x0), &opts(15.0)).unwrap();
+    assert!(
+        p.sim.notes.iter().any(|n| n.contains("sliding")),
+        "{:?}",
+        p.sim.notes
+    );
+    assert_eq!(p.sim.notes, chain.notes);
+    assert_eq!(p.sim.steps.x, chain.steps.x);
+    assert_eq!(p.sim.steps.u, chain.steps.u);
+    assert_eq!(p.sim.settling, chain.settling);
+}
+
+#[test]
+fn linear_shortcut_matches_the_pushed_through_plant() {
+    // Both paths apply to every continuous run of a linear plant: the
+    // shortcut (the chain's shift; for regulation the chain's own run) and
+    // the general one (T A x + T b (v − k·z + δ) per evaluation). They
+    // differ in rounding (~1e-16 ‖T‖ ‖z‖ per evaluation), so the step sizes
+    // chosen differ and the runs agree to the integrators' global error, not
+    // bit for bit: rtol = 1e-10 on states of order 1-50 over 1e3-1e4 steps
+    // leaves each within ~1e-8 of the exact solution (measured: 1e-11 for
+    // the linear law, 1.3e-8 for Basin), hence 1e-7 on the grid.
+    let motor = DcMotor::example().plant().unwrap();
+    let general = PushedThrough(motor.clone());
+    let target = Polynomial {
+        coeffs: vec![1.0],
+        t0: 0.0,
+    };
+    for (name, law, reference) in [
+        ("linear, set-point", 0, Some(&target)),
+        ("basin, set-point", 1, Some(&target)),
+        ("linear, regulation", 0, None),
+    ] {
+        let x0 = match reference {
+            Some(_) => Vector3::zeros(),
+            None => Vector3::new(1.0, -2.0, 0.5),
+        };
+        let run = |p: &dyn Plant<3>| {
+            let z = BuiltinDisturbance::Zero;
+            let r = if law == 0 {
+                simulate_plant(
+                    &examples::linear::<f64>().unwrap(),
+                    p,
+                    reference,
+                    &z,
+                    x0,
+                    &opts(12.0),
+                )
+            } else {
+                simulate_plant(&basin_tc10(), p, reference, &z, x0, &opts(12.0))
+            };
+            r.unwrap()
+        };
+        let (a, b) = (run(&motor), run(&general));
+        let (ga, gb) = (a.grid.as_ref().unwrap(), b.grid.as_ref().unwrap());
+        assert_eq!(ga.t, gb.t);
+        // The settling (on the 0.01 grid) is the same grid point.
+        for eps in [1e-3, 1e-6] {
+            assert_eq!(ga.settled_after(eps), gb.settled_after(eps), "{name} {eps}");
+        }
+        let dx =
+            ga.x.iter()
+                .zip(&gb.x)
+                .fold(0.0f64, |m, (p, q)| m.max((p - q).amax()));
+        // max |u| on the grid; over the integrator's steps it is set by a
+        // spike in the last ~1e-13 s before Tc, where κⁿ (~1e39) multiplies
+        // a state at rounding level: rounding, not the loop.
+        let (ua, ub) = (ga.max_abs_u(), gb.max_abs_u());
+        println!(
+            "{name}: max|dx| on the grid {dx:e}, grid max|u| {ua} vs {ub}, steps {} vs {} (rhs {} vs {})",
+            a.max_abs_u, b.max_abs_u, a.sim.stats.ode.rhs_evals, b.sim.stats.ode.rhs_evals
+        );
+        assert!(dx < 1e-7, "{name}: {dx:e}");
+        assert!((ua - ub).abs() < 1e-6 * ua, "{name}: {ua} vs {ub}");
+    }
 }
