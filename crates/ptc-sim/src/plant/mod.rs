@@ -13,7 +13,9 @@
 //! * Continuous mode integrates `e` with the plant's dynamics pushed through
 //!   the map ([`Plant::chain_rhs`]), so the Filippov sliding of a sign law,
 //!   which lives on the controller's surface, is the chain's; the outputs are
-//!   mapped back to `x`, `u`, `v` and the error.
+//!   mapped back to `x`, `u`, `v` and the error. A plant whose closed loop is
+//!   the chain itself ([`Plant::closed_loop_is_chain`]: the chain, a linear
+//!   plant) is run without a reference on the chain's own right-hand side.
 //! * Sampled mode steps the plant itself over each period with `u` held,
 //!   adds the noise to the measured `x` and saturates `u`.
 //!
