@@ -52,7 +52,8 @@ pub trait Plant<const N: usize>: Sync {
     /// `true` when the closed loop in chain coordinates is the chain itself
     /// with the disturbance unscaled, for every `t` and `z`:
     /// [`Plant::chain_rhs`]`(t, z, v, δ) = (z_2, …, z_n, v + δ)`,
-    /// [`Plant::chain_disturbance`]`(t, x, δ) = δ`, and neither fails. A
+    /// [`Plant::chain_disturbance`]`(t, x, δ) = δ`, neither fails and the
+    /// feedback is defined at every state. A
     /// continuous run without a reference then integrates the chain's own
     /// right-hand side, and forms `x = Z⁻¹(t, z)` and `u` only where it
     /// records them. `false` unless a plant declares it.

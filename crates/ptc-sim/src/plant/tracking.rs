@@ -150,8 +150,10 @@ impl<P: ?Sized, R: Reference + ?Sized> Tracking<'_, P, R> {
 impl<P: Plant<N> + ?Sized, R: Reference + ?Sized, const N: usize> ChainDynamics<N>
     for Tracking<'_, P, R>
 {
-    /// `e' = Z'(t, e + R) − R'` with `v = ρ + w`; under regulation
-    /// (`R ≡ 0`) `e` is the chain state itself, `e' = Z'(t, e)` with `v = w`.
+    /// `e' = F_z(t, e + R, ρ + w, δ) − R'` with `F_z` the plant's
+    /// [`Plant::chain_rhs`]; under regulation (`R ≡ 0`, `ρ = 0`) `e` is the
+    /// chain state itself, `e' = F_z(t, e, w, δ)`, and no reference is
+    /// evaluated.
     #[inline]
     fn rhs(&self, t: f64, e: &SVector<f64, N>, w: f64, delta: f64) -> SVector<f64, N> {
         let zd = if self.reference.is_none() {
