@@ -115,6 +115,23 @@ pub(super) fn sqrt_finish<const N: usize>(
 mod tests {
     use super::*;
 
+    /// The difference is one-sided, forward unless the next switch is
+    /// within `h`: a surface whose `x_n` has a kink at `t` (flat before,
+    /// slope 1 after) tells the two sides apart (`u_eq = 1 − δ` forward,
+    /// `−δ` backward).
+    #[test]
+    fn equivalent_control_steps_away_from_the_next_switch() {
+        let t = 2.0;
+        let h = 1e-7 * t;
+        let kinked = |s: f64, x: &SVector<f64, 2>| SVector::from([x[0], (s - t).max(0.0)]);
+        let full = SVector::from([0.5, 0.0]);
+        let u = |next: Option<f64>| equivalent_control(t, &full, next, kinked, |_| 0.25);
+        let forward = u(None);
+        assert!((forward - 0.75).abs() <= 1e-6, "{forward}");
+        assert_eq!(u(Some(t + 1.0)), forward);
+        assert_eq!(u(Some(t + 0.5 * h)), -0.25);
+    }
+
     #[test]
     fn second_order_coordinates_round_trip() {
         for x1 in [0.0, 4.0, -9.0, 1e-300, -2.5e7] {
