@@ -49,7 +49,7 @@
 //! The per-sample call is total: the output is in `[−u_max, u_max]`, never
 //! NaN or ±inf; a non-finite state or time gives `u = 0`.
 
-use crate::controller::Controller;
+use crate::controller::{Controller, LinearForm};
 use crate::error::{check_positive, Error};
 use crate::real::all_finite;
 use crate::Real;
@@ -353,12 +353,15 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
         self.free(x) + self.gamma * u
     }
 
-    /// `Φ(θh) x`: `(Φx)_i = Σ_{j>=i} c_{j−i} x_j`.
+    /// `Φ(θh) x`: `(Φx)_i = x_i + Σ_{j>i} c_{j−i} x_j` (`c_0 = 1`).
+    #[inline]
     fn free(&self, x: &SVector<T, N>) -> SVector<T, N> {
         let mut out = SVector::<T, N>::zeros();
+        let coefficients = self.phi.as_slice().get(1..).unwrap_or(&[]);
         for (i, o) in out.iter_mut().enumerate() {
-            let mut acc = T::zero();
-            for (xj, c) in x.iter().skip(i).zip(self.phi.iter()) {
+            let mut tail = x.as_slice().get(i..).unwrap_or(&[]).iter();
+            let mut acc = tail.next().copied().unwrap_or(T::zero());
+            for (xj, c) in tail.zip(coefficients) {
                 acc += *c * *xj;
             }
             *o = acc;
@@ -366,17 +369,26 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
         out
     }
 
-    /// The time at which the law is evaluated: `t + θh`, or `t` itself when
-    /// the gain drops over `(t, t + θh]` (`κ(t + θh) < κ(t)`: the window of
-    /// a predefined-time controller ends there, and the law that acts over
-    /// the period is still the window's).
+    /// The time at which the law is evaluated, and the law's linear form
+    /// there if it has one ([`Controller::linear_form_at`]): `t + θh`, or
+    /// `t` itself when the gain drops over `(t, t + θh]` (`κ(t + θh) <
+    /// κ(t)`: the window of a predefined-time controller ends there, and the
+    /// law that acts over the period is still the window's). One gain
+    /// evaluation at `t + θh` (the form carries it), and at `t` only where
+    /// the controller cannot rule out the drop without it
+    /// ([`Controller::kappa_drops`]).
     #[inline]
-    fn prediction_time(&self, t: T) -> T {
+    fn prediction(&self, t: T) -> (T, Option<LinearForm<T, N>>) {
         let tp = t + self.lead;
-        if self.inner.kappa(tp) < self.inner.kappa(t) {
-            t
+        let form = self.inner.linear_form_at(tp);
+        let kappa_p = match &form {
+            Some(f) => f.kappa,
+            None => self.inner.kappa(tp),
+        };
+        if self.inner.kappa_drops(t, tp, kappa_p) {
+            (t, self.inner.linear_form_at(t))
         } else {
-            tp
+            (tp, form)
         }
     }
 
@@ -396,32 +408,53 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
     }
 
     /// The closed-form solve for a controller linear in `x` at the
-    /// prediction time `tp` ([`Controller::linear_at`]:
-    /// `C(tp, x) = clamp(r · x, ±c)`): `F(u) = u − sat(a + b u)` with
-    /// `a = r · Φ(θh) x`, `b = r · Γ(θh)`. For `b < 1`, `F` is increasing
-    /// and its root is `u = clamp(a / (1 − b), ±min(u_max, c))` (where the
-    /// clamp bites, `F` vanishes at the limit: `a + b u` lies beyond it).
-    /// Returns `(u, a, b, min(u_max, c))`, or `None` (the iterative solve
-    /// then runs) for a nonlinear law, `b >= 1`, a non-finite `t`, or a
-    /// non-finite quotient (which a non-finite `x` always gives: `r` is
-    /// finite, `Φ` has no zero on or above the diagonal).
+    /// prediction time ([`Controller::linear_form_at`]: `C(tp, x) =
+    /// clamp(r · x, ±c)`, `r_i = g_i s^(n−i+1)`): `F(u) = u − sat(a + b u)`
+    /// with `a = r · Φ(θh) x`, `b = r · Γ(θh)`, both by Horner's rule in
+    /// `s`. For `b < 1`, `F` is increasing and its root is
+    /// `u = clamp(a / (1 − b), ±min(u_max, c))` (where the clamp bites, `F`
+    /// vanishes at the limit: `a + b u` lies beyond it). Returns
+    /// `(u, a, b, min(u_max, c))`, or `None` (the iterative solve then
+    /// runs) for `b >= 1` or a non-finite quotient (which a non-finite `x`
+    /// always gives: it makes `(Φx)_1` non-finite, and `g_1 s^n (Φx)_1`
+    /// with it) or a non-finite `tp`.
     #[inline]
-    fn linear_solve(&self, t: T, x: &SVector<T, N>) -> Option<(T, T, T, T)> {
-        if !t.finite() {
-            return None;
+    fn linear_solve(
+        &self,
+        tp: T,
+        form: &LinearForm<T, N>,
+        x: &SVector<T, N>,
+    ) -> Option<(T, T, T, T)> {
+        let z = self.free(x);
+        let s = form.scale;
+        // a = Σ g_i s^(n−i+1) z_i, b = Σ g_i s^(n−i+1) Γ_i in one pass.
+        let mut terms = form
+            .g
+            .iter()
+            .zip(z.iter().zip(self.gamma.iter()))
+            .map(|(g, (z, c))| (*g * *z, *g * *c));
+        let (mut a, mut b) = terms.next()?;
+        for (ta, tb) in terms {
+            a = a * s + ta;
+            b = b * s + tb;
         }
-        let (row, c) = self.inner.linear_at(self.prediction_time(t))?;
-        let a = row.dot(&self.free(x));
-        let b = row.dot(&self.gamma);
-        let d = T::one() - b;
-        if d.nan() || d <= T::zero() {
+        let (a, b) = (a * s, b * s);
+        // `tp − tp` is `0` for a finite `tp` and NaN otherwise: a non-finite
+        // time leaves the closed form here (`u = 0` from the solve).
+        let d = (T::one() - b) + (tp - tp);
+        if !(d > T::zero()) {
             return None;
         }
         let q = a / d;
+        let c = form.u_max;
+        let lim = if c < self.u_max { c } else { self.u_max };
+        // One comparison on the usual path (a NaN or ±inf `q` fails it).
+        if q.abs() <= lim {
+            return Some((q, a, b, lim));
+        }
         if !q.finite() {
             return None;
         }
-        let lim = if c < self.u_max { c } else { self.u_max };
         Some((clamp_sym(q, lim), a, b, lim))
     }
 
@@ -429,10 +462,13 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
     /// `x_k` at `t_k`: [`ImplicitController::step`]`(t, x).u`.
     #[inline]
     pub fn control(&self, t: T, x: &SVector<T, N>) -> T {
-        match self.linear_solve(t, x) {
-            Some((u, ..)) => u,
-            None => self.step(t, x).u,
+        let (tp, form) = self.prediction(t);
+        if let Some(form) = form {
+            if let Some((u, ..)) = self.linear_solve(tp, &form, x) {
+                return u;
+            }
         }
+        self.solve(t, tp, x).u
     }
 
     /// Solves `F(u) = u − sat(C(t + θh, Φ(θh) x + Γ(θh) u)) = 0` for the
@@ -440,7 +476,8 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
     /// [`ImplicitController::max_evaluations`] law evaluations, `u` in
     /// `[−u_max, u_max]`; a non-finite `t` or `x` gives `u = 0`.
     pub fn step(&self, t: T, x: &SVector<T, N>) -> ImplicitStep<T> {
-        if let Some((u, a, b, lim)) = self.linear_solve(t, x) {
+        let (tp, form) = self.prediction(t);
+        if let Some((u, a, b, lim)) = form.and_then(|form| self.linear_solve(tp, &form, x)) {
             return ImplicitStep {
                 u,
                 residual: u - clamp_sym(a + b * u, lim),
@@ -449,7 +486,15 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
                 jump: false,
             };
         }
-        if !t.finite() || !all_finite(x) {
+        self.solve(t, tp, x)
+    }
+
+    /// The iterative solve of `F(u) = 0` with the law evaluated at `tp`
+    /// (from [`Self::prediction`]; the explicit start value at `t`). Out of
+    /// line: the closed form's caller then saves only the registers it uses.
+    #[inline(never)]
+    fn solve(&self, t: T, tp: T, x: &SVector<T, N>) -> ImplicitStep<T> {
+        if !t.finite() || !tp.finite() || !all_finite(x) {
             return ImplicitStep {
                 u: T::zero(),
                 residual: T::zero(),
@@ -458,7 +503,6 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
                 jump: false,
             };
         }
-        let tp = self.prediction_time(t);
         let free = self.free(x);
         let f = |u: T| u - self.sat(self.inner.control(tp, &(free + self.gamma * u)));
         let eps = T::EPSILON;

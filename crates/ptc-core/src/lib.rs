@@ -114,8 +114,8 @@ struct ReadmeDoctests;
 pub use auxiliary::AuxiliarySystem;
 pub use clock::TickClock;
 pub use controller::{
-    AutonomousController, Controller, ControllerExt, Diagnostics, PredefinedTimeController,
-    Saturation, State, SwitchingController, TickController,
+    AutonomousController, Controller, ControllerExt, Diagnostics, LinearForm,
+    PredefinedTimeController, Saturation, State, SwitchingController, TickController,
 };
 pub use discrete::{ImplicitController, ImplicitStep};
 pub use error::Error;

@@ -2,7 +2,7 @@
 //! in the window `[t0, t0 + Tc)` and `w_L(x)` outside it.
 
 use super::output::{check_u_max, sanitized, sanitized_law, within, Diagnostics, Saturation};
-use super::traits::{Controller, SwitchingController};
+use super::traits::{Controller, LinearForm, SwitchingController};
 use crate::auxiliary::AuxiliarySystem;
 use crate::error::Error;
 use crate::gain::{scale_by_powers, TimeBaseGenerator};
@@ -324,6 +324,42 @@ impl<T: Real, const N: usize, W0: Law<T, N>, WL: Law<T, N>> Controller<T, N>
             None => self.wl.linear_row()?,
         };
         Some((row, self.u_max))
+    }
+
+    /// `κ` is `1` outside the window and nondecreasing inside it (`1/κ`
+    /// decreases, `κ = 1/(1/κ)` is monotone in its rounding too), except
+    /// where it meets `kappa_max`: it can drop only across a phase change
+    /// or onto `kappa_max`, and only then is `κ(t)` evaluated.
+    #[inline]
+    fn kappa_drops(&self, t: T, later: T, kappa_later: T) -> bool {
+        let (dt, dl) = (t - self.gain.t0(), later - self.gain.t0());
+        let tc = self.gain.tc();
+        if dt >= T::zero() && dl < tc {
+            // Both in the window (`t <= later`).
+            if kappa_later < self.gain.kappa_max() {
+                return false;
+            }
+        } else if dl < T::zero() || dt >= tc {
+            // Both before it or both after it: `κ = 1` at both.
+            return false;
+        }
+        kappa_later < self.gain.kappa(t)
+    }
+
+    /// In the window, for a linear `w_L0`: `g` and `s = κ(t)` (the
+    /// explicit call's Horner form); outside it, `w_L`'s row with `s = 1`.
+    #[inline]
+    fn linear_form_at(&self, t: T) -> Option<LinearForm<T, N>> {
+        let (g, kappa) = match self.gain.kappa_inv_in_window(t) {
+            Some(kinv) => (self.linear?, window_gain_of(&self.gain, kinv).kappa),
+            None => (self.wl.linear_row()?, T::one()),
+        };
+        Some(LinearForm {
+            g,
+            scale: kappa,
+            kappa,
+            u_max: self.u_max,
+        })
     }
 }
 

@@ -40,6 +40,62 @@ pub trait Controller<T: Real, const N: usize> {
         let _ = t;
         None
     }
+
+    /// Whether the gain drops from `t` to a later time `later` whose gain
+    /// `kappa_later = κ(later)` the caller has: `κ(later) < κ(t)` (the end
+    /// of a predefined-time window between them). The default evaluates
+    /// `κ(t)`; a controller that knows where its gain can drop answers
+    /// without it where it can.
+    fn kappa_drops(&self, t: T, later: T, kappa_later: T) -> bool {
+        let _ = later;
+        kappa_later < self.kappa(t)
+    }
+
+    /// [`Controller::linear_at`] in the factored form that Horner's rule
+    /// evaluates: `u(t, x) = clamp(s (g_n x_n + s (g_{n−1} x_{n−1} + … +
+    /// s g_1 x_1)), ±u_max)`, i.e. `r_i = g_i s^(n−i+1)`, with the gain
+    /// `κ(t)` ([`Controller::kappa`]) alongside. The default is
+    /// `linear_at`'s row with `s = 1`; the predefined-time controller
+    /// answers `g` (its redesigned law's row in `y = Ω⁻¹ x`) and `s = κ`,
+    /// so a caller evaluating the law at several states (the implicit
+    /// discretization) needs one gain evaluation and no row of powers.
+    fn linear_form_at(&self, t: T) -> Option<LinearForm<T, N>> {
+        self.linear_at(t).map(|(g, u_max)| LinearForm {
+            g,
+            scale: T::one(),
+            kappa: self.kappa(t),
+            u_max,
+        })
+    }
+}
+
+/// A control law linear in `x` at one time, factored for Horner's rule:
+/// `u(x) = clamp(s (g_n x_n + s (g_{n−1} x_{n−1} + … + s g_1 x_1)), ±u_max)`
+/// ([`Controller::linear_form_at`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LinearForm<T, const N: usize> {
+    /// The coefficients `g`; `u = Σ g_i s^(n−i+1) x_i`.
+    pub g: SVector<T, N>,
+    /// The Horner variable `s` (`κ` in the predefined-time window, else `1`).
+    pub scale: T,
+    /// The controller's gain `κ(t)`, as [`Controller::kappa`] reports it.
+    pub kappa: T,
+    /// The output limit.
+    pub u_max: T,
+}
+
+impl<T: Real, const N: usize> LinearForm<T, N> {
+    /// `Σ g_i s^(n−i+1) x_i` by Horner's rule in `s` (no clamp):
+    /// `s (g_n x_n + s (g_{n−1} x_{n−1} + … + s g_1 x_1))`.
+    #[inline]
+    pub fn horner(&self, x: &SVector<T, N>) -> T {
+        let s = self.scale;
+        let mut terms = self.g.iter().zip(x.iter()).map(|(gi, xi)| *gi * *xi);
+        let Some(first) = terms.next() else {
+            return T::zero();
+        };
+        terms.fold(first, |acc, term| acc * s + term) * s
+    }
 }
 
 /// What a simulator needs of a [`Controller`] beyond `u(t, x)`: the

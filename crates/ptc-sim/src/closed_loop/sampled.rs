@@ -25,7 +25,7 @@ use crate::ode::{
 };
 use nalgebra::SVector;
 use ptc_core::discrete::ImplicitController;
-use ptc_core::{Controller, Diagnostics};
+use ptc_core::{Controller, Diagnostics, LinearForm};
 
 /// How the sampled loop computes the control it holds over a period
 /// (serde: `"explicit"`, `"implicit"`).
@@ -135,6 +135,14 @@ impl<C: Controller<f64, N> + ?Sized, const N: usize> Controller<f64, N> for ByRe
     #[inline]
     fn linear_at(&self, t: f64) -> Option<(SVector<f64, N>, f64)> {
         self.0.linear_at(t)
+    }
+    #[inline]
+    fn linear_form_at(&self, t: f64) -> Option<LinearForm<f64, N>> {
+        self.0.linear_form_at(t)
+    }
+    #[inline]
+    fn kappa_drops(&self, t: f64, later: f64, kappa_later: f64) -> bool {
+        self.0.kappa_drops(t, later, kappa_later)
     }
 }
 
