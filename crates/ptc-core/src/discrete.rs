@@ -49,7 +49,7 @@
 //! The per-sample call is total: the output is in `[−u_max, u_max]`, never
 //! NaN or ±inf; a non-finite state or time gives `u = 0`.
 
-use crate::controller::{Controller, LinearForm};
+use crate::controller::{Controller, GainChange, LinearForm};
 use crate::error::{check_positive, Error};
 use crate::real::all_finite;
 use crate::Real;
@@ -147,6 +147,33 @@ pub struct ImplicitController<T: Real, const N: usize, C> {
     phi: SVector<T, N>,
     /// `Γ(θh)`, `Γ_i = (θh)^(n−i+1)/(n−i+1)!`.
     gamma: SVector<T, N>,
+    /// For a controller with a steady linear law `clamp(r · x, ±c)`
+    /// ([`Controller::steady_linear`]): `(w, c)`, the closed form's row
+    /// `w = Φ(θh)ᵀ r / (1 − r · Γ(θh))` (`u_k = w · x_k`).
+    steady: Option<(SVector<T, N>, T)>,
+}
+
+/// The closed form's row for the steady law `(r, c)`: `w = Φ(θh)ᵀ r / (1 −
+/// r · Γ(θh))`, `w_j = Σ_{i<=j} r_i c_{j−i} / d`; `None` for `d <= 0` or a
+/// non-finite `w` (the per-sample path then runs).
+fn steady_row<T: Real, const N: usize>(
+    (r, c): (SVector<T, N>, T),
+    phi: &SVector<T, N>,
+    gamma: &SVector<T, N>,
+) -> Option<(SVector<T, N>, T)> {
+    let d = T::one() - r.dot(gamma);
+    if !(d > T::zero()) {
+        return None;
+    }
+    let mut w = SVector::<T, N>::zeros();
+    for (j, wj) in w.iter_mut().enumerate() {
+        let mut acc = T::zero();
+        for (ri, cm) in r.iter().take(j + 1).zip(phi.iter().take(j + 1).rev()) {
+            acc += *ri * *cm;
+        }
+        *wj = acc / d;
+    }
+    all_finite(&w).then_some((w, c))
 }
 
 /// `(c_0 … c_{n−1}, Γ)` with `c_m = σ^m/m!` and `Γ_i = c_{n−i+1}`.
@@ -178,6 +205,19 @@ fn clamp_sym<T: Real>(v: T, lim: T) -> T {
         -lim
     } else {
         v
+    }
+}
+
+/// `Some(clamp(q, ±lim))` for a finite `q`, `None` otherwise; one
+/// comparison on the usual path `|q| <= lim` (a NaN or ±inf `q` fails it).
+#[inline]
+fn clamp_finite<T: Real>(q: T, lim: T) -> Option<T> {
+    if q.abs() <= lim {
+        Some(q)
+    } else if q.finite() {
+        Some(clamp_sym(q, lim))
+    } else {
+        None
     }
 }
 
@@ -244,6 +284,7 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
             lead: h,
             phi: SVector::zeros(),
             gamma: SVector::zeros(),
+            steady: None,
         };
         s.set_horizon(T::of_f64(default_horizon(N)))?;
         Ok(s)
@@ -319,6 +360,10 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
                 range: "values with (θh)^n/n! finite",
             });
         }
+        self.steady = self
+            .inner
+            .steady_linear()
+            .and_then(|law| steady_row(law, &phi, &gamma));
         (self.horizon, self.lead, self.phi, self.gamma) = (theta, lead, phi, gamma);
         Ok(())
     }
@@ -369,26 +414,27 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
         out
     }
 
-    /// The time at which the law is evaluated, and the law's linear form
-    /// there if it has one ([`Controller::linear_form_at`]): `t + θh`, or
-    /// `t` itself when the gain drops over `(t, t + θh]` (`κ(t + θh) <
+    /// The time at which the law is evaluated, the law's linear form
+    /// there if it has one ([`Controller::linear_form_at`]), and whether the
+    /// steady law holds over the horizon ([`GainChange::Steady`]): `t + θh`,
+    /// or `t` itself when the gain drops over `(t, t + θh]` (`κ(t + θh) <
     /// κ(t)`: the window of a predefined-time controller ends there, and the
     /// law that acts over the period is still the window's). One gain
     /// evaluation at `t + θh` (the form carries it), and at `t` only where
     /// the controller cannot rule out the drop without it
-    /// ([`Controller::kappa_drops`]).
+    /// ([`Controller::gain_change`]).
     #[inline]
-    fn prediction(&self, t: T) -> (T, Option<LinearForm<T, N>>) {
+    fn prediction(&self, t: T) -> (T, Option<LinearForm<T, N>>, bool) {
         let tp = t + self.lead;
         let form = self.inner.linear_form_at(tp);
         let kappa_p = match &form {
             Some(f) => f.kappa,
             None => self.inner.kappa(tp),
         };
-        if self.inner.kappa_drops(t, tp, kappa_p) {
-            (t, self.inner.linear_form_at(t))
-        } else {
-            (tp, form)
+        match self.inner.gain_change(t, tp, kappa_p) {
+            GainChange::Drops => (t, self.inner.linear_form_at(t), false),
+            GainChange::Holds => (tp, form, false),
+            GainChange::Steady => (tp, form, true),
         }
     }
 
@@ -407,24 +453,13 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
         }
     }
 
-    /// The closed-form solve for a controller linear in `x` at the
-    /// prediction time ([`Controller::linear_form_at`]: `C(tp, x) =
+    /// The affine map of the closed form for a controller linear in `x` at
+    /// the prediction time ([`Controller::linear_form_at`]: `C(tp, x) =
     /// clamp(r · x, ±c)`, `r_i = g_i s^(n−i+1)`): `F(u) = u − sat(a + b u)`
     /// with `a = r · Φ(θh) x`, `b = r · Γ(θh)`, both by Horner's rule in
-    /// `s`. For `b < 1`, `F` is increasing and its root is
-    /// `u = clamp(a / (1 − b), ±min(u_max, c))` (where the clamp bites, `F`
-    /// vanishes at the limit: `a + b u` lies beyond it). Returns
-    /// `(u, a, b, min(u_max, c))`, or `None` (the iterative solve then
-    /// runs) for `b >= 1` or a non-finite quotient (which a non-finite `x`
-    /// always gives: it makes `(Φx)_1` non-finite, and `g_1 s^n (Φx)_1`
-    /// with it) or a non-finite `tp`.
+    /// `s`; returns `(a, b, min(u_max, c))`.
     #[inline]
-    fn linear_solve(
-        &self,
-        tp: T,
-        form: &LinearForm<T, N>,
-        x: &SVector<T, N>,
-    ) -> Option<(T, T, T, T)> {
+    fn affine(&self, form: &LinearForm<T, N>, x: &SVector<T, N>) -> (T, T, T) {
         let z = self.free(x);
         let s = form.scale;
         // a = Σ g_i s^(n−i+1) z_i, b = Σ g_i s^(n−i+1) Γ_i in one pass.
@@ -433,40 +468,61 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
             .iter()
             .zip(z.iter().zip(self.gamma.iter()))
             .map(|(g, (z, c))| (*g * *z, *g * *c));
-        let (mut a, mut b) = terms.next()?;
+        let (mut a, mut b) = terms.next().unwrap_or((T::zero(), T::zero()));
         for (ta, tb) in terms {
             a = a * s + ta;
             b = b * s + tb;
         }
-        let (a, b) = (a * s, b * s);
+        let c = form.u_max;
+        let lim = if c < self.u_max { c } else { self.u_max };
+        (a * s, b * s, lim)
+    }
+
+    /// The closed-form solve: for `b < 1`, `F` is increasing and its root is
+    /// `u = clamp(a / (1 − b), ±min(u_max, c))` (where the clamp bites, `F`
+    /// vanishes at the limit: `a + b u` lies beyond it); for the steady law
+    /// the same quotient through the precomputed row, `u = clamp(w · x, …)`.
+    /// `None` (the iterative solve then runs) for `b >= 1`, a non-finite
+    /// `tp`, or a non-finite quotient (which a non-finite `x` always gives:
+    /// it makes `(Φx)_1` non-finite, and `g_1 s^n (Φx)_1` with it; and
+    /// every `w_j x_j`).
+    #[inline]
+    fn closed_form(&self, tp: T, form: &LinearForm<T, N>, x: &SVector<T, N>) -> Option<T> {
         // `tp − tp` is `0` for a finite `tp` and NaN otherwise: a non-finite
-        // time leaves the closed form here (`u = 0` from the solve).
+        // time leaves the closed form (`u = 0` from the solve).
+        let (a, b, lim) = self.affine(form, x);
         let d = (T::one() - b) + (tp - tp);
         if !(d > T::zero()) {
             return None;
         }
-        let q = a / d;
-        let c = form.u_max;
-        let lim = if c < self.u_max { c } else { self.u_max };
-        // One comparison on the usual path (a NaN or ±inf `q` fails it).
-        if q.abs() <= lim {
-            return Some((q, a, b, lim));
-        }
-        if !q.finite() {
-            return None;
-        }
-        Some((clamp_sym(q, lim), a, b, lim))
+        clamp_finite(a / d, lim)
+    }
+
+    /// The closed form of the steady law ([`GainChange::Steady`]: the law
+    /// is `clamp(r · x, ±c)` over the whole horizon):
+    /// `u = clamp(w · x, ±min(u_max, c))`, the quotient `a/(1 − b)` through
+    /// the precomputed row; `None` without a steady row, for a non-finite
+    /// `t` or a non-finite `w · x`.
+    #[inline]
+    fn steady_form(&self, t: T, x: &SVector<T, N>) -> Option<T> {
+        let (w, c) = self.steady.as_ref()?;
+        let lim = if *c < self.u_max { *c } else { self.u_max };
+        // `t − t` as `tp − tp` above.
+        clamp_finite(w.dot(x) + (t - t), lim)
     }
 
     /// The control `u_k` to hold over `[t_k, t_k + h)` for the sampled state
     /// `x_k` at `t_k`: [`ImplicitController::step`]`(t, x).u`.
     #[inline]
     pub fn control(&self, t: T, x: &SVector<T, N>) -> T {
-        let (tp, form) = self.prediction(t);
-        if let Some(form) = form {
-            if let Some((u, ..)) = self.linear_solve(tp, &form, x) {
+        let (tp, form, steady) = self.prediction(t);
+        if steady {
+            if let Some(u) = self.steady_form(t, x) {
                 return u;
             }
+        }
+        if let Some(u) = form.and_then(|form| self.closed_form(tp, &form, x)) {
+            return u;
         }
         self.solve(t, tp, x).u
     }
@@ -476,12 +532,25 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
     /// [`ImplicitController::max_evaluations`] law evaluations, `u` in
     /// `[−u_max, u_max]`; a non-finite `t` or `x` gives `u = 0`.
     pub fn step(&self, t: T, x: &SVector<T, N>) -> ImplicitStep<T> {
-        let (tp, form) = self.prediction(t);
-        if let Some((u, a, b, lim)) = form.and_then(|form| self.linear_solve(tp, &form, x)) {
+        let (tp, form, steady) = self.prediction(t);
+        let closed = steady
+            .then(|| self.steady_form(t, x))
+            .flatten()
+            .or_else(|| form.and_then(|form| self.closed_form(tp, &form, x)));
+        if let Some(u) = closed {
+            // `F(u)` from the affine map, or (a steady law without a
+            // linear form) from one law evaluation.
+            let (residual, evaluations) = match form {
+                Some(form) => {
+                    let (a, b, lim) = self.affine(&form, x);
+                    (u - clamp_sym(a + b * u, lim), 0)
+                }
+                None => (u - self.sat(self.inner.control(tp, &self.predict(x, u))), 1),
+            };
             return ImplicitStep {
                 u,
-                residual: u - clamp_sym(a + b * u, lim),
-                evaluations: 0,
+                residual,
+                evaluations,
                 converged: true,
                 jump: false,
             };

@@ -114,7 +114,7 @@ struct ReadmeDoctests;
 pub use auxiliary::AuxiliarySystem;
 pub use clock::TickClock;
 pub use controller::{
-    AutonomousController, Controller, ControllerExt, Diagnostics, LinearForm,
+    AutonomousController, Controller, ControllerExt, Diagnostics, GainChange, LinearForm,
     PredefinedTimeController, Saturation, State, SwitchingController, TickController,
 };
 pub use discrete::{ImplicitController, ImplicitStep};

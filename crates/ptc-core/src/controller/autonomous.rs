@@ -2,7 +2,7 @@
 //! paper compares the redesigned controller with.
 
 use super::output::{check_u_max, sanitized_law, Diagnostics, Saturation};
-use super::traits::{Controller, SwitchingController};
+use super::traits::{Controller, GainChange, SwitchingController};
 use crate::error::Error;
 use crate::gain::Phase;
 use crate::law::Law;
@@ -71,6 +71,20 @@ impl<T: Real, const N: usize, W: Law<T, N>> Controller<T, N> for AutonomousContr
     /// The law's row, if it is linear.
     fn linear_at(&self, _t: T) -> Option<(SVector<T, N>, T)> {
         self.law.linear_row().map(|f| (f, self.u_max))
+    }
+
+    /// One law at every time: `Steady` (for a finite `t`).
+    fn gain_change(&self, t: T, _later: T, _kappa_later: T) -> GainChange {
+        if t.finite() {
+            GainChange::Steady
+        } else {
+            GainChange::Holds
+        }
+    }
+
+    /// The law's row, if it is linear.
+    fn steady_linear(&self) -> Option<(SVector<T, N>, T)> {
+        self.linear_at(T::zero())
     }
 }
 

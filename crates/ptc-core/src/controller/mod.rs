@@ -49,4 +49,4 @@ pub use output::{Diagnostics, Saturation};
 pub use predefined::PredefinedTimeController;
 pub use state::{ControllerExt, State};
 pub use ticks::TickController;
-pub use traits::{Controller, LinearForm, SwitchingController};
+pub use traits::{Controller, GainChange, LinearForm, SwitchingController};

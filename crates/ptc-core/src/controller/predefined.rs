@@ -2,7 +2,7 @@
 //! in the window `[t0, t0 + Tc)` and `w_L(x)` outside it.
 
 use super::output::{check_u_max, sanitized, sanitized_law, within, Diagnostics, Saturation};
-use super::traits::{Controller, LinearForm, SwitchingController};
+use super::traits::{Controller, GainChange, LinearForm, SwitchingController};
 use crate::auxiliary::AuxiliarySystem;
 use crate::error::Error;
 use crate::gain::{scale_by_powers, TimeBaseGenerator};
@@ -329,21 +329,28 @@ impl<T: Real, const N: usize, W0: Law<T, N>, WL: Law<T, N>> Controller<T, N>
     /// `κ` is `1` outside the window and nondecreasing inside it (`1/κ`
     /// decreases, `κ = 1/(1/κ)` is monotone in its rounding too), except
     /// where it meets `kappa_max`: it can drop only across a phase change
-    /// or onto `kappa_max`, and only then is `κ(t)` evaluated.
+    /// or onto `kappa_max`, and only then is `κ(t)` evaluated. `Steady`:
+    /// `t` (and so `later >= t`) is after the window, where `w_L` acts.
     #[inline]
-    fn kappa_drops(&self, t: T, later: T, kappa_later: T) -> bool {
+    fn gain_change(&self, t: T, later: T, kappa_later: T) -> GainChange {
         let (dt, dl) = (t - self.gain.t0(), later - self.gain.t0());
         let tc = self.gain.tc();
         if dt >= T::zero() && dl < tc {
             // Both in the window (`t <= later`).
             if kappa_later < self.gain.kappa_max() {
-                return false;
+                return GainChange::Holds;
             }
-        } else if dl < T::zero() || dt >= tc {
-            // Both before it or both after it: `κ = 1` at both.
-            return false;
+        } else if dt >= tc {
+            return GainChange::Steady;
+        } else if dl < T::zero() {
+            // Both before the window: `κ = 1` at both.
+            return GainChange::Holds;
         }
-        kappa_later < self.gain.kappa(t)
+        if kappa_later < self.gain.kappa(t) {
+            GainChange::Drops
+        } else {
+            GainChange::Holds
+        }
     }
 
     /// In the window, for a linear `w_L0`: `g` and `s = κ(t)` (the
@@ -360,6 +367,12 @@ impl<T: Real, const N: usize, W0: Law<T, N>, WL: Law<T, N>> Controller<T, N>
             kappa,
             u_max: self.u_max,
         })
+    }
+
+    /// A linear `w_L`'s row: the law after the window.
+    #[inline]
+    fn steady_linear(&self) -> Option<(SVector<T, N>, T)> {
+        Some((self.wl.linear_row()?, self.u_max))
     }
 }
 

@@ -41,14 +41,21 @@ pub trait Controller<T: Real, const N: usize> {
         None
     }
 
-    /// Whether the gain drops from `t` to a later time `later` whose gain
-    /// `kappa_later = κ(later)` the caller has: `κ(later) < κ(t)` (the end
-    /// of a predefined-time window between them). The default evaluates
-    /// `κ(t)`; a controller that knows where its gain can drop answers
-    /// without it where it can.
-    fn kappa_drops(&self, t: T, later: T, kappa_later: T) -> bool {
+    /// What the gain does from `t` to a later time `later` whose gain
+    /// `kappa_later = κ(later)` the caller has: [`GainChange::Drops`] when
+    /// `κ(later) < κ(t)` (the end of a predefined-time window between
+    /// them), [`GainChange::Steady`] when the controller applies its steady
+    /// law ([`Controller::steady_linear`]) at `t` and at every later time,
+    /// else [`GainChange::Holds`]. The default evaluates `κ(t)` and never
+    /// answers `Steady`; a controller that knows where its gain can drop
+    /// answers without `κ(t)` where it can.
+    fn gain_change(&self, t: T, later: T, kappa_later: T) -> GainChange {
         let _ = later;
-        kappa_later < self.kappa(t)
+        if kappa_later < self.kappa(t) {
+            GainChange::Drops
+        } else {
+            GainChange::Holds
+        }
     }
 
     /// [`Controller::linear_at`] in the factored form that Horner's rule
@@ -67,6 +74,29 @@ pub trait Controller<T: Real, const N: usize> {
             u_max,
         })
     }
+
+    /// The linear law `u = clamp(r · x, ±u_max)` that the controller
+    /// applies wherever [`Controller::gain_change`] answers
+    /// [`GainChange::Steady`] (the predefined-time controller's linear
+    /// `w_L` after the window; an autonomous controller's linear law):
+    /// `(r, u_max)`, so that a caller can precompute from the row once.
+    /// `None` (the default) when there is none.
+    fn steady_linear(&self) -> Option<(SVector<T, N>, T)> {
+        None
+    }
+}
+
+/// What a controller's gain does between two times
+/// ([`Controller::gain_change`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum GainChange {
+    /// `κ(later) < κ(t)`: the gain drops (a window ends in between).
+    Drops,
+    /// `κ(later) >= κ(t)`.
+    Holds,
+    /// The steady law ([`Controller::steady_linear`]) applies at `t` and at
+    /// every later time (`κ` is constant).
+    Steady,
 }
 
 /// A control law linear in `x` at one time, factored for Horner's rule:

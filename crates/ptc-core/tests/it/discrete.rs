@@ -411,3 +411,164 @@ fn predict_is_the_held_input_propagation() {
         }
     }
 }
+
+/// `Controller::linear_form_at` of the predefined-time controller is the
+/// explicit law: `s (g_n x_n + s (…))` is the same Horner pass as
+/// `control` in the window (bit for bit), `w_L`'s row with `s = 1` after
+/// it; `κ` is `Controller::kappa`; and its expansion `g_i s^(n−i+1)` is
+/// `linear_at`'s row (tolerance: the two roundings of `κ^(n−i+1)`, a few ε
+/// of each entry of the row times `|x|`).
+#[test]
+fn linear_form_is_the_explicit_law() {
+    let ctrl = examples::linear::<f64>().unwrap();
+    let x = SVector::from([0.3, -1.0, 2.0]);
+    for t in [0.0, 1.0, 9.0, 9.999, 10.0, 12.0] {
+        let form = ctrl.linear_form_at(t).unwrap();
+        assert_eq!(form.kappa, ctrl.kappa(t));
+        assert_eq!(form.horner(&x), ctrl.control(t, &x), "t = {t}");
+        let (row, u_max) = ctrl.linear_at(t).unwrap();
+        assert_eq!(u_max, form.u_max);
+        let expanded =
+            SVector::<f64, 3>::from_fn(|i, _| form.g[i] * form.scale.powi((3 - i) as i32));
+        for (r, e) in row.iter().zip(expanded.iter()) {
+            assert!(
+                (r - e).abs() <= 8.0 * f64::EPSILON * r.abs(),
+                "t = {t}: {r} vs {e}"
+            );
+        }
+    }
+    assert_eq!(ctrl.linear_form_at(10.0).unwrap().scale, 1.0);
+}
+
+/// The default `linear_form_at` (a controller that answers only
+/// `linear_at`): `linear_at`'s row with `s = 1` and the controller's `κ`.
+#[test]
+fn default_linear_form_is_the_row() {
+    /// Ex:Linear seen through `control`, `kappa` and `linear_at` only.
+    #[derive(Clone, Copy)]
+    struct RowOnly(ptc_core::examples::LinearExample<f64>);
+    impl Controller<f64, 3> for RowOnly {
+        fn control(&self, t: f64, x: &SVector<f64, 3>) -> f64 {
+            self.0.control(t, x)
+        }
+        fn diagnostics(&self, t: f64, x: &SVector<f64, 3>) -> ptc_core::Diagnostics<f64> {
+            self.0.diagnostics(t, x)
+        }
+        fn kappa(&self, t: f64) -> f64 {
+            self.0.kappa(t)
+        }
+        fn linear_at(&self, t: f64) -> Option<(SVector<f64, 3>, f64)> {
+            self.0.linear_at(t)
+        }
+    }
+    let inner = examples::linear::<f64>().unwrap();
+    let ctrl = RowOnly(inner);
+    let x = SVector::from([0.3, -1.0, 2.0]);
+    for t in [1.0, 9.99, 12.0] {
+        let form = ctrl.linear_form_at(t).unwrap();
+        let (row, _) = inner.linear_at(t).unwrap();
+        assert_eq!((form.g, form.scale, form.kappa), (row, 1.0, inner.kappa(t)));
+        // `s = 1`: the Horner pass is the dot product, term by term.
+        assert_eq!(
+            form.horner(&x),
+            (row[0] * x[0] + row[1] * x[1]) + row[2] * x[2]
+        );
+        // The implicit closed form through either form: the same root up
+        // to the rounding of the row's powers of `κ` (as
+        // `redesigned_linear_law_gives_the_closed_form_root`).
+        let (a, b) = (
+            ImplicitController::new(ctrl, 1e-3).unwrap().step(t, &x),
+            ImplicitController::new(inner, 1e-3).unwrap().step(t, &x),
+        );
+        assert_eq!((a.evaluations, b.evaluations), (0, 0));
+        assert!(
+            (a.u - b.u).abs() <= 1e-12 * b.u.abs(),
+            "t = {t}: {} vs {}",
+            a.u,
+            b.u
+        );
+    }
+}
+
+/// `Controller::gain_change` of the predefined-time controller (which
+/// skips `κ(t)` where its phases rule a drop out) against the rule
+/// `κ(later) < κ(t)` on a grid across `t0` (re-armed at 5: `κ(t0) = 0.1 <
+/// 1`, the gain drops into the window), through the saturation at a low
+/// `kappa_max`, and across `t0 + Tc`; `Steady` exactly when `t` is after
+/// the window.
+#[test]
+fn gain_change_is_the_gain_comparison() {
+    use ptc_core::{GainChange, LinearLaw, Phase, PredefinedTimeController, TimeBaseGenerator};
+    for kappa_max in [f64::MAX, 3.0, 50.0] {
+        let gain = TimeBaseGenerator::new(10.0, 1.0, 1.0)
+            .unwrap()
+            .with_t0(5.0)
+            .unwrap()
+            .with_kappa_max(kappa_max)
+            .unwrap();
+        let w0 = LinearLaw::new([21.0, 134.75, 257.25]).unwrap();
+        let wl = LinearLaw::new([6.0, 11.0, 6.0]).unwrap();
+        let ctrl = PredefinedTimeController::<f64, 3, _, _>::new(gain, w0, wl).unwrap();
+        let mut drops = 0;
+        for k in 0..=20_000 {
+            let t = 4.0 + k as f64 * 6e-4;
+            for lead in [0.0, 1e-3, 1.5e-2, 0.7] {
+                let later = t + lead;
+                let kl = ctrl.kappa(later);
+                let change = ctrl.gain_change(t, later, kl);
+                let dropped = kl < ctrl.kappa(t);
+                assert_eq!(
+                    change == GainChange::Drops,
+                    dropped,
+                    "t = {t}, later = {later}"
+                );
+                assert_eq!(
+                    change == GainChange::Steady,
+                    gain.phase(t) == Phase::After,
+                    "t = {t}"
+                );
+                drops += usize::from(dropped);
+            }
+        }
+        // Both drops (into the window, out of it) are on the grid.
+        assert!(drops > 4, "kappa_max = {kappa_max}: {drops} drops");
+    }
+}
+
+/// The steady law's precomputed row (after the window, and an autonomous
+/// linear controller at every time) gives the closed form's root
+/// `u = r Φ(θh) x / (1 − r Γ(θh))` of the plain `(r, c)` (tolerance as in
+/// `linear_law_gives_the_closed_form_root`), clamped at the output limit.
+#[test]
+fn steady_row_is_the_closed_form() {
+    let ctrl = examples::linear::<f64>().unwrap();
+    let row = SVector::from([-6.0, -11.0, -6.0]);
+    for h in [1e-3, 0.2] {
+        let imp = ImplicitController::new(ctrl, h).unwrap();
+        let (phi, gamma) = zoh::<3>(imp.horizon() * h);
+        let slope = 1.0 - row.dot(&gamma);
+        for x in [[0.3, -1.0, 2.0], [1e6, -1e3, 7.0]] {
+            let x = SVector::from(x);
+            let expected = row.dot(&(phi * x)) / slope;
+            let scale =
+                (row.abs().dot(&(phi * x).abs()) + row.abs().dot(&gamma) * expected.abs()) / slope;
+            for t in [10.0, 10.5, 1e3] {
+                let step = imp.step(t, &x);
+                assert_eq!(step.u, imp.control(t, &x));
+                assert_eq!(step.evaluations, 0);
+                assert!(
+                    (step.u - expected).abs() <= 24.0 * f64::EPSILON * scale,
+                    "t = {t}"
+                );
+                assert!(
+                    step.residual.abs() <= 24.0 * f64::EPSILON * scale,
+                    "t = {t}"
+                );
+            }
+        }
+        let limited = ImplicitController::new(ctrl.with_u_max(2.0).unwrap(), h).unwrap();
+        let big = SVector::from([1e3, 0.0, 0.0]);
+        assert_eq!(limited.control(10.5, &big), -2.0);
+        assert_eq!(limited.control(f64::INFINITY, &big), 0.0);
+    }
+}

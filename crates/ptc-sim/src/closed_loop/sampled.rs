@@ -25,7 +25,7 @@ use crate::ode::{
 };
 use nalgebra::SVector;
 use ptc_core::discrete::ImplicitController;
-use ptc_core::{Controller, Diagnostics, LinearForm};
+use ptc_core::{Controller, Diagnostics, GainChange, LinearForm};
 
 /// How the sampled loop computes the control it holds over a period
 /// (serde: `"explicit"`, `"implicit"`).
@@ -141,8 +141,11 @@ impl<C: Controller<f64, N> + ?Sized, const N: usize> Controller<f64, N> for ByRe
         self.0.linear_form_at(t)
     }
     #[inline]
-    fn kappa_drops(&self, t: f64, later: f64, kappa_later: f64) -> bool {
-        self.0.kappa_drops(t, later, kappa_later)
+    fn gain_change(&self, t: f64, later: f64, kappa_later: f64) -> GainChange {
+        self.0.gain_change(t, later, kappa_later)
+    }
+    fn steady_linear(&self) -> Option<(SVector<f64, N>, f64)> {
+        self.0.steady_linear()
     }
 }
 
