@@ -162,7 +162,7 @@ fn steady_row<T: Real, const N: usize>(
     gamma: &SVector<T, N>,
 ) -> Option<(SVector<T, N>, T)> {
     let d = T::one() - r.dot(gamma);
-    if !(d > T::zero()) {
+    if d.nan() || d <= T::zero() {
         return None;
     }
     let mut w = SVector::<T, N>::zeros();
@@ -488,11 +488,11 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
     /// every `w_j x_j`).
     #[inline]
     fn closed_form(&self, tp: T, form: &LinearForm<T, N>, x: &SVector<T, N>) -> Option<T> {
-        // `tp − tp` is `0` for a finite `tp` and NaN otherwise: a non-finite
+        // `0 · tp` is `±0` for a finite `tp` and NaN otherwise: a non-finite
         // time leaves the closed form (`u = 0` from the solve).
         let (a, b, lim) = self.affine(form, x);
-        let d = (T::one() - b) + (tp - tp);
-        if !(d > T::zero()) {
+        let d = (T::one() - b) + T::zero() * tp;
+        if d.nan() || d <= T::zero() {
             return None;
         }
         clamp_finite(a / d, lim)
@@ -507,8 +507,8 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
     fn steady_form(&self, t: T, x: &SVector<T, N>) -> Option<T> {
         let (w, c) = self.steady.as_ref()?;
         let lim = if *c < self.u_max { *c } else { self.u_max };
-        // `t − t` as `tp − tp` above.
-        clamp_finite(w.dot(x) + (t - t), lim)
+        // `0 · t` as `0 · tp` above.
+        clamp_finite(w.dot(x) + T::zero() * t, lim)
     }
 
     /// The control `u_k` to hold over `[t_k, t_k + h)` for the sampled state
