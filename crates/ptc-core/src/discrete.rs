@@ -87,7 +87,9 @@ pub struct ImplicitStep<T> {
     /// returned.
     pub residual: T,
     /// Law evaluations made (the explicit start included); `0` for the
-    /// closed form of a law linear in `x` ([`Controller::linear_at`]).
+    /// closed form of a law linear in `x` ([`Controller::linear_form_at`],
+    /// [`Controller::steady_linear`]; `1` for a steady law whose controller
+    /// gives no linear form, the evaluation that forms the residual).
     pub evaluations: u32,
     /// The solve ended at a root (`|F| <= 16 ε |u|`, or a secant step
     /// below `64 ε |u|`) or on a bracket of
