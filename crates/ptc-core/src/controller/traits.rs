@@ -40,6 +40,92 @@ pub trait Controller<T: Real, const N: usize> {
         let _ = t;
         None
     }
+
+    /// What the gain does from `t` to a later time `later` whose gain
+    /// `kappa_later = κ(later)` the caller has: [`GainChange::Drops`] when
+    /// `κ(later) < κ(t)` (the end of a predefined-time window between
+    /// them), [`GainChange::Steady`] when the controller applies its steady
+    /// law ([`Controller::steady_linear`]) at `t` and at every later time,
+    /// else [`GainChange::Holds`]. The default evaluates `κ(t)` and never
+    /// answers `Steady`; a controller that knows where its gain can drop
+    /// answers without `κ(t)` where it can.
+    fn gain_change(&self, t: T, later: T, kappa_later: T) -> GainChange {
+        let _ = later;
+        if kappa_later < self.kappa(t) {
+            GainChange::Drops
+        } else {
+            GainChange::Holds
+        }
+    }
+
+    /// [`Controller::linear_at`] in the factored form that Horner's rule
+    /// evaluates: `u(t, x) = clamp(s (g_n x_n + s (g_{n−1} x_{n−1} + … +
+    /// s g_1 x_1)), ±u_max)`, i.e. `r_i = g_i s^(n−i+1)`, with the gain
+    /// `κ(t)` ([`Controller::kappa`]) alongside. The default is
+    /// `linear_at`'s row with `s = 1`; the predefined-time controller
+    /// answers `g` (its redesigned law's row in `y = Ω⁻¹ x`) and `s = κ`,
+    /// so a caller evaluating the law at several states (the implicit
+    /// discretization) needs one gain evaluation and no row of powers.
+    fn linear_form_at(&self, t: T) -> Option<LinearForm<T, N>> {
+        self.linear_at(t).map(|(g, u_max)| LinearForm {
+            g,
+            scale: T::one(),
+            kappa: self.kappa(t),
+            u_max,
+        })
+    }
+
+    /// The linear law `u = clamp(r · x, ±u_max)` that the controller
+    /// applies wherever [`Controller::gain_change`] answers
+    /// [`GainChange::Steady`] (the predefined-time controller's linear
+    /// `w_L` after the window; an autonomous controller's linear law):
+    /// `(r, u_max)`, so that a caller can precompute from the row once.
+    /// `None` (the default) when there is none.
+    fn steady_linear(&self) -> Option<(SVector<T, N>, T)> {
+        None
+    }
+}
+
+/// What a controller's gain does between two times
+/// ([`Controller::gain_change`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum GainChange {
+    /// `κ(later) < κ(t)`: the gain drops (a window ends in between).
+    Drops,
+    /// `κ(later) >= κ(t)`.
+    Holds,
+    /// The steady law ([`Controller::steady_linear`]) applies at `t` and at
+    /// every later time (`κ` is constant).
+    Steady,
+}
+
+/// A control law linear in `x` at one time, factored for Horner's rule:
+/// `u(x) = clamp(s (g_n x_n + s (g_{n−1} x_{n−1} + … + s g_1 x_1)), ±u_max)`
+/// ([`Controller::linear_form_at`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LinearForm<T, const N: usize> {
+    /// The coefficients `g`; `u = Σ g_i s^(n−i+1) x_i`.
+    pub g: SVector<T, N>,
+    /// The Horner variable `s` (`κ` in the predefined-time window, else `1`).
+    pub scale: T,
+    /// The controller's gain `κ(t)`, as [`Controller::kappa`] reports it.
+    pub kappa: T,
+    /// The output limit.
+    pub u_max: T,
+}
+
+impl<T: Real, const N: usize> LinearForm<T, N> {
+    /// `Σ g_i s^(n−i+1) x_i` by Horner's rule in `s` (no clamp):
+    /// `s (g_n x_n + s (g_{n−1} x_{n−1} + … + s g_1 x_1))`.
+    #[inline]
+    pub fn horner(&self, x: &SVector<T, N>) -> T {
+        let s = self.scale;
+        let mut terms = self.g.iter().zip(x.iter()).map(|(gi, xi)| *gi * *xi);
+        let Some(first) = terms.next() else {
+            return T::zero();
+        };
+        terms.fold(first, |acc, term| acc * s + term) * s
+    }
 }
 
 /// What a simulator needs of a [`Controller`] beyond `u(t, x)`: the
