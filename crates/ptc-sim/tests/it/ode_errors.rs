@@ -193,6 +193,9 @@ fn invalid_input_is_rejected() {
         Options::new().with_h_min(-1.0),
         Options::new().with_max_steps(0),
         Options::new().with_fixed_step(-0.1),
+        Options::new().with_fixed_step(0.0),
+        Options::new().with_fixed_step(f64::INFINITY),
+        Options::new().with_fixed_step(f64::NAN),
         Options::new().with_stops(&[1.0, 1.0]),
         Options::new().with_stops(&[2.0, 1.0]),
         Options::new().with_stops(&[f64::INFINITY]),
@@ -205,7 +208,41 @@ fn invalid_input_is_rejected() {
             safety: 1.5,
             ..Options::new()
         },
+        Options {
+            safety: 0.0,
+            ..Options::new()
+        },
+        Options {
+            fac_min: 0.0,
+            ..Options::new()
+        },
+        Options {
+            fac_max: 0.99,
+            ..Options::new()
+        },
+        Options {
+            beta: -1e-3,
+            ..Options::new()
+        },
     ];
+    // The ends of the documented ranges are valid.
+    let edges = [
+        Options {
+            safety: 1.0,
+            fac_min: 1.0,
+            fac_max: 1.0,
+            beta: 0.2,
+            ..Options::new()
+        },
+        Options {
+            beta: 0.0,
+            ..Options::new()
+        },
+        Options::new().with_fixed_step(f64::MIN_POSITIVE),
+    ];
+    for o in edges {
+        assert!(Dopri5::new(0.0, y0, o.clone()).is_ok(), "{o:?}");
+    }
     for o in bad {
         let r = Dopri5::new(0.0, y0, o.clone());
         assert!(matches!(r, Err(OdeError::InvalidInput(_))), "{o:?}");
