@@ -97,10 +97,13 @@ fn rows<C: ptc_core::SwitchingController<f64, N>, const N: usize>(
 }
 
 /// Best-of-`reps` wall time (ms) and RHS evaluations of the closed loop of
-/// `ctrl` through `plant` from its state `x0` (regulation).
+/// `ctrl` through `plant` from its state `x0`, regulating (`reference`
+/// `None`) or tracking `reference`.
+#[allow(clippy::too_many_arguments)]
 fn time_plant<C, P, const N: usize>(
     ctrl: &C,
     plant: &P,
+    reference: Option<&Polynomial>,
     dist: &BuiltinDisturbance,
     x0: SVector<f64, N>,
     t_end: f64,
@@ -115,8 +118,7 @@ where
     let mut best = (f64::INFINITY, 0);
     for _ in 0..reps {
         let start = Instant::now();
-        let r = simulate_plant::<_, _, Polynomial, _, N>(ctrl, plant, None, dist, x0, &opts)
-            .expect("simulate_plant");
+        let r = simulate_plant(ctrl, plant, reference, dist, x0, &opts).expect("simulate_plant");
         best = (
             best.0.min(start.elapsed().as_secs_f64() * 1e3),
             r.sim.stats.ode.rhs_evals,
@@ -156,9 +158,32 @@ fn plants(reps: usize, with_motor: bool, with_pendulum: bool) {
         .filter(|_| with_motor)
     {
         let x0 = motor.to_plant(0.0, &SVector::from(z0));
-        let p = time_plant(&lin, &motor, &zero, x0, 12.0, reps);
+        let p = time_plant(&lin, &motor, None, &zero, x0, 12.0, reps);
         let c = time_sim(&lin, &zero, z0, 12.0, reps);
         plant_row(&format!("Ex:Linear, DC motor, z0 = {z0:?}"), p, &c);
+    }
+    // The worked example's set-point (0 -> 1 rad from rest) against the
+    // chain from the run's own initial error e0 (the same closed loop).
+    if with_motor {
+        let step = Polynomial {
+            coeffs: vec![1.0],
+            t0: 0.0,
+        };
+        let x0 = SVector::<f64, 3>::zeros();
+        let opts = SimOptions::new(0.0, 12.0);
+        let first =
+            simulate_plant(&lin, &motor, Some(&step), &zero, x0, &opts).expect("simulate_plant");
+        let e0 = first.sim.steps.x[0];
+        let p = time_plant(&lin, &motor, Some(&step), &zero, x0, 12.0, reps);
+        let c = time_sim(&lin, &zero, e0.into(), 12.0, reps);
+        plant_row(
+            &format!(
+                "Ex:Linear, DC motor, 0 -> 1 rad (e0 = {:?})",
+                <[f64; 3]>::from(e0)
+            ),
+            p,
+            &c,
+        );
     }
     // Ex:Polyakov on the pendulum (δ a torque: π = δ/(m l²) = 4 δ) against
     // the chain under π itself.
@@ -178,7 +203,7 @@ fn plants(reps: usize, with_motor: bool, with_pendulum: bool) {
         .into_iter()
         .filter(|_| with_pendulum)
     {
-        let p = time_plant(&pol, &pend, &torque, SVector::from(x0), 12.0, reps);
+        let p = time_plant(&pol, &pend, None, &torque, SVector::from(x0), 12.0, reps);
         let c = time_sim(&pol, &at_chain, x0, 12.0, reps);
         plant_row(&format!("Ex:Polyakov, pendulum, x0 = {x0:?}"), p, &c);
     }

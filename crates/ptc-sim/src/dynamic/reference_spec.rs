@@ -108,6 +108,13 @@ impl BuiltReference {
 }
 
 impl Reference for BuiltReference {
+    fn exact_derivatives(&self) -> bool {
+        matches!(
+            self,
+            BuiltReference::None | BuiltReference::Sine(_) | BuiltReference::Polynomial(_)
+        )
+    }
+
     fn derivatives(&self, t: f64, out: &mut [f64]) -> Result<(), PlantFault> {
         match self {
             BuiltReference::None => {

@@ -15,7 +15,9 @@
 //!   which lives on the controller's surface, is the chain's; the outputs are
 //!   mapped back to `x`, `u`, `v` and the error. A plant whose closed loop is
 //!   the chain itself ([`Plant::closed_loop_is_chain`]: the chain, a linear
-//!   plant) is run without a reference on the chain's own right-hand side.
+//!   plant) is run on the chain's own right-hand side under regulation or a
+//!   reference with exact derivatives (the built-ins,
+//!   [`Reference::exact_derivatives`]).
 //! * Sampled mode steps the plant itself over each period with `u` held,
 //!   adds the noise to the measured `x` and saturates `u`.
 //!

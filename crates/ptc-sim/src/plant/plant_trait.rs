@@ -54,9 +54,11 @@ pub trait Plant<const N: usize>: Sync {
     /// [`Plant::chain_rhs`]`(t, z, v, δ) = (z_2, …, z_n, v + δ)`,
     /// [`Plant::chain_disturbance`]`(t, x, δ) = δ`, neither fails and the
     /// feedback is defined at every state. A
-    /// continuous run without a reference then integrates the chain's own
-    /// right-hand side, and forms `x = Z⁻¹(t, z)` and `u` only where it
-    /// records them. `false` unless a plant declares it.
+    /// continuous run under regulation, or tracking a reference with exact
+    /// derivatives ([`super::Reference::exact_derivatives`]), then
+    /// integrates the chain's own right-hand side, and forms
+    /// `x = Z⁻¹(t, e + R)` and `u` only where it records them. `false` unless
+    /// a plant declares it.
     fn closed_loop_is_chain(&self) -> bool {
         false
     }

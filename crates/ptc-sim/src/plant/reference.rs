@@ -12,6 +12,20 @@ pub trait Reference: Sync {
     /// `out[k] = r^(k)(t)` for `k = 0 .. out.len()`; a user reference's
     /// error stops the run and comes out of it unchanged.
     fn derivatives(&self, t: f64, out: &mut [f64]) -> Result<(), PlantFault>;
+
+    /// `true` if [`Reference::derivatives`] gives the derivatives of one
+    /// function, `r^(k+1) = d r^(k)/dt` (the built-ins, to rounding). For a
+    /// plant whose closed loop is the chain
+    /// ([`super::Plant::closed_loop_is_chain`]) the error `e` then obeys the
+    /// chain itself, and a continuous run evaluates the reference only where
+    /// it forms the plant's state (the recorded samples, where a non-finite
+    /// value still stops the run). The default, `false`, suits a user's
+    /// reference: it is evaluated at every right-hand side, so the run
+    /// integrates exactly the derivatives given and a fault stops it where
+    /// it happens.
+    fn exact_derivatives(&self) -> bool {
+        false
+    }
 }
 
 /// No reference: `r ≡ 0` (regulation to the origin).
@@ -19,6 +33,10 @@ pub trait Reference: Sync {
 pub struct Regulation;
 
 impl Reference for Regulation {
+    fn exact_derivatives(&self) -> bool {
+        true
+    }
+
     fn derivatives(&self, _t: f64, out: &mut [f64]) -> Result<(), PlantFault> {
         out.iter_mut().for_each(|o| *o = 0.0);
         Ok(())
@@ -40,6 +58,10 @@ pub struct Sine {
 }
 
 impl Reference for Sine {
+    fn exact_derivatives(&self) -> bool {
+        true
+    }
+
     fn derivatives(&self, t: f64, out: &mut [f64]) -> Result<(), PlantFault> {
         let (s, c) = (self.omega * t + self.phase).sin_cos();
         // sin(θ + kπ/2) cycles through s, c, −s, −c.
@@ -66,6 +88,10 @@ pub struct Polynomial {
 }
 
 impl Reference for Polynomial {
+    fn exact_derivatives(&self) -> bool {
+        true
+    }
+
     fn derivatives(&self, t: f64, out: &mut [f64]) -> Result<(), PlantFault> {
         let s = t - self.t0;
         for (k, o) in out.iter_mut().enumerate() {

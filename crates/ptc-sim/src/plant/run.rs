@@ -121,7 +121,8 @@ where
 /// integrates the controller's coordinates `e = Z(t, x) − R(t)`
 /// ([`Tracking`]) with the plant's dynamics pushed through the map (the
 /// chain's own right-hand side when that is the chain,
-/// [`Plant::closed_loop_is_chain`], without a reference), so the Filippov
+/// [`Plant::closed_loop_is_chain`], under regulation or a built-in
+/// reference, [`Tracking::is_chain`]), so the Filippov
 /// sliding of a sign law is computed on the controller's surface.
 pub fn simulate_plant<C, P, R, D, const N: usize>(
     ctrl: &C,

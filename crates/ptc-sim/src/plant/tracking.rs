@@ -51,16 +51,6 @@ impl<'a, P: ?Sized, R: ?Sized> Tracking<'a, P, R> {
         })
     }
 
-    /// `true` for regulation (no reference) of a plant whose closed loop
-    /// is the chain ([`Plant::closed_loop_is_chain`]): then `e = z` and
-    /// `e' = (e_2, …, e_n, w + δ)`, the chain's own right-hand side.
-    pub fn is_chain<const N: usize>(&self) -> bool
-    where
-        P: Plant<N>,
-    {
-        self.reference.is_none() && self.plant.closed_loop_is_chain()
-    }
-
     /// The first fault of the run (a user error or a named condition).
     pub fn fault(&self) -> Option<&PlantFault> {
         self.fault.get()
@@ -73,6 +63,19 @@ impl<'a, P: ?Sized, R: ?Sized> Tracking<'a, P, R> {
 }
 
 impl<P: ?Sized, R: Reference + ?Sized> Tracking<'_, P, R> {
+    /// `true` for a plant whose closed loop is the chain
+    /// ([`Plant::closed_loop_is_chain`]) under regulation or a reference
+    /// with exact derivatives ([`Reference::exact_derivatives`]): with
+    /// `F_z = (z_2, …, z_n, v + δ)`, `R_i' = R_{i+1}` and `v = R_n' + w`,
+    /// `e' = F_z(e + R, v, δ) − R' = (e_2, …, e_n, w + δ)`, the chain's own
+    /// right-hand side.
+    pub fn is_chain<const N: usize>(&self) -> bool
+    where
+        P: Plant<N>,
+    {
+        self.plant.closed_loop_is_chain() && self.reference.is_none_or(|r| r.exact_derivatives())
+    }
+
     /// `(R(t), R'(t))` in chain coordinates: `s r^(0..n)` and `s r^(1..=n)`.
     pub fn reference_at<const N: usize>(&self, t: f64) -> (SVector<f64, N>, SVector<f64, N>)
     where
