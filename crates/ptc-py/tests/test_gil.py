@@ -9,9 +9,10 @@ middle half of the call; with it released, it ticks about every millisecond.
 from __future__ import annotations
 
 import _thread
+import signal
 import threading
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 
 import numpy as np
 import pytest
@@ -20,6 +21,18 @@ import ptc
 from ptc import examples
 
 BASIN_X0 = np.array([np.pi / 2, 5.0, 0.0])
+
+
+@pytest.fixture(autouse=True)
+def python_sigint_handler() -> Iterator[None]:
+    """Python's own SIGINT handler for each test, whatever an earlier test
+    left installed (``_thread.interrupt_main`` does nothing while SIGINT is
+    ignored or at its default), restored afterwards."""
+    before = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, before)
 
 
 def ticks_during(call: Callable[[], object]) -> tuple[int, float]:
