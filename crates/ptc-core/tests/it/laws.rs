@@ -619,3 +619,28 @@ fn basin_exponents_and_declared_ubst() {
     let w = w.with_ubst(578.38).unwrap();
     assert_eq!(w.ubst_unscaled(), Some(578.38));
 }
+
+/// `ρ` whose `ρⁿ` underflows to 0 (`1/ρ` finite) or overflows is out of
+/// range, named; the smallest `ρ` with a normal `ρ³` is accepted.
+#[test]
+fn basin_rho_with_a_zero_or_infinite_power_is_rejected() {
+    let law = || BasinLaw::<f64, 3>::new([3.0, 3.0, 1.0], 3.0 / 22.0, 3.0 / 18.0).unwrap();
+    for rho in [1e-200, 1e150] {
+        match law().with_rho(rho) {
+            Err(Error::OutOfRange { name, .. }) => assert_eq!(name, "rho"),
+            other => panic!("rho = {rho:e}: {other:?}"),
+        }
+    }
+    assert!(law().with_rho(1e-100).is_ok());
+}
+
+/// A controller without a window (the autonomous one) reports no switch
+/// times: the simulators then place no stop.
+#[test]
+fn an_autonomous_controller_has_no_switch_times() {
+    let ctrl = ptc_core::examples::basin_autonomous::<f64>().unwrap();
+    assert_eq!(
+        ptc_core::SwitchingController::switch_times(&ctrl),
+        [None, None]
+    );
+}
