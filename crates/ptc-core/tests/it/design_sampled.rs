@@ -6,8 +6,8 @@
 use nalgebra::{SMatrix, SVector};
 use proptest::prelude::*;
 use ptc_core::design::sampled::{
-    char_poly, contraction, cover_initial, critical_period_linear, design, is_schur, kappa_cap,
-    linear_loop_is_stable, loop_matrix, probe_loop, zoh_step, SampledSpec,
+    char_poly, contraction, cover_initial, critical_period_linear, critical_period_probed, design,
+    is_schur, kappa_cap, linear_loop_is_stable, loop_matrix, probe_loop, zoh_step, SampledSpec,
 };
 use ptc_core::{examples, Controller, Error};
 
@@ -391,4 +391,18 @@ fn initial_cover_applies_the_alternating_noise() {
     assert!(!c.diverged);
     assert_eq!(c.radius_at_cap, run(true));
     assert!((c.radius_at_cap - run(false)).abs() > 1e-6, "{c:?}");
+}
+
+/// `critical_period_probed` needs at least 4 samples per probe run (the
+/// documented range `[4, u32::MAX]`): 3 is named, 4 and 5 run.
+#[test]
+fn probed_critical_period_names_too_few_samples() {
+    let upsilon = |y: &SVector<f64, 1>| -y[0];
+    let run = |samples| critical_period_probed(&upsilon, 1e-3, 1.0, 1e-2, 0.0, 0.0, samples);
+    match run(3) {
+        Err(Error::OutOfRange { name, .. }) => assert_eq!(name, "samples"),
+        other => panic!("{other:?}"),
+    }
+    assert!(run(4).is_ok());
+    assert!(run(5).is_ok());
 }
