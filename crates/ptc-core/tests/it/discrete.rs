@@ -572,3 +572,23 @@ fn steady_row_is_the_closed_form() {
         assert_eq!(limited.control(f64::INFINITY, &big), 0.0);
     }
 }
+
+/// The secant steps of the iterative solve converge superlinearly on a
+/// smooth law: the Basin law early in the window takes a handful of
+/// evaluations (4 to 5 at these states), far below the bisection's dozens
+/// (a bracket of `±u_max` halved on the bit patterns). The bound, 10,
+/// leaves room for a different rounding and fails if the open steps stop
+/// closing in on the root.
+#[test]
+fn smooth_law_solve_takes_few_evaluations() {
+    let ctrl = ImplicitController::new(examples::basin::<f64>().unwrap(), 1e-3).unwrap();
+    for (t, x) in [
+        (1.0, [1.0, 0.5, -0.2]),
+        (5.0, [0.3, -0.4, 0.1]),
+        (20.0, [-2.0, 1.0, 0.5]),
+    ] {
+        let s = ctrl.step(t, &SVector::from(x));
+        assert!(s.converged && !s.jump, "t = {t}: {s:?}");
+        assert!(s.evaluations <= 10, "t = {t}: {s:?}");
+    }
+}
