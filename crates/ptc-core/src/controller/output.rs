@@ -99,7 +99,7 @@ pub(super) fn sanitized<T: Real, const N: usize>(
 }
 
 /// The fast path of a law that is linear in `x` (a dot product or
-/// [`horner`] with finite coefficients and a finite `κ >= 0`): `u` itself if
+/// [`horner`](super::traits::horner) with finite coefficients and a finite `κ >= 0`): `u` itself if
 /// `|u| <= u_max`, else `None` (the caller then takes the [`sanitized`] path,
 /// which re-evaluates).
 ///

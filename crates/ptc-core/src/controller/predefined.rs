@@ -2,7 +2,7 @@
 //! in the window `[t0, t0 + Tc)` and `w_L(x)` outside it.
 
 use super::output::{check_u_max, sanitized, sanitized_law, within, Diagnostics, Saturation};
-use super::traits::{Controller, GainChange, LinearForm, SwitchingController};
+use super::traits::{horner, Controller, GainChange, LinearForm, SwitchingController};
 use crate::auxiliary::AuxiliarySystem;
 use crate::error::Error;
 use crate::gain::{scale_by_powers, TimeBaseGenerator};
@@ -10,17 +10,6 @@ use crate::law::Law;
 use crate::real::all_finite;
 use crate::real::Real;
 use nalgebra::SVector;
-
-/// `κ (g_n x_n + κ (g_{n−1} x_{n−1} + … + κ g_1 x_1))`: the linear law in
-/// the window by Horner's rule in `κ` (2n flops).
-#[inline]
-fn horner<T: Real, const N: usize>(g: &SVector<T, N>, x: &SVector<T, N>, kappa: T) -> T {
-    let mut terms = g.iter().zip(x.iter()).map(|(gi, xi)| *gi * *xi);
-    let Some(first) = terms.next() else {
-        return T::zero();
-    };
-    terms.fold(first, |acc, term| acc * kappa + term) * kappa
-}
 
 /// The gain inside the window: `κ`, `1/κ`, and whether `κ` was held at
 /// `kappa_max`.

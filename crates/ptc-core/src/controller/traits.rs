@@ -119,13 +119,20 @@ impl<T: Real, const N: usize> LinearForm<T, N> {
     /// `s (g_n x_n + s (g_{n−1} x_{n−1} + … + s g_1 x_1))`.
     #[inline]
     pub fn horner(&self, x: &SVector<T, N>) -> T {
-        let s = self.scale;
-        let mut terms = self.g.iter().zip(x.iter()).map(|(gi, xi)| *gi * *xi);
-        let Some(first) = terms.next() else {
-            return T::zero();
-        };
-        terms.fold(first, |acc, term| acc * s + term) * s
+        horner(&self.g, x, self.scale)
     }
+}
+
+/// `s (g_n x_n + s (g_{n−1} x_{n−1} + … + s g_1 x_1))`: a linear law by
+/// Horner's rule in `s` (2n flops), as the predefined-time controller's
+/// window evaluates it with `s = κ` and [`LinearForm::horner`] does.
+#[inline]
+pub(crate) fn horner<T: Real, const N: usize>(g: &SVector<T, N>, x: &SVector<T, N>, s: T) -> T {
+    let mut terms = g.iter().zip(x.iter()).map(|(gi, xi)| *gi * *xi);
+    let Some(first) = terms.next() else {
+        return T::zero();
+    };
+    terms.fold(first, |acc, term| acc * s + term) * s
 }
 
 /// What a simulator needs of a [`Controller`] beyond `u(t, x)`: the
