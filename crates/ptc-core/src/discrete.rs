@@ -440,6 +440,16 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
         }
     }
 
+    /// `min(u_max, c)`: the output limit under a law limited to `±c`.
+    #[inline]
+    fn limit(&self, c: T) -> T {
+        if c < self.u_max {
+            c
+        } else {
+            self.u_max
+        }
+    }
+
     /// `v` clamped to `[−u_max, u_max]` (`0` for NaN, which a total
     /// controller never returns).
     #[inline]
@@ -475,9 +485,7 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
             a = a * s + ta;
             b = b * s + tb;
         }
-        let c = form.u_max;
-        let lim = if c < self.u_max { c } else { self.u_max };
-        (a * s, b * s, lim)
+        (a * s, b * s, self.limit(form.u_max))
     }
 
     /// The closed-form solve: for `b < 1`, `F` is increasing and its root is
@@ -508,7 +516,7 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
     #[inline]
     fn steady_form(&self, t: T, x: &SVector<T, N>) -> Option<T> {
         let (w, c) = self.steady.as_ref()?;
-        let lim = if *c < self.u_max { *c } else { self.u_max };
+        let lim = self.limit(*c);
         // `0 · t` as `0 · tp` above.
         clamp_finite(w.dot(x) + T::zero() * t, lim)
     }
