@@ -565,7 +565,17 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
                 jump: false,
             };
         }
-        self.solve(t, tp, x)
+        let solved = self.solve(t, tp, x);
+        if solved.evaluations == 0 && solved.converged {
+            // The law's own solve: its residual from one evaluation.
+            let u = solved.u;
+            return ImplicitStep {
+                residual: u - self.sat(self.inner.control(tp, &self.predict(x, u))),
+                evaluations: 1,
+                ..solved
+            };
+        }
+        solved
     }
 
     /// The iterative solve of `F(u) = 0` with the law evaluated at `tp`
@@ -583,6 +593,18 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
             };
         }
         let free = self.free(x);
+        // The law's own solve, where it has one (`Law::implicit_along`).
+        if let Some(u) = self.inner.implicit_control(tp, &free, &self.gamma) {
+            if u.abs() <= self.u_max {
+                return ImplicitStep {
+                    u,
+                    residual: T::zero(),
+                    evaluations: 0,
+                    converged: true,
+                    jump: false,
+                };
+            }
+        }
         let f = |u: T| u - self.sat(self.inner.control(tp, &(free + self.gamma * u)));
         let eps = T::EPSILON;
         let tiny = T::of_f64(f64::from(f32::MIN_POSITIVE));

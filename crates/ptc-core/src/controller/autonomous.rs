@@ -5,7 +5,7 @@ use super::output::{check_u_max, sanitized_law, Diagnostics, Saturation};
 use super::traits::{Controller, GainChange, SwitchingController};
 use crate::error::Error;
 use crate::gain::Phase;
-use crate::law::Law;
+use crate::law::{ImplicitLine, Law};
 use crate::real::Real;
 use nalgebra::SVector;
 
@@ -85,6 +85,18 @@ impl<T: Real, const N: usize, W: Law<T, N>> Controller<T, N> for AutonomousContr
     /// The law's row, if it is linear.
     fn steady_linear(&self) -> Option<(SVector<T, N>, T)> {
         self.linear_at(T::zero())
+    }
+
+    /// The law's solve on `z0 = p`, `e = q`, `c = 1`, `m = 0`, `κ = 1`.
+    fn implicit_control(&self, _t: T, p: &SVector<T, N>, q: &SVector<T, N>) -> Option<T> {
+        let u = self.law.implicit_along(&ImplicitLine {
+            z0: *p,
+            e: *q,
+            c: T::one(),
+            m: T::zero(),
+            kappa: T::one(),
+        })?;
+        (u.finite() && u.abs() <= self.u_max).then_some(u)
     }
 }
 

@@ -6,7 +6,7 @@ use super::traits::{horner, Controller, GainChange, LinearForm, SwitchingControl
 use crate::auxiliary::AuxiliarySystem;
 use crate::error::Error;
 use crate::gain::{scale_by_powers, TimeBaseGenerator};
-use crate::law::Law;
+use crate::law::{ImplicitLine, Law};
 use crate::real::all_finite;
 use crate::real::Real;
 use nalgebra::SVector;
@@ -362,6 +362,49 @@ impl<T: Real, const N: usize, W0: Law<T, N>, WL: Law<T, N>> Controller<T, N>
     #[inline]
     fn steady_linear(&self) -> Option<(SVector<T, N>, T)> {
         Some((self.wl.linear_row()?, self.u_max))
+    }
+
+    /// In the window: `w_L0`'s solve on the line `z0 = Q⁻¹ Ω⁻¹ p`,
+    /// `e = κⁿ Q⁻¹ Ω⁻¹ q`, `c = 1 − ā · e`, `m = ā · z0` ([`ImplicitLine`]),
+    /// `u = κⁿ v`; outside it `w_L`'s on `z0 = p`, `e = q`, `c = 1`, `m = 0`.
+    #[inline]
+    fn implicit_control(&self, t: T, p: &SVector<T, N>, q: &SVector<T, N>) -> Option<T> {
+        let u = match window_gain(&self.gain, t) {
+            Some(WindowGain {
+                kappa,
+                kappa_inv: kinv,
+                ..
+            }) => {
+                let mut kn = T::one();
+                for _ in 0..N {
+                    kn *= kappa;
+                }
+                let z0 = self.aux.to_z(&scale_by_powers(p, kinv));
+                let e = self.aux.to_z(&scale_by_powers(q, kinv)) * kn;
+                let line = ImplicitLine {
+                    z0,
+                    e,
+                    c: T::one() - self.aux.upsilon_from(T::zero(), &e),
+                    m: self.aux.upsilon_from(T::zero(), &z0),
+                    kappa,
+                };
+                self.w0.implicit_along(&line)? * kn
+            }
+            None => self.wl.implicit_along(&ImplicitLine {
+                z0: *p,
+                e: *q,
+                c: T::one(),
+                m: T::zero(),
+                kappa: T::one(),
+            })?,
+        };
+        (u.finite() && u.abs() <= self.u_max).then_some(u)
+    }
+
+    /// `t0 + Tc`: the end of the window.
+    #[inline]
+    fn deadline(&self) -> Option<T> {
+        Some(self.gain.t0() + self.gain.tc())
     }
 }
 

@@ -84,6 +84,26 @@ pub trait Controller<T: Real, const N: usize> {
     fn steady_linear(&self) -> Option<(SVector<T, N>, T)> {
         None
     }
+
+    /// The implicit discretization's equation `u = C(t, p + q u)` solved
+    /// by the controller's law itself ([`Law::implicit_along`](crate::Law::implicit_along) on the
+    /// [`ImplicitLine`](crate::ImplicitLine) the controller forms at `t`): `Some(u)` with `u`
+    /// finite and within the controller's output limit, or `None` (the
+    /// default; also where the law does not solve it) and the implicit
+    /// discretization runs its law-agnostic solve.
+    fn implicit_control(&self, t: T, p: &SVector<T, N>, q: &SVector<T, N>) -> Option<T> {
+        let _ = (t, p, q);
+        None
+    }
+
+    /// The time by which the controller brings the undisturbed chain to
+    /// the origin (`t0 + Tc` for a predefined-time controller); `None` (the
+    /// default) for a controller that makes no such promise. The implicit
+    /// discretization lands the sampled chain on the origin by the first
+    /// sample at or after it ([`ImplicitController`](crate::ImplicitController)).
+    fn deadline(&self) -> Option<T> {
+        None
+    }
 }
 
 /// What a controller's gain does between two times

@@ -11,12 +11,14 @@
 mod aldana_lopez;
 mod basin;
 mod bhat_bernstein;
+mod implicit;
 mod linear;
 mod user;
 
 pub use aldana_lopez::{AldanaLopezLaw, AldanaLopezParams};
 pub use basin::BasinLaw;
 pub use bhat_bernstein::BhatBernsteinLaw;
+pub use implicit::ImplicitLine;
 pub use linear::LinearLaw;
 pub use user::FnLaw;
 
@@ -77,6 +79,21 @@ pub trait Law<T: Real, const N: usize> {
     fn eval_on_side(&self, z: &SVector<T, N>, kappa: T, _side: T) -> T {
         self.eval(z, kappa)
     }
+
+    /// The law's own solve of the implicit discretization's equation
+    /// `c v − m ∈ W(z0 + e v, κ)` ([`ImplicitLine`]; `W` the law with its
+    /// jumps closed): a `v` that satisfies it to working precision, or
+    /// `None` (the default), and then the implicit discretization
+    /// ([`ImplicitController`](crate::ImplicitController)) runs its
+    /// law-agnostic bracketing solve. Override it when the law's structure
+    /// gives the root in fewer law evaluations than a bracketing solve
+    /// (derivatives, a switching surface in closed form); the result must
+    /// be a root the bracketing solve could return (where the root is
+    /// unique, that one), finite, and the call must not panic.
+    fn implicit_along(&self, line: &ImplicitLine<T, N>) -> Option<T> {
+        let _ = line;
+        None
+    }
 }
 
 impl<T: Real, const N: usize, L: Law<T, N> + ?Sized> Law<T, N> for &L {
@@ -97,5 +114,8 @@ impl<T: Real, const N: usize, L: Law<T, N> + ?Sized> Law<T, N> for &L {
     }
     fn eval_on_side(&self, z: &SVector<T, N>, kappa: T, side: T) -> T {
         (**self).eval_on_side(z, kappa, side)
+    }
+    fn implicit_along(&self, line: &ImplicitLine<T, N>) -> Option<T> {
+        (**self).implicit_along(line)
     }
 }

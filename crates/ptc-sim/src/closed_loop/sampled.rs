@@ -147,6 +147,13 @@ impl<C: Controller<f64, N> + ?Sized, const N: usize> Controller<f64, N> for ByRe
     fn steady_linear(&self) -> Option<(SVector<f64, N>, f64)> {
         self.0.steady_linear()
     }
+    #[inline]
+    fn implicit_control(&self, t: f64, p: &SVector<f64, N>, q: &SVector<f64, N>) -> Option<f64> {
+        self.0.implicit_control(t, p, q)
+    }
+    fn deadline(&self) -> Option<f64> {
+        self.0.deadline()
+    }
 }
 
 /// The divergence criterion on a state: the first non-finite component,
