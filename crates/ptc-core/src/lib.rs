@@ -101,6 +101,7 @@ pub mod error;
 pub mod examples;
 pub mod fixed_log;
 pub mod gain;
+mod gauss_jordan;
 pub mod hurwitz;
 pub mod law;
 pub mod plant;

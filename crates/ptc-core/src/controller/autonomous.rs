@@ -75,11 +75,16 @@ impl<T: Real, const N: usize, W: Law<T, N>> Controller<T, N> for AutonomousContr
 
     /// One law at every time: `Steady` (for a finite `t`).
     fn gain_change(&self, t: T, _later: T, _kappa_later: T) -> GainChange {
-        if t.finite() {
+        if self.steady_at(t) {
             GainChange::Steady
         } else {
             GainChange::Holds
         }
+    }
+
+    /// One law at every time: `true` for a finite `t`.
+    fn steady_at(&self, t: T) -> bool {
+        t.finite()
     }
 
     /// The law's row, if it is linear.

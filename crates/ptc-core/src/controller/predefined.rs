@@ -329,7 +329,7 @@ impl<T: Real, const N: usize, W0: Law<T, N>, WL: Law<T, N>> Controller<T, N>
             if kappa_later < self.gain.kappa_max() {
                 return GainChange::Holds;
             }
-        } else if dt >= tc {
+        } else if self.steady_at(t) {
             return GainChange::Steady;
         } else if dl < T::zero() {
             // Both before the window: `κ = 1` at both.
@@ -340,6 +340,12 @@ impl<T: Real, const N: usize, W0: Law<T, N>, WL: Law<T, N>> Controller<T, N>
         } else {
             GainChange::Holds
         }
+    }
+
+    /// `t − t0 >= Tc`: after the window, where `w_L` acts.
+    #[inline]
+    fn steady_at(&self, t: T) -> bool {
+        t - self.gain.t0() >= self.gain.tc()
     }
 
     /// In the window, for a linear `w_L0`: `g` and `s = κ(t)` (the
@@ -401,10 +407,10 @@ impl<T: Real, const N: usize, W0: Law<T, N>, WL: Law<T, N>> Controller<T, N>
         (u.finite() && u.abs() <= self.u_max).then_some(u)
     }
 
-    /// `t0 + Tc`: the end of the window.
+    /// `(t0, t0 + Tc)`.
     #[inline]
-    fn deadline(&self) -> Option<T> {
-        Some(self.gain.t0() + self.gain.tc())
+    fn window(&self) -> Option<(T, T)> {
+        Some((self.gain.t0(), self.gain.t0() + self.gain.tc()))
     }
 }
 

@@ -85,6 +85,15 @@ pub trait Controller<T: Real, const N: usize> {
         None
     }
 
+    /// `true` where the controller applies its steady law at `t` and at
+    /// every later time (where [`Controller::gain_change`] answers
+    /// [`GainChange::Steady`]): after a predefined-time window, and always
+    /// for an autonomous controller. The default is `false`.
+    fn steady_at(&self, t: T) -> bool {
+        let _ = t;
+        false
+    }
+
     /// The implicit discretization's equation `u = C(t, p + q u)` solved
     /// by the controller's law itself ([`Law::implicit_along`](crate::Law::implicit_along) on the
     /// [`ImplicitLine`](crate::ImplicitLine) the controller forms at `t`): `Some(u)` with `u`
@@ -96,12 +105,15 @@ pub trait Controller<T: Real, const N: usize> {
         None
     }
 
-    /// The time by which the controller brings the undisturbed chain to
-    /// the origin (`t0 + Tc` for a predefined-time controller); `None` (the
-    /// default) for a controller that makes no such promise. The implicit
-    /// discretization lands the sampled chain on the origin by the first
-    /// sample at or after it ([`ImplicitController`](crate::ImplicitController)).
-    fn deadline(&self) -> Option<T> {
+    /// The window `(t0, T)` of a predefined-time controller (`T = t0 +
+    /// Tc`): in `[t0, T)` its gain `κ` is nondecreasing (up to the rounding
+    /// of `1/(1/κ)` at `kappa_max`, an ulp), and by `T` it brings the
+    /// undisturbed chain to the origin; `None` (the default) for a
+    /// controller that makes no such promise. The implicit discretization
+    /// lands the sampled chain on the origin by the first sample at or
+    /// after `T − h/2` and needs no gain comparison inside the window
+    /// ([`ImplicitController`](crate::ImplicitController)).
+    fn window(&self) -> Option<(T, T)> {
         None
     }
 }

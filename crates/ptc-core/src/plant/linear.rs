@@ -10,8 +10,8 @@
 //! ```
 
 use super::error::{check_all_finite, PlantError};
-use super::gauss_jordan::{invert, norm_1};
 use super::safe::{saturate, saturate_all};
+use crate::gauss_jordan::{invert, norm_1};
 use crate::real::{all_finite, Real};
 use nalgebra::{SMatrix, SVector};
 

@@ -36,7 +36,6 @@
 //! ```
 
 mod error;
-mod gauss_jordan;
 mod linear;
 mod linear_feedback;
 mod multi_chain;

@@ -16,9 +16,9 @@
 //! controllers separately.
 
 use super::error::PlantError;
-use super::gauss_jordan::{invert, norm_1};
 use super::safe::saturate_all;
 use crate::controller::Controller;
+use crate::gauss_jordan::{invert, norm_1};
 use crate::real::{all_finite, Real};
 use nalgebra::{SMatrix, SVector};
 

@@ -151,8 +151,12 @@ impl<C: Controller<f64, N> + ?Sized, const N: usize> Controller<f64, N> for ByRe
     fn implicit_control(&self, t: f64, p: &SVector<f64, N>, q: &SVector<f64, N>) -> Option<f64> {
         self.0.implicit_control(t, p, q)
     }
-    fn deadline(&self) -> Option<f64> {
-        self.0.deadline()
+    fn window(&self) -> Option<(f64, f64)> {
+        self.0.window()
+    }
+    #[inline]
+    fn steady_at(&self, t: f64) -> bool {
+        self.0.steady_at(t)
     }
 }
 

@@ -1,6 +1,8 @@
 //! The fixed-size inverse by Gauss–Jordan elimination with partial pivoting,
-//! and the 1-norm condition number it gives: used at construction (the
-//! controllability matrix, `T`) and per sample (the decoupling matrix `G`).
+//! and the 1-norm condition number it gives: used at construction (a
+//! plant's controllability matrix and `T`, the reachability matrix of the
+//! implicit discretization's landing) and per sample (a multi-chain plant's
+//! decoupling matrix `G`).
 //!
 //! No allocation, no panic: every element access is `get`/`get_mut` with
 //! indices below the const size.

@@ -49,10 +49,17 @@
 //! The per-sample call is total: the output is in `[−u_max, u_max]`, never
 //! NaN or ±inf; a non-finite state or time gives `u = 0`.
 
+mod bits;
+mod landing;
+
+pub use landing::{deadbeat_row, deadbeat_unit};
+
 use crate::controller::{Controller, GainChange, LinearForm};
 use crate::error::{check_positive, Error};
 use crate::real::all_finite;
 use crate::Real;
+use bits::{clamp_finite, clamp_sym, key, unkey};
+use landing::Landing;
 use nalgebra::SVector;
 
 /// The default cap on law evaluations per sample (the explicit start value
@@ -102,6 +109,10 @@ pub struct ImplicitStep<T> {
     /// law (the implicit selection of a set-valued `sign`) or a slope too
     /// steep for the grid.
     pub jump: bool,
+    /// The sample lies in the landing before the controller's deadline
+    /// ([`ImplicitController::with_landing`]): `u` is the deadbeat row's,
+    /// not a root of `F` (`residual` is then `0`).
+    pub landing: bool,
 }
 
 /// Secant and fixed-point steps allowed before the bracket has a known
@@ -153,6 +164,18 @@ pub struct ImplicitController<T: Real, const N: usize, C> {
     /// ([`Controller::steady_linear`]): `(w, c)`, the closed form's row
     /// `w = Φ(θh)ᵀ r / (1 − r · Γ(θh))` (`u_k = w · x_k`).
     steady: Option<(SVector<T, N>, T)>,
+    /// The landing before the inner controller's deadline, if it has one
+    /// and the landing is on ([`ImplicitController::with_landing`]).
+    landing: Option<Landing<T, N>>,
+    /// The landing's start, or `−MAX` without a landing: below it neither
+    /// the landing nor the steady law acts (one comparison on the window's
+    /// path).
+    threshold: T,
+    /// `t0` when the landing covers the end of the window (`θ <= n + 1/2`),
+    /// else `MAX`: in `[fast_from, threshold)` the horizon `t + θh` stays in
+    /// the window, whose gain does not drop, so the law is evaluated at
+    /// `t + θh` without a gain comparison.
+    fast_from: T,
 }
 
 /// The closed form's row for the steady law `(r, c)`: `w = Φ(θh)ᵀ r / (1 −
@@ -198,77 +221,6 @@ fn zoh_coefficients<T: Real, const N: usize>(sigma: T) -> (SVector<T, N>, SVecto
     (phi, gamma)
 }
 
-/// `v` clamped to `[−lim, lim]` (`lim >= 0`; `v` finite).
-#[inline]
-fn clamp_sym<T: Real>(v: T, lim: T) -> T {
-    if v > lim {
-        lim
-    } else if v < -lim {
-        -lim
-    } else {
-        v
-    }
-}
-
-/// `Some(clamp(q, ±lim))` for a finite `q`, `None` otherwise; one
-/// comparison on the usual path `|q| <= lim` (a NaN or ±inf `q` fails it).
-#[inline]
-fn clamp_finite<T: Real>(q: T, lim: T) -> Option<T> {
-    if q.abs() <= lim {
-        Some(q)
-    } else if q.finite() {
-        Some(clamp_sym(q, lim))
-    } else {
-        None
-    }
-}
-
-/// `true` for `f32` (the bisection works on its own bit patterns).
-#[inline]
-fn single<T: Real>() -> bool {
-    T::EPSILON.as_f64() > f64::EPSILON
-}
-
-/// The order-preserving map of a `T` to `u64` (`−0 < +0` adjacent) on `T`'s
-/// own bit patterns: adjacent values of `T` have adjacent keys (an `f32`
-/// through the `f64` patterns would not: the `f64` midpoint of two `f32`
-/// rounds back to one of them, e.g. `0` and `1e4` meet at `1e-150`).
-#[inline]
-fn key<T: Real>(v: T) -> u64 {
-    if single::<T>() {
-        // `as f32` is exact: `v` is an `f32`.
-        let b = (v.as_f64() as f32).to_bits();
-        u64::from(if b >> 31 == 1 { !b } else { b | (1 << 31) })
-    } else {
-        let b = v.as_f64().to_bits();
-        if b >> 63 == 1 {
-            !b
-        } else {
-            b | (1 << 63)
-        }
-    }
-}
-
-/// The inverse of [`key`].
-#[inline]
-fn unkey<T: Real>(k: u64) -> T {
-    if single::<T>() {
-        // Keys of `f32` are below 2^32.
-        let k = (k & 0xffff_ffff) as u32;
-        T::of_f64(f64::from(f32::from_bits(if k >> 31 == 1 {
-            k & !(1 << 31)
-        } else {
-            !k
-        })))
-    } else {
-        T::of_f64(f64::from_bits(if k >> 63 == 1 {
-            k & !(1 << 63)
-        } else {
-            !k
-        }))
-    }
-}
-
 impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
     /// The implicit discretization of `inner` for the period `h` (finite,
     /// `> 0`), with the horizon [`default_horizon`]`(N)`, `u_max = 1e30`
@@ -287,9 +239,50 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
             phi: SVector::zeros(),
             gamma: SVector::zeros(),
             steady: None,
+            landing: None,
+            threshold: -T::MAX,
+            fast_from: T::MAX,
         };
         s.set_horizon(T::of_f64(default_horizon(N)))?;
+        s = s.with_landing(true);
         Ok(s)
+    }
+
+    /// The same discretization with the landing on (`true`, the default
+    /// for a controller with a [`Controller::window`] `(t0, T)`) or off:
+    /// from `T − (n + 1/2) h` until the window's end `T` the call holds the
+    /// deadbeat row, `u_k = d · x_k` ([`deadbeat_row`]), which takes the
+    /// undisturbed sampled chain to the origin `n` samples later (at the
+    /// first sample at or after `T − h/2`). Without it, the window's law
+    /// decides the last samples too, and a law whose continuous-time
+    /// convergence at `T` is slow (a linear `w_L0` near Lemma 2's margin)
+    /// leaves a state of order `h^(1/2)` at `T`.
+    pub fn with_landing(mut self, on: bool) -> Self {
+        self.landing = if on {
+            self.inner
+                .window()
+                .and_then(|(_, end)| Landing::new(end, self.h))
+        } else {
+            None
+        };
+        self.schedule();
+        self
+    }
+
+    /// `threshold` and `fast_from` from the landing and the horizon.
+    fn schedule(&mut self) {
+        self.threshold = self.landing.as_ref().map_or(-T::MAX, |l| l.start);
+        let covered = self.horizon <= T::of_f64(N as f64 + 0.5);
+        self.fast_from = match (self.landing.as_ref(), self.inner.window()) {
+            (Some(_), Some((t0, _))) if covered => t0,
+            _ => T::MAX,
+        };
+    }
+
+    /// The time from which the landing acts (`T − (n + 1/2) h`), `None`
+    /// when it is off or the controller has no window.
+    pub fn landing_start(&self) -> Option<T> {
+        self.landing.as_ref().map(|l| l.start)
     }
 
     /// The same discretization with the law evaluated `θ` periods ahead
@@ -367,6 +360,7 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
             .steady_linear()
             .and_then(|law| steady_row(law, &phi, &gamma));
         (self.horizon, self.lead, self.phi, self.gamma) = (theta, lead, phi, gamma);
+        self.schedule();
         Ok(())
     }
 
@@ -426,7 +420,7 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
     /// the controller cannot rule out the drop without it
     /// ([`Controller::gain_change`]).
     #[inline]
-    fn prediction(&self, t: T) -> (T, Option<LinearForm<T, N>>, bool) {
+    fn prediction(&self, t: T) -> (T, Option<LinearForm<T, N>>) {
         let tp = t + self.lead;
         let form = self.inner.linear_form_at(tp);
         let kappa_p = match &form {
@@ -434,9 +428,8 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
             None => self.inner.kappa(tp),
         };
         match self.inner.gain_change(t, tp, kappa_p) {
-            GainChange::Drops => (t, self.inner.linear_form_at(t), false),
-            GainChange::Holds => (tp, form, false),
-            GainChange::Steady => (tp, form, true),
+            GainChange::Drops => (t, self.inner.linear_form_at(t)),
+            GainChange::Holds | GainChange::Steady => (tp, form),
         }
     }
 
@@ -525,16 +518,37 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
     /// `x_k` at `t_k`: [`ImplicitController::step`]`(t, x).u`.
     #[inline]
     pub fn control(&self, t: T, x: &SVector<T, N>) -> T {
-        let (tp, form, steady) = self.prediction(t);
-        if steady {
-            if let Some(u) = self.steady_form(t, x) {
+        if t >= self.threshold {
+            if self.inner.steady_at(t) {
+                if let Some(u) = self.steady_form(t, x) {
+                    return u;
+                }
+            } else if let Some(u) = self.landing_form(x) {
                 return u;
             }
         }
+        let (tp, form) = if t >= self.fast_from {
+            // In the window and before the landing: the gain does not drop
+            // up to `t + θh`.
+            let tp = t + self.lead;
+            (tp, self.inner.linear_form_at(tp))
+        } else {
+            self.prediction(t)
+        };
         if let Some(u) = form.and_then(|form| self.closed_form(tp, &form, x)) {
             return u;
         }
         self.solve(t, tp, x).u
+    }
+
+    /// The landing's control, for a sample time the caller has placed in
+    /// it (`t >= start` and not [`Controller::steady_at`]):
+    /// `clamp(d · x, ±u_max)`, `0` for a non-finite `d · x` (a non-finite
+    /// `x`); `None` without a landing.
+    #[inline]
+    fn landing_form(&self, x: &SVector<T, N>) -> Option<T> {
+        let landing = self.landing.as_ref()?;
+        Some(clamp_finite(landing.row.dot(x), self.u_max).unwrap_or(T::zero()))
     }
 
     /// Solves `F(u) = u − sat(C(t + θh, Φ(θh) x + Γ(θh) u)) = 0` for the
@@ -542,7 +556,20 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
     /// [`ImplicitController::max_evaluations`] law evaluations, `u` in
     /// `[−u_max, u_max]`; a non-finite `t` or `x` gives `u = 0`.
     pub fn step(&self, t: T, x: &SVector<T, N>) -> ImplicitStep<T> {
-        let (tp, form, steady) = self.prediction(t);
+        let steady = t >= self.threshold && self.inner.steady_at(t);
+        if !steady && t >= self.threshold {
+            if let Some(u) = self.landing_form(x) {
+                return ImplicitStep {
+                    u,
+                    residual: T::zero(),
+                    evaluations: 0,
+                    converged: true,
+                    jump: false,
+                    landing: true,
+                };
+            }
+        }
+        let (tp, form) = self.prediction(t);
         let closed = steady
             .then(|| self.steady_form(t, x))
             .flatten()
@@ -563,6 +590,7 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
                 evaluations,
                 converged: true,
                 jump: false,
+                landing: false,
             };
         }
         let solved = self.solve(t, tp, x);
@@ -590,6 +618,7 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
                 evaluations: 0,
                 converged: false,
                 jump: false,
+                landing: false,
             };
         }
         let free = self.free(x);
@@ -602,6 +631,7 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
                     evaluations: 0,
                     converged: true,
                     jump: false,
+                    landing: false,
                 };
             }
         }
@@ -633,6 +663,7 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
                     evaluations,
                     converged: true,
                     jump: false,
+                    landing: false,
                 };
             }
             // The secant through the last two points moves `u` by less than
@@ -650,6 +681,7 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
                         evaluations,
                         converged: true,
                         jump: false,
+                        landing: false,
                     };
                 }
             }
@@ -739,6 +771,7 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
             evaluations,
             converged,
             jump: converged,
+            landing: false,
         }
     }
 }
