@@ -46,6 +46,13 @@
 //! stable for every `h` only up to `n = 2`. The default horizon
 //! [`default_horizon`] moves them inside the unit circle up to `n = 4`.
 //!
+//! For a controller with a window `[t0, T)` ([`Controller::window`]) the
+//! last samples are the landing ([`ImplicitController::with_landing`]):
+//! from `T − (n + 1/2) h` to `T` the call holds the deadbeat row
+//! ([`deadbeat_row`]: `u = d · x`, `d_i = −K_i / h^(n−i+1)`,
+//! `(Φ(h) + Γ(h) dᵀ)ⁿ = 0`), which puts the undisturbed sampled chain on
+//! the origin `n` samples later, within half a period of `T`.
+//!
 //! The per-sample call is total: the output is in `[−u_max, u_max]`, never
 //! NaN or ±inf; a non-finite state or time gives `u = 0`.
 
@@ -543,12 +550,20 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
 
     /// The landing's control, for a sample time the caller has placed in
     /// it (`t >= start` and not [`Controller::steady_at`]):
-    /// `clamp(d · x, ±u_max)`, `0` for a non-finite `d · x` (a non-finite
-    /// `x`); `None` without a landing.
+    /// `clamp(d · x, ±u_max)` (`±u_max` where `d · x` overflows), `0` for a
+    /// non-finite `x` (or a NaN `d · x`); `None` without a landing.
     #[inline]
     fn landing_form(&self, x: &SVector<T, N>) -> Option<T> {
         let landing = self.landing.as_ref()?;
-        Some(clamp_finite(landing.row.dot(x), self.u_max).unwrap_or(T::zero()))
+        let q = landing.row.dot(x);
+        Some(if q.abs() <= self.u_max {
+            q
+        } else if q.finite() || (all_finite(x) && !q.nan()) {
+            // Beyond the limit, or an overflowed product of a finite state.
+            clamp_sym(q, self.u_max)
+        } else {
+            T::zero()
+        })
     }
 
     /// Solves `F(u) = u − sat(C(t + θh, Φ(θh) x + Γ(θh) u)) = 0` for the

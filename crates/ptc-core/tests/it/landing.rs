@@ -162,6 +162,13 @@ fn landing_acts_only_before_the_deadline() {
         assert_eq!(s.u, d.dot(&x));
         assert_eq!(imp.control(t, &x), s.u);
         assert_eq!(imp.control(t, &SVector::from([f64::NAN, 0.0, 0.0])), 0.0);
+        assert_eq!(
+            imp.control(t, &SVector::from([0.0, f64::INFINITY, 0.0])),
+            0.0
+        );
+        // d · x overflows for a finite state: the limit, with d's sign.
+        let huge = SVector::from([f64::MAX, 0.0, 0.0]);
+        assert_eq!(imp.control(t, &huge), -imp.u_max());
     }
     for t in [tc - 3.6 * h, 5.0, tc, tc + 1.0] {
         assert!(!imp.step(t, &x).landing, "t = {t}");
