@@ -152,20 +152,19 @@ struct Ball {
     rel: f64,
 }
 
-/// Ex:Linear: the state at `Tc` is what the window left on the sample grid,
-/// proportional to `x0` (the loop is linear): docs/sampled.md (f64,
-/// `h = 1e-3`) has `sup ‖x‖∞ [Tc, Tc+2] = 6.27e-6, 6.27e-5, 6.27e-3` from
-/// `‖x0‖∞ = 50, 500, 5e4`, i.e. `1.25e-7 ‖x0‖∞`. The ball is 8× that: f32
-/// rounds each sample at `6e-8` of the state's current size, which the
-/// contracting loop does not accumulate (f32 measured: `1.249e-7 ‖x0‖∞`).
+/// Ex:Linear: the landing (the deadbeat row over the last samples before
+/// `Tc`) puts the state on the origin at `Tc` up to the rounding of its
+/// `n` steps, `~ n ε |Γ(h) u|` with `|u| ~ |x_3| / h`, proportional to
+/// `x0` (the loop is linear): f64 `8.1e-20, 8.7e-19, 5.6e-17` from
+/// `‖x0‖∞ = 50, 500, 5e4`; in f32 (`ε = 6e-8`) measured `1.5e-13 ‖x0‖∞`
+/// to `1.8e-12 ‖x0‖∞`. The ball is `1e-10 ‖x0‖∞`, 55× the largest.
 const BALL_LINEAR: Ball = Ball {
     abs: 0.0,
-    rel: 1e-6,
+    rel: 1e-10,
 };
-/// Ex:Basin1: the state is below `2e-41` from `t ≈ 35` on (docs/sampled.md,
-/// f64: at most `3.11e-41`); in f32 that is below the smallest normal
-/// (`1.2e-38`; f32 measured: below `2e-28`, where f32 rounding of the
-/// law's fractional powers stops the decay). The ball is `1e-6`, the
+/// Ex:Basin1: the state is below `1e-52` after `Tc` (docs/sampled.md,
+/// f64); in f32 that is below the smallest normal (`1.2e-38`; f32
+/// measured: below `3e-35`). The ball is `1e-6`, the
 /// target for the undisturbed laws in docs/sampled.md.
 const BALL_BASIN: Ball = Ball {
     abs: 1e-6,
