@@ -122,6 +122,21 @@ pub struct ImplicitStep<T> {
     pub landing: bool,
 }
 
+impl<T> ImplicitStep<T> {
+    /// A solve that ended at a root (or the closed form's): converged, not
+    /// on a jump, not in the landing.
+    fn root(u: T, residual: T, evaluations: u32) -> Self {
+        Self {
+            u,
+            residual,
+            evaluations,
+            converged: true,
+            jump: false,
+            landing: false,
+        }
+    }
+}
+
 /// Secant and fixed-point steps allowed before the bracket has a known
 /// value at both ends (then bisection on the bit patterns takes over).
 const OPEN_STEPS: u32 = 4;
@@ -426,9 +441,16 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
     /// evaluation at `t + θh` (the form carries it), and at `t` only where
     /// the controller cannot rule out the drop without it
     /// ([`Controller::gain_change`]).
+    ///
+    /// For a sample the caller has placed before the landing's start: from
+    /// `fast_from` on (in the window, with the landing covering its end)
+    /// the gain cannot drop up to `t + θh`, and no gain comparison is made.
     #[inline]
     fn prediction(&self, t: T) -> (T, Option<LinearForm<T, N>>) {
         let tp = t + self.lead;
+        if t >= self.fast_from {
+            return (tp, self.inner.linear_form_at(tp));
+        }
         let form = self.inner.linear_form_at(tp);
         let kappa_p = match &form {
             Some(f) => f.kappa,
@@ -534,14 +556,7 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
                 return u;
             }
         }
-        let (tp, form) = if t >= self.fast_from {
-            // In the window and before the landing: the gain does not drop
-            // up to `t + θh`.
-            let tp = t + self.lead;
-            (tp, self.inner.linear_form_at(tp))
-        } else {
-            self.prediction(t)
-        };
+        let (tp, form) = self.prediction(t);
         if let Some(u) = form.and_then(|form| self.closed_form(tp, &form, x)) {
             return u;
         }
@@ -575,12 +590,8 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
         if !steady && t >= self.threshold {
             if let Some(u) = self.landing_form(x) {
                 return ImplicitStep {
-                    u,
-                    residual: T::zero(),
-                    evaluations: 0,
-                    converged: true,
-                    jump: false,
                     landing: true,
+                    ..ImplicitStep::root(u, T::zero(), 0)
                 };
             }
         }
@@ -599,14 +610,7 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
                 }
                 None => (u - self.sat(self.inner.control(tp, &self.predict(x, u))), 1),
             };
-            return ImplicitStep {
-                u,
-                residual,
-                evaluations,
-                converged: true,
-                jump: false,
-                landing: false,
-            };
+            return ImplicitStep::root(u, residual, evaluations);
         }
         let solved = self.solve(t, tp, x);
         if solved.evaluations == 0 && solved.converged {
@@ -640,14 +644,7 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
         // The law's own solve, where it has one (`Law::implicit_along`).
         if let Some(u) = self.inner.implicit_control(tp, &free, &self.gamma) {
             if u.abs() <= self.u_max {
-                return ImplicitStep {
-                    u,
-                    residual: T::zero(),
-                    evaluations: 0,
-                    converged: true,
-                    jump: false,
-                    landing: false,
-                };
+                return ImplicitStep::root(u, T::zero(), 0);
             }
         }
         let f = |u: T| u - self.sat(self.inner.control(tp, &(free + self.gamma * u)));
@@ -672,14 +669,7 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
             let fu = f(u);
             evaluations += 1;
             if fu == T::zero() || fu.abs() <= T::of_f64(16.0) * eps * u.abs() {
-                return ImplicitStep {
-                    u,
-                    residual: fu,
-                    evaluations,
-                    converged: true,
-                    jump: false,
-                    landing: false,
-                };
+                return ImplicitStep::root(u, fu, evaluations);
             }
             // The secant through the last two points moves `u` by less than
             // `STEP_TOLERANCE ε |u|`: `u` is the root to working precision
@@ -690,14 +680,7 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
                 // small at `u` (a jump keeps `|F|` of the size of the jump).
                 let smooth = (fu < T::zero()) == (fp < T::zero()) || fu.abs() <= small * u.abs();
                 if fp != fu && smooth && step.abs() <= T::of_f64(STEP_TOLERANCE) * eps * u.abs() {
-                    return ImplicitStep {
-                        u,
-                        residual: fu,
-                        evaluations,
-                        converged: true,
-                        jump: false,
-                        landing: false,
-                    };
+                    return ImplicitStep::root(u, fu, evaluations);
                 }
             }
             let side = if fu < T::zero() {

@@ -1,25 +1,11 @@
 //! The implicit discretization (`ptc_core::discrete`): the solve against
 //! closed forms, totality, validation, and the discrete-time guarantee.
 
+use crate::common::zoh;
 use nalgebra::{SMatrix, SVector};
 use proptest::prelude::*;
 use ptc_core::discrete::{default_horizon, ImplicitController, DEFAULT_MAX_EVALUATIONS};
 use ptc_core::{examples, AutonomousController, Controller, Error, FnLaw, LinearLaw};
-
-/// `Φ(σ)` and `Γ(σ)` of the chain, from the formula (independently of the
-/// crate's Horner-free coefficients).
-fn zoh<const N: usize>(sigma: f64) -> (SMatrix<f64, N, N>, SVector<f64, N>) {
-    let fact = |m: usize| (1..=m).map(|v| v as f64).product::<f64>();
-    let mut phi = SMatrix::<f64, N, N>::zeros();
-    let mut gamma = SVector::<f64, N>::zeros();
-    for i in 0..N {
-        for j in i..N {
-            phi[(i, j)] = sigma.powi((j - i) as i32) / fact(j - i);
-        }
-        gamma[i] = sigma.powi((N - i) as i32) / fact(N - i);
-    }
-    (phi, gamma)
-}
 
 /// The ZOH step of the plant: `x(h) = Φ(h) x + Γ(h) u`.
 fn plant<const N: usize>(x: &SVector<f64, N>, u: f64, h: f64) -> SVector<f64, N> {

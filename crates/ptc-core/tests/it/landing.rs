@@ -3,24 +3,11 @@
 //! rational values, its nilpotency for every period, and the sampled loop
 //! arriving at the origin by the deadline.
 
-use nalgebra::{SMatrix, SVector};
+use crate::common::zoh;
+use nalgebra::SVector;
 use proptest::prelude::*;
 use ptc_core::discrete::{deadbeat_row, deadbeat_unit, ImplicitController};
 use ptc_core::{examples, Controller};
-
-/// `Φ(h)`, `Γ(h)` of the chain from the formula.
-fn zoh<const N: usize>(h: f64) -> (SMatrix<f64, N, N>, SVector<f64, N>) {
-    let fact = |m: usize| (1..=m).map(|v| v as f64).product::<f64>();
-    let mut phi = SMatrix::<f64, N, N>::zeros();
-    let mut gamma = SVector::<f64, N>::zeros();
-    for i in 0..N {
-        for j in i..N {
-            phi[(i, j)] = h.powi((j - i) as i32) / fact(j - i);
-        }
-        gamma[i] = h.powi((N - i) as i32) / fact(N - i);
-    }
-    (phi, gamma)
-}
 
 /// `K` of the unit-period chain from Ackermann's formula in exact rational
 /// arithmetic (computed outside the crate, with fractions), `n = 1 … 5`.
