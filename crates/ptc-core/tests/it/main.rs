@@ -20,6 +20,7 @@ mod fallback;
 mod fuzz;
 mod gain;
 mod gammas;
+mod implicit_line;
 mod landing;
 mod laws;
 mod plant_closed_loop;
