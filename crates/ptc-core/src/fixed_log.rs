@@ -280,8 +280,70 @@ pub fn sig_pair_f32(s: f32, a: f32, b: f32) -> f32 {
     ) else {
         return sig(s, a) + sig(s, b);
     };
-    let (na, ma) = exp2_q32(ya);
-    let (nb, mb) = exp2_q32(yb);
+    signed_sum(s, exp2_q32(ya), exp2_q32(yb))
+}
+
+/// `(sig(s, a) + sig(s, b), |s|^a)`: [`sig_pair_f32`]'s value (the same
+/// bits) and the first of the two powers it adds, rounded to `f32` once
+/// from the same fixed-point significand (within `0.5 + 2^−5` ulp of the
+/// exact power for `a`, `b` in `[2^−8, 8)`: the `2^−28.9` relative error of
+/// the module docs and one rounding). The second power is the difference
+/// `|value| − |s|^a` (for the derivative `g'(s) = (a |s|^a + b |s|^b)/|s|`
+/// to within `ε` of `b |g|`), so the derivative costs one rounding more
+/// than the value. Other exponents, `±∞` and NaN: [`sig_pair_f32`]'s
+/// `powf` fallback, and `powf` for `|s|^a`. `s = 0` gives `(0, 0)`.
+///
+/// ```
+/// use ptc_core::fixed_log::sig_pair_parts_f32;
+/// assert_eq!(sig_pair_parts_f32(-4.0, 0.5, 1.5), (-10.0, 2.0));
+/// ```
+#[inline]
+pub fn sig_pair_parts_f32(s: f32, a: f32, b: f32) -> (f32, f32) {
+    match powers_q31(s, a, b) {
+        Powers::Fixed(pa, pb) => (signed_sum(s, pa, pb), to_f32(pa.0, pa.1)),
+        Powers::Zero => (0.0, 0.0),
+        Powers::Fallback => (
+            sig(s, a) + sig(s, b),
+            <f32 as ComplexField>::powf(<f32 as ComplexField>::abs(s), a),
+        ),
+    }
+}
+
+/// The two powers `|s|^a`, `|s|^b` as binary exponent and Q31 significand
+/// ([`exp2_q32`]), or why they are not.
+enum Powers {
+    /// Both powers in fixed point.
+    Fixed((i32, u32), (i32, u32)),
+    /// `s = ±0`: both powers are `0`.
+    Zero,
+    /// `s` non-finite, or an exponent outside `[2^−8, 8)`: `powf`.
+    Fallback,
+}
+
+/// `|s|^a` and `|s|^b` from one fixed-point `log2|s|` (module docs).
+#[inline]
+fn powers_q31(s: f32, a: f32, b: f32) -> Powers {
+    let bits = s.to_bits() & 0x7FFF_FFFF;
+    if bits == 0 {
+        return Powers::Zero;
+    }
+    if bits >= 0x7F80_0000 {
+        // ±∞ (|s|^a = ∞ for a > 0) or NaN: what powf gives.
+        return Powers::Fallback;
+    }
+    let l = log2_q48(bits);
+    let (Some(ya), Some(yb)) = (
+        times_exponent(l, a.to_bits()),
+        times_exponent(l, b.to_bits()),
+    ) else {
+        return Powers::Fallback;
+    };
+    Powers::Fixed(exp2_q32(ya), exp2_q32(yb))
+}
+
+/// `sign(s) (2^na ma + 2^nb mb) / 2^31` rounded to `f32` once.
+#[inline]
+fn signed_sum(s: f32, (na, ma): (i32, u32), (nb, mb): (i32, u32)) -> f32 {
     // Align the smaller on the larger and add the significands (the sum is
     // in [2^31, 2^33): renormalise to [2^31, 2^32), dropping one bit).
     let (n, hi, lo, gap) = if na >= nb {
@@ -392,6 +454,50 @@ mod tests {
             }
         }
         eprintln!("sig_pair_f32: worst {worst:.4} ulp");
+    }
+
+    /// `sig_pair_parts_f32`: its value has the bits of `sig_pair_f32`, and
+    /// its power `|s|^a` is within the derived `0.5 + 2^−5` ulp of the f64
+    /// `powf` (one rounding of a significand within `2^−28.9` relative), in
+    /// every binade of `s`, both signs, for the exponent pairs above; the
+    /// edges (zero, ±∞, NaN, exponents outside the range) as `powf`.
+    #[test]
+    fn sig_pair_parts_f32_matches_its_value_and_powf() {
+        let pairs: [(f32, f32); 5] = [
+            (0.863_636_4, 1.166_666_7),
+            (0.909_090_9, 1.105_263_2),
+            (0.95, 1.05),
+            (0.05, 2.3),
+            (0.003_906_25, 7.99),
+        ];
+        let mut worst = 0.0f64;
+        for &(a, b) in &pairs {
+            for bits in (1u32..0x7F80_0000).step_by(0x1_0000 + 7) {
+                let s = f32::from_bits(bits);
+                for sign in [1.0f32, -1.0] {
+                    let (g, pa) = sig_pair_parts_f32(sign * s, a, b);
+                    assert_eq!(g.to_bits(), sig_pair_f32(sign * s, a, b).to_bits());
+                    let want = f64::from(s).powf(f64::from(a));
+                    let err = ulp_error(pa, want);
+                    assert!(
+                        err <= 0.5 + 1.0 / 32.0,
+                        "s = {:e}, a = {a}: {pa:e} vs {want:e}, {err} ulp",
+                        sign * s
+                    );
+                    worst = worst.max(err);
+                }
+            }
+        }
+        eprintln!("sig_pair_parts_f32: worst power {worst:.4} ulp");
+        assert_eq!(sig_pair_parts_f32(0.0, 0.9, 1.1), (0.0, 0.0));
+        assert_eq!(
+            sig_pair_parts_f32(f32::INFINITY, 0.9, 1.1),
+            (f32::INFINITY, f32::INFINITY)
+        );
+        let (g, p) = sig_pair_parts_f32(f32::NAN, 0.9, 1.1);
+        assert!(g.is_nan() && p.is_nan());
+        let (g, p) = sig_pair_parts_f32(3.0, 9.0, 0.5);
+        assert_eq!((g, p), (sig(3.0, 9.0) + sig(3.0, 0.5), 3f32.powf(9.0)));
     }
 
     /// Zero, NaN, ±∞, and exponents outside the fixed-point range (then

@@ -35,6 +35,13 @@ pub trait Real: RealField + Copy + Default + sealed::Sealed {
     /// [`sig_pair_f32`](crate::fixed_log::sig_pair_f32) in `f32` (the
     /// logarithm and both powers in fixed point, rounded once).
     fn sig_sum(s: Self, a: Self, b: Self) -> Self;
+    /// `(sig(s, a) + sig(s, b), |s|^a)`: [`Real::sig_sum`]'s value (the
+    /// same bits) and the first power it adds, from the same shared
+    /// logarithm (for the derivative `(a |s|^a + b |s|^b)/|s|` with
+    /// `|s|^b = |value| − |s|^a`):
+    /// [`sig_pair_parts`] in `f64`,
+    /// [`sig_pair_parts_f32`](crate::fixed_log::sig_pair_parts_f32) in `f32`.
+    fn sig_sum_parts(s: Self, a: Self, b: Self) -> (Self, Self);
 }
 
 impl Real for f32 {
@@ -64,6 +71,10 @@ impl Real for f32 {
     fn sig_sum(s: Self, a: Self, b: Self) -> Self {
         crate::fixed_log::sig_pair_f32(s, a, b)
     }
+    #[inline]
+    fn sig_sum_parts(s: Self, a: Self, b: Self) -> (Self, Self) {
+        crate::fixed_log::sig_pair_parts_f32(s, a, b)
+    }
 }
 
 impl Real for f64 {
@@ -92,6 +103,10 @@ impl Real for f64 {
     #[inline]
     fn sig_sum(s: Self, a: Self, b: Self) -> Self {
         sig_pair(s, a, b)
+    }
+    #[inline]
+    fn sig_sum_parts(s: Self, a: Self, b: Self) -> (Self, Self) {
+        sig_pair_parts(s, a, b)
     }
 }
 
@@ -148,6 +163,26 @@ pub fn sig_pair<T: Real>(s: T, a: T, b: T) -> T {
     } else {
         m
     }
+}
+
+/// `(sig(s, a) + sig(s, b), |s|^a)`: [`sig_pair`]'s value (the same bits)
+/// and its first power `e^(a L)` (`L = ln|s|`), within `(2 |a L| + 1) ε`
+/// relative (as in [`sig_pair`]); where [`sig_pair`] falls back to `powf`
+/// (a non-finite sum), so does the power. `s = 0` gives `(0, 0)`.
+#[inline]
+pub fn sig_pair_parts<T: Real>(s: T, a: T, b: T) -> (T, T) {
+    if s == T::zero() {
+        return (T::zero(), T::zero());
+    }
+    let l = s.abs().ln();
+    let pa = (a * l).exp();
+    let m = pa + (b * l).exp();
+    let (m, pa) = if m.finite() || s.nan() {
+        (m, pa)
+    } else {
+        (s.abs().powf(a) + s.abs().powf(b), s.abs().powf(a))
+    };
+    (if s < T::zero() { -m } else { m }, pa)
 }
 
 /// `m^e` (`m >= 0`) for an exponent `e` fixed at construction: by

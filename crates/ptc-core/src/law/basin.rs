@@ -1,6 +1,6 @@
 //! The Basin et al. homogeneous fixed-time law, time-scaled (Corollary 4).
 
-use super::Law;
+use super::{ImplicitLine, Law};
 use crate::error::{check_positive, Error};
 use crate::hurwitz::check_hurwitz_gains;
 use crate::real::Real;
@@ -33,6 +33,10 @@ pub struct BasinLaw<T: Real, const N: usize> {
     p_low: SVector<T, N>,
     /// `(n + n ε2)/(n + (i−1) ε2)`.
     p_high: SVector<T, N>,
+    /// `½ k_{n+1−i} ρⁿ ρ^−(i−1) min_s g_i'(s)`: a lower bound of the slope
+    /// of the `i`-th term along `z_i` (the implicit solve's monotonicity
+    /// test).
+    slope_min: SVector<T, N>,
 }
 
 impl<T: Real, const N: usize> BasinLaw<T, N> {
@@ -66,6 +70,7 @@ impl<T: Real, const N: usize> BasinLaw<T, N> {
             scale: SVector::zeros(),
             p_low: SVector::zeros(),
             p_high: SVector::zeros(),
+            slope_min: SVector::zeros(),
         };
         law.derive()?;
         Ok(law)
@@ -138,6 +143,14 @@ impl<T: Real, const N: usize> BasinLaw<T, N> {
             if let Some(c) = self.p_high.get_mut(i) {
                 *c = (n + n * self.eps2) / (n + im1 * self.eps2);
             }
+            let (a, b) = (
+                self.p_low.get(i).copied().unwrap_or_else(T::one),
+                self.p_high.get(i).copied().unwrap_or_else(T::one),
+            );
+            let bound = (k_rev * rho_n * s * min_slope(a, b) * T::of_f64(0.5)).abs();
+            if let Some(c) = self.slope_min.get_mut(i) {
+                *c = if bound.finite() { bound } else { T::zero() };
+            }
             s *= rho_inv;
         }
         if !crate::real::all_finite(&self.p_high) {
@@ -171,6 +184,178 @@ fn g_term<T: Real>(s: T, a: T, b: T) -> T {
     T::sig_sum(s, a, b)
 }
 
+/// `min_{s>0} g'(s)` for `g'(s) = a s^(a−1) + b s^(b−1)`, `0 < a < 1 < b`:
+/// at `s* = (a (1 − a) / (b (b − 1)))^(1/(b − a))`, where `g''` vanishes
+/// (`g'` falls then rises). `0` for other exponents or a non-finite result
+/// (no bound claimed).
+fn min_slope<T: Real>(a: T, b: T) -> T {
+    let one = T::one();
+    if !(a > T::zero() && a < one && b > one) {
+        return T::zero();
+    }
+    let s = (a * (one - a) / (b * (b - one))).powf(one / (b - a));
+    let m = a * s.powf(a - one) + b * s.powf(b - one);
+    if m.finite() && m > T::zero() {
+        m
+    } else {
+        T::zero()
+    }
+}
+
+/// Law evaluations the law's own implicit solve makes at most before it
+/// leaves the sample to the bracketing solve (`None`).
+const IMPLICIT_CAP: u32 = 12;
+
+/// `φ(v) = c v − m − w(z0 + e v)` with its first two derivatives and the
+/// size of its terms, at one `v`.
+#[derive(Debug, Clone, Copy)]
+struct Residual<T> {
+    /// `φ(v)`.
+    phi: T,
+    /// `φ'(v) = c + Σ k_{n+1−i} ρⁿ ρ^−(i−1) e_i g_i'(s_i)` (the terms with
+    /// `s_i = 0`, where `g_i'` is infinite, left out).
+    slope: T,
+    /// `φ''(v)`.
+    curvature: T,
+    /// `|c v| + |m| + Σ |k_{n+1−i} ρⁿ g_i(s_i)|`: the scale of `φ`'s
+    /// rounding.
+    size: T,
+}
+
+impl<T: Real, const N: usize> BasinLaw<T, N> {
+    /// [`Residual`] at `v`: per term `s_i = ρ^−(i−1) (z0_i + e_i v)`, the
+    /// value `g_i(s_i)` and both powers from one shared logarithm
+    /// ([`Real::sig_sum_parts`]), then
+    ///
+    /// ```text
+    /// g_i'(s)  = (a |s|^a + b |s|^b) / |s|
+    /// g_i''(s) = sign(s) (a (a−1) |s|^a + b (b−1) |s|^b) / s²
+    /// ```
+    ///
+    /// with `ds_i/dv = ρ^−(i−1) e_i` (one division per term, `r = (ds/dv)/s`).
+    #[inline]
+    fn residual_along(&self, line: &ImplicitLine<T, N>, v: T) -> Residual<T> {
+        let mut w = T::zero();
+        let mut slope = line.c;
+        let mut curvature = T::zero();
+        let mut size = (line.c * v).abs() + line.m.abs();
+        for i in 0..N {
+            let at = |x: &SVector<T, N>| x.get(i).copied().unwrap_or_else(T::zero);
+            let k = at(&self.scale);
+            let s = (at(&line.z0) + at(&line.e) * v) * k;
+            let (a, b) = (at(&self.p_low), at(&self.p_high));
+            let (g, pa) = T::sig_sum_parts(s, a, b);
+            let coef = at(&self.coef);
+            let t = coef * g;
+            w += t;
+            size += t.abs();
+            if s != T::zero() {
+                let r = at(&line.e) * k / s;
+                // |s|^b = |g| − |s|^a: a |s|^a + b |s|^b = b |g| − (b − a) |s|^a.
+                let m = g.abs();
+                let d1 = b * m - (b - a) * pa;
+                let bb = b * (b - T::one());
+                let d2 = bb * m - (bb - a * (a - T::one())) * pa;
+                slope -= coef * d1 * r.abs();
+                curvature -= coef * d2 * r * r.abs();
+            }
+        }
+        Residual {
+            phi: line.c * v - line.m - w,
+            slope,
+            curvature,
+            size,
+        }
+    }
+
+    /// The root of `φ(v) = c v − m − w(z0 + e v)` (docs/method.md §7.8.2), or
+    /// `None` where `φ` is not shown increasing (some `e_i < 0`, or
+    /// `c + Σ e_i min φ_i' <= 0`), an input or a value is not finite, or
+    /// [`IMPLICIT_CAP`] evaluations do not place it.
+    ///
+    /// Newton from `v = 0` (its first step is the linear-implicit point)
+    /// inside the bracket the signs of `φ` have built, bisection when a
+    /// step leaves it; it ends at `|φ(v)| <= 4 ε size` (the root to the
+    /// rounding of `φ`), or, without evaluating there, at the Newton point
+    /// `v + Δ` when its predicted error `|φ''| Δ² / φ'` (twice Newton's
+    /// `φ'' Δ² / (2 φ')`) is below the root's resolution
+    /// `2 ε |v + Δ| + 4 ε size / φ'` and no `s_i` changes sign on the step.
+    fn solve_line(&self, line: &ImplicitLine<T, N>) -> Option<T> {
+        use crate::real::all_finite;
+        if !(all_finite(&line.z0) && all_finite(&line.e) && line.c.finite() && line.m.finite()) {
+            return None;
+        }
+        // φ' >= c + Σ e_i · (the term's least slope) for every v, if every
+        // e_i >= 0 (each g_i is increasing).
+        let mut floor = line.c;
+        for i in 0..N {
+            let e = line.e.get(i).copied().unwrap_or_else(T::zero);
+            if !(e >= T::zero()) {
+                return None;
+            }
+            floor += e * self.slope_min.get(i).copied().unwrap_or_else(T::zero);
+        }
+        if !(floor > T::zero()) {
+            return None;
+        }
+        let eps = T::EPSILON;
+        let four = T::of_f64(4.0);
+        let (mut lo, mut hi): (Option<T>, Option<T>) = (None, None);
+        let mut v = T::zero();
+        for _ in 0..IMPLICIT_CAP {
+            let r = self.residual_along(line, v);
+            if !(r.phi.finite() && r.size.finite()) {
+                return None;
+            }
+            let noise = four * eps * r.size;
+            if r.phi.abs() <= noise {
+                return Some(v);
+            }
+            if r.phi < T::zero() {
+                lo = Some(v);
+            } else {
+                hi = Some(v);
+            }
+            let slope = if r.slope > floor { r.slope } else { floor };
+            let step = -r.phi / slope;
+            let next = v + step;
+            let inside =
+                step.finite() && lo.is_none_or(|l| next > l) && hi.is_none_or(|h| next < h);
+            if inside {
+                let predicted = r.curvature.abs() * step * step / slope;
+                let resolution = T::of_f64(2.0) * eps * next.abs() + noise / slope;
+                if predicted <= resolution && self.no_sign_change(line, v, next) {
+                    return Some(next);
+                }
+                v = next;
+            } else {
+                let (Some(l), Some(h)) = (lo, hi) else {
+                    return None;
+                };
+                let mid = l + (h - l) * T::of_f64(0.5);
+                if !(mid > l && mid < h) {
+                    // Adjacent values across which φ changes sign.
+                    return Some(if r.phi < T::zero() { h } else { l });
+                }
+                v = mid;
+            }
+        }
+        None
+    }
+
+    /// No `s_i = ρ^−(i−1) (z0_i + e_i v)` changes sign (or reaches zero)
+    /// between `v` and `next`: where one does, `g_i''` is unbounded and
+    /// Newton's error estimate at `v` does not hold.
+    #[inline]
+    fn no_sign_change(&self, line: &ImplicitLine<T, N>, v: T, next: T) -> bool {
+        (0..N).all(|i| {
+            let at = |x: &SVector<T, N>| x.get(i).copied().unwrap_or_else(T::zero);
+            let (z0, e) = (at(&line.z0), at(&line.e));
+            e == T::zero() || (z0 + e * v) * (z0 + e * next) > T::zero()
+        })
+    }
+}
+
 impl<T: Real, const N: usize> Law<T, N> for BasinLaw<T, N> {
     #[inline]
     fn eval(&self, z: &SVector<T, N>, _kappa: T) -> T {
@@ -188,6 +373,12 @@ impl<T: Real, const N: usize> Law<T, N> for BasinLaw<T, N> {
     }
     fn settling_bound(&self) -> Option<T> {
         self.t_bbf.map(|t| t / self.rho)
+    }
+    /// The law's own solve: safeguarded Newton on the increasing
+    /// `φ(v) = c v − m − w(z0 + e v)` (docs/method.md §7.8.2); `None` where
+    /// `φ` is not shown increasing or the solve does not end within its cap.
+    fn implicit_along(&self, line: &ImplicitLine<T, N>) -> Option<T> {
+        self.solve_line(line)
     }
 }
 
@@ -273,6 +464,52 @@ mod tests {
             }
         }
         eprintln!("worst relative error (f64): {worst:.0} eps");
+    }
+
+    /// `sig_pair_parts` (f64): the value has `sig_pair`'s bits, the power
+    /// is within `sig_pair`'s bound `(2 |a L| + 1) ε` of `powf` (plus 2 ε for
+    /// `powf`'s own rounding).
+    #[test]
+    fn sig_pair_parts_matches_sig_pair_and_powf() {
+        use crate::real::sig_pair_parts;
+        for &(a, b) in &PAIRS {
+            for k in -3_000..=3_000 {
+                let m = 10f64.powf(f64::from(k) * 0.1);
+                for s in [m, -m] {
+                    let (g, pa) = sig_pair_parts(s, a, b);
+                    assert_eq!(g.to_bits(), sig_pair(s, a, b).to_bits());
+                    let want = m.powf(a);
+                    let bound = (2.0 * a * m.ln().abs() + 3.0) * f64::EPSILON;
+                    assert!((pa - want).abs() <= bound * want, "s = {s:e}, a = {a}");
+                }
+            }
+        }
+        assert_eq!(sig_pair_parts(0.0f64, 0.9, 1.1), (0.0, 0.0));
+    }
+
+    /// `min_slope(a, b)` against the least of `a s^(a−1) + b s^(b−1)` over a
+    /// dense logarithmic grid of `s` (step `10^0.001`: the minimum is flat,
+    /// so the grid's least value is within about `1e-6` relative of it, and
+    /// never below it).
+    #[test]
+    fn min_slope_is_the_least_slope() {
+        for &(a, b) in &PAIRS[..5] {
+            let got = super::min_slope(a, b);
+            let grid = (-10_000..=10_000)
+                .map(|k| {
+                    let s = 10f64.powf(f64::from(k) * 1e-3);
+                    a * s.powf(a - 1.0) + b * s.powf(b - 1.0)
+                })
+                .fold(f64::INFINITY, f64::min);
+            if a < 1.0 && b > 1.0 {
+                assert!(got <= grid * (1.0 + 1e-12), "({a}, {b}): {got} > {grid}");
+                assert!(got >= grid * (1.0 - 1e-5), "({a}, {b}): {got} < {grid}");
+            } else {
+                assert_eq!(got, 0.0, "({a}, {b})");
+            }
+        }
+        assert_eq!(super::min_slope(1.0f64, 1.0), 0.0);
+        assert_eq!(super::min_slope(0.5f64, f64::NAN), 0.0);
     }
 
     /// No NaN or ∞ where `sig + sig` has none: zero, subnormal, huge and

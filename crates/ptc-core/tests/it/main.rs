@@ -10,6 +10,7 @@
 
 mod common;
 
+mod basin_implicit;
 mod bhat_bernstein;
 mod closed_loop_linear;
 mod design;
