@@ -42,6 +42,45 @@ pub trait Real: RealField + Copy + Default + sealed::Sealed {
     /// [`sig_pair_parts`] in `f64`,
     /// [`sig_pair_parts_f32`](crate::fixed_log::sig_pair_parts_f32) in `f32`.
     fn sig_sum_parts(s: Self, a: Self, b: Self) -> (Self, Self);
+    /// A rough `log2 x` for a finite `x > 0`: the binary exponent plus a
+    /// quartic in the significand's fraction `f ∈ [0, 1)` (least squares
+    /// on `[0, 1]`, within `1.9e-4` absolute of `log2(1 + f)`), for the
+    /// start of a solve, not its result. Subnormal, zero, `∞` or NaN
+    /// arguments give a finite value of no meaning.
+    fn log2_rough(self) -> Self;
+    /// A rough `2^y`: `2^⌊y⌋` times a cubic in the fraction (least squares
+    /// in relative terms on `[0, 1)`, within `1.7e-4` relative of `2^f`),
+    /// `y` clamped to the normal exponent range (NaN as its bottom): always
+    /// finite and positive.
+    fn exp2_rough(self) -> Self;
+}
+
+/// `log2(1 + f) ≈ f (L1 + f (L2 + f (L3 + f L4)))` on `[0, 1)`.
+const LOG2_ROUGH: [f64; 4] = [
+    1.438_546_791_502_282_3,
+    -0.678_081_485_770_622_2,
+    0.323_630_368_199_446_9,
+    -0.084_285_092_621_682,
+];
+/// `2^f ≈ 1 + f (E1 + f (E2 + f E3))` on `[0, 1)`.
+const EXP2_ROUGH: [f64; 3] = [
+    0.695_036_749_287_567_5,
+    0.228_305_696_293_685_5,
+    0.076_327_844_026_344_89,
+];
+
+/// The polynomial of [`LOG2_ROUGH`] at `f` in `T`.
+#[inline]
+fn log2_poly<T: Real>(f: T) -> T {
+    let [c1, c2, c3, c4] = LOG2_ROUGH.map(T::of_f64);
+    f * (c1 + f * (c2 + f * (c3 + f * c4)))
+}
+
+/// The polynomial of [`EXP2_ROUGH`] at `f` in `T`.
+#[inline]
+fn exp2_poly<T: Real>(f: T) -> T {
+    let [c1, c2, c3] = EXP2_ROUGH.map(T::of_f64);
+    T::one() + f * (c1 + f * (c2 + f * c3))
 }
 
 impl Real for f32 {
@@ -75,6 +114,24 @@ impl Real for f32 {
     fn sig_sum_parts(s: Self, a: Self, b: Self) -> (Self, Self) {
         crate::fixed_log::sig_pair_parts_f32(s, a, b)
     }
+    #[inline]
+    fn log2_rough(self) -> Self {
+        let b = self.to_bits() & 0x7FFF_FFFF;
+        let e = (b >> 23) as i32 - 127;
+        let f = f32::from_bits((b & 0x007F_FFFF) | 0x3F80_0000) - 1.0;
+        e as f32 + log2_poly(f)
+    }
+    #[inline]
+    fn exp2_rough(self) -> Self {
+        let y = if self > -126.0 { self } else { -126.0 };
+        let y = if y < 127.0 { y } else { 127.0 };
+        let mut n = y as i32;
+        if n as f32 > y {
+            n -= 1;
+        }
+        let f = y - n as f32;
+        f32::from_bits(((n + 127) as u32) << 23) * exp2_poly(f)
+    }
 }
 
 impl Real for f64 {
@@ -107,6 +164,24 @@ impl Real for f64 {
     #[inline]
     fn sig_sum_parts(s: Self, a: Self, b: Self) -> (Self, Self) {
         sig_pair_parts(s, a, b)
+    }
+    #[inline]
+    fn log2_rough(self) -> Self {
+        let b = self.to_bits() & 0x7FFF_FFFF_FFFF_FFFF;
+        let e = (b >> 52) as i32 - 1023;
+        let f = f64::from_bits((b & 0x000F_FFFF_FFFF_FFFF) | 0x3FF0_0000_0000_0000) - 1.0;
+        f64::from(e) + log2_poly(f)
+    }
+    #[inline]
+    fn exp2_rough(self) -> Self {
+        let y = if self > -1022.0 { self } else { -1022.0 };
+        let y = if y < 1023.0 { y } else { 1023.0 };
+        let mut n = y as i32;
+        if f64::from(n) > y {
+            n -= 1;
+        }
+        let f = y - f64::from(n);
+        f64::from_bits(((n + 1023) as u64) << 52) * exp2_poly(f)
     }
 }
 

@@ -206,6 +206,9 @@ fn min_slope<T: Real>(a: T, b: T) -> T {
 /// leaves the sample to the bracketing solve (`None`).
 const IMPLICIT_CAP: u32 = 12;
 
+/// Newton steps on the rough model before the exact solve starts.
+const ROUGH_CAP: u32 = 4;
+
 /// `φ(v) = c v − m − w(z0 + e v)` with its first two derivatives and the
 /// size of its terms, at one `v`.
 #[derive(Debug, Clone, Copy)]
@@ -268,6 +271,64 @@ impl<T: Real, const N: usize> BasinLaw<T, N> {
         }
     }
 
+    /// `φ`, `φ'`, `φ''` at `v` as [`Self::residual_along`], with the rough
+    /// powers `|s|^a = 2^(a log2|s|)` of [`Real::log2_rough`] and
+    /// [`Real::exp2_rough`] (within about `3e-4` relative): the model the
+    /// start is found on.
+    #[inline]
+    fn rough_residual(&self, line: &ImplicitLine<T, N>, v: T) -> (T, T, T) {
+        let mut w = T::zero();
+        let mut slope = line.c;
+        let mut curvature = T::zero();
+        for i in 0..N {
+            let at = |x: &SVector<T, N>| x.get(i).copied().unwrap_or_else(T::zero);
+            let k = at(&self.scale);
+            let s = (at(&line.z0) + at(&line.e) * v) * k;
+            if s == T::zero() {
+                continue;
+            }
+            let (a, b) = (at(&self.p_low), at(&self.p_high));
+            let l = s.abs().log2_rough();
+            let (pa, pb) = ((a * l).exp2_rough(), (b * l).exp2_rough());
+            let coef = at(&self.coef);
+            let g = pa + pb;
+            w += if s < T::zero() { -coef * g } else { coef * g };
+            let r = at(&line.e) * k / s;
+            let d1 = a * pa + b * pb;
+            let d2 = a * (a - T::one()) * pa + b * (b - T::one()) * pb;
+            slope -= coef * d1 * r.abs();
+            curvature -= coef * d2 * r * r.abs();
+        }
+        (line.c * v - line.m - w, slope, curvature)
+    }
+
+    /// The start of the solve: Newton on the rough model from `v = 0`, at
+    /// most [`ROUGH_CAP`] steps, until Newton's predicted error `p =
+    /// |φ''| Δ² / φ'` of the next point is so small that one Newton step
+    /// of the exact `φ` from there is expected to be accepted
+    /// (`|φ''| p² / φ' <= ε |v|`). The model's roots differ from `φ`'s by
+    /// its rounding of the powers (`3e-4` of the terms), which the exact
+    /// steps remove; a non-finite step ends it at the last finite point.
+    #[inline]
+    fn rough_start(&self, line: &ImplicitLine<T, N>, floor: T) -> T {
+        let mut v = T::zero();
+        for _ in 0..ROUGH_CAP {
+            let (phi, slope, curvature) = self.rough_residual(line, v);
+            let slope = if slope > floor { slope } else { floor };
+            let step = -phi / slope;
+            let next = v + step;
+            if !next.finite() {
+                return v;
+            }
+            v = next;
+            let predicted = curvature.abs() * step * step / slope;
+            if !(curvature.abs() * predicted * predicted / slope > T::EPSILON * v.abs()) {
+                break;
+            }
+        }
+        v
+    }
+
     /// The root of `φ(v) = c v − m − w(z0 + e v)` (docs/method.md §7.8.2), or
     /// `None` where `φ` is not shown increasing (some `e_i < 0`, or
     /// `c + Σ e_i min φ_i' <= 0`), an input or a value is not finite, or
@@ -301,7 +362,15 @@ impl<T: Real, const N: usize> BasinLaw<T, N> {
         let eps = T::EPSILON;
         let four = T::of_f64(4.0);
         let (mut lo, mut hi): (Option<T>, Option<T>) = (None, None);
-        let mut v = T::zero();
+        // Where the law's share of the slope is small (`φ'_min <= 2c`: early
+        // in the window, autonomous at small `h`) `φ` is nearly linear and
+        // the exact Newton point from `v = 0` is usually accepted at once;
+        // otherwise the start is found on the rough model.
+        let mut v = if floor > T::of_f64(2.0) * line.c {
+            self.rough_start(line, floor)
+        } else {
+            T::zero()
+        };
         for _ in 0..IMPLICIT_CAP {
             let r = self.residual_along(line, v);
             if !(r.phi.finite() && r.size.finite()) {
@@ -321,12 +390,17 @@ impl<T: Real, const N: usize> BasinLaw<T, N> {
             let next = v + step;
             let inside =
                 step.finite() && lo.is_none_or(|l| next > l) && hi.is_none_or(|h| next < h);
+            // A step below the resolution (possibly below an ulp of `v`,
+            // `next == v`) ends the solve as well as a predicted error does.
+            let predicted = r.curvature.abs() * step * step / slope;
+            let resolution = T::of_f64(2.0) * eps * next.abs() + noise / slope;
+            if (inside || step.abs() <= resolution)
+                && predicted <= resolution
+                && self.no_sign_change(line, v, next)
+            {
+                return Some(next);
+            }
             if inside {
-                let predicted = r.curvature.abs() * step * step / slope;
-                let resolution = T::of_f64(2.0) * eps * next.abs() + noise / slope;
-                if predicted <= resolution && self.no_sign_change(line, v, next) {
-                    return Some(next);
-                }
                 v = next;
             } else {
                 let (Some(l), Some(h)) = (lo, hi) else {

@@ -343,3 +343,53 @@ fn lines_it_cannot_handle_give_none() {
     };
     assert_eq!(law.implicit_along(&zero), Some(0.0));
 }
+
+/// `Real::log2_rough` and `Real::exp2_rough` against `log2` and `exp2` of
+/// f64 in every binade (normal `f32` and `f64`, 64 significands each):
+/// within the fits' stated `1.9e-4` absolute and `1.7e-4` relative (plus
+/// the `f32` rounding of the polynomial, a few `2^−24` of its value
+/// `|log2 x| <= 128`, so `2e-5`, and of `y`'s fraction).
+#[test]
+fn rough_log2_and_exp2_are_within_their_fits() {
+    for e in -126..128 {
+        for j in 0..64 {
+            let x = 2f64.powi(e) * (1.0 + f64::from(j) / 64.0);
+            let got = f64::from((x as f32).log2_rough());
+            assert!(
+                (got - x.log2()).abs() <= 1.9e-4 + 2e-5,
+                "f32 log2 {x:e}: {got}"
+            );
+            let got = x.log2_rough();
+            assert!(
+                (got - x.log2()).abs() <= 1.9e-4 + 1e-12,
+                "f64 log2 {x:e}: {got}"
+            );
+        }
+    }
+    for e in [-1022, -500, -1, 0, 1, 500, 1023] {
+        let x = 2f64.powi(e) * 1.3;
+        assert!((x.log2_rough() - x.log2()).abs() <= 1.9e-4 + 1e-12);
+    }
+    for k in -12_600..12_700 {
+        let y = f64::from(k) * 0.01;
+        let got = f64::from((y as f32).exp2_rough());
+        let want = f64::from(y as f32).exp2();
+        assert!(
+            (got / want - 1.0).abs() <= 1.7e-4 + 1e-6,
+            "f32 exp2 {y}: {got:e}"
+        );
+        let got = (y * 8.0).exp2_rough();
+        let want = (y * 8.0).exp2();
+        assert!(
+            (got / want - 1.0).abs() <= 1.7e-4 + 1e-12,
+            "f64 exp2 {y}: {got:e}"
+        );
+    }
+    // Clamped and total: finite and positive for any input.
+    for y in [f32::NAN, f32::INFINITY, f32::NEG_INFINITY, 1e30, -1e30] {
+        let v = y.exp2_rough();
+        assert!(v.is_finite() && v > 0.0, "{y}");
+        let v = f64::from(y).exp2_rough();
+        assert!(v.is_finite() && v > 0.0, "{y}");
+    }
+}
