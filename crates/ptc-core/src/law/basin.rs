@@ -322,7 +322,7 @@ impl<T: Real, const N: usize> BasinLaw<T, N> {
             }
             v = next;
             let predicted = curvature.abs() * step * step / slope;
-            if !(curvature.abs() * predicted * predicted / slope > T::EPSILON * v.abs()) {
+            if curvature.abs() * predicted * predicted / slope <= T::EPSILON * v.abs() {
                 break;
             }
         }
@@ -351,12 +351,13 @@ impl<T: Real, const N: usize> BasinLaw<T, N> {
         let mut floor = line.c;
         for i in 0..N {
             let e = line.e.get(i).copied().unwrap_or_else(T::zero);
-            if !(e >= T::zero()) {
+            // `e` is finite here: no NaN to compare.
+            if e < T::zero() {
                 return None;
             }
             floor += e * self.slope_min.get(i).copied().unwrap_or_else(T::zero);
         }
-        if !(floor > T::zero()) {
+        if !floor.finite() || floor <= T::zero() {
             return None;
         }
         let eps = T::EPSILON;

@@ -40,10 +40,12 @@ fn term_sizes(law: &BasinLaw<f64, 3>, z: &SVector<f64, 3>) -> f64 {
 
 /// Ex:Basin1 redesigned (in `T`) with and without the law's own solve.
 type Basin<T, W> = PredefinedTimeController<T, 3, W, ptc_core::LinearLaw<T, 3>>;
-fn basin_pair<T: Real>() -> (
+/// The pair: with the own solve, with the bracketing solve.
+type Pair<T> = (
     Basin<T, BasinLaw<T, 3>>,
     Basin<T, Bracketing<BasinLaw<T, 3>>>,
-) {
+);
+fn basin_pair<T: Real>() -> Pair<T> {
     let own = examples::basin::<T>().unwrap();
     let eta = ptc_core::design::eta(1.0, 15.0).unwrap();
     let gain = TimeBaseGenerator::new(T::of_f64(65.0), T::one(), T::of_f64(eta)).unwrap();
