@@ -50,8 +50,8 @@ pub trait Real: RealField + Copy + Default + sealed::Sealed {
     fn log2_rough(self) -> Self;
     /// A rough `2^y`: `2^⌊y⌋` times a cubic in the fraction (least squares
     /// in relative terms on `[0, 1)`, within `1.7e-4` relative of `2^f`),
-    /// `y` clamped to the normal exponent range (NaN as its bottom): always
-    /// finite and positive.
+    /// `⌊y⌋` clamped to `[−126, 126]` (`f32`) or `[−1022, 1022]` (`f64`),
+    /// NaN as `0`: always finite and positive.
     fn exp2_rough(self) -> Self;
 }
 
@@ -123,13 +123,11 @@ impl Real for f32 {
     }
     #[inline]
     fn exp2_rough(self) -> Self {
-        let y = if self > -126.0 { self } else { -126.0 };
-        let y = if y < 127.0 { y } else { 127.0 };
-        let mut n = y as i32;
-        if n as f32 > y {
-            n -= 1;
-        }
-        let f = y - n as f32;
+        // y 2^23 in fixed point (the conversion saturates, NaN gives 0):
+        // ⌊y⌋ by the arithmetic shift, the fraction from the low bits.
+        let q = (self * 8_388_608.0) as i32;
+        let n = (q >> 23).clamp(-126, 126);
+        let f = f32::from_bits(0x3F80_0000 | (q as u32 & 0x007F_FFFF)) - 1.0;
         f32::from_bits(((n + 127) as u32) << 23) * exp2_poly(f)
     }
 }
@@ -174,13 +172,10 @@ impl Real for f64 {
     }
     #[inline]
     fn exp2_rough(self) -> Self {
-        let y = if self > -1022.0 { self } else { -1022.0 };
-        let y = if y < 1023.0 { y } else { 1023.0 };
-        let mut n = y as i32;
-        if f64::from(n) > y {
-            n -= 1;
-        }
-        let f = y - f64::from(n);
+        // As for f32, with y 2^52 in an i64.
+        let q = (self * 4_503_599_627_370_496.0) as i64;
+        let n = (q >> 52).clamp(-1022, 1022);
+        let f = f64::from_bits(0x3FF0_0000_0000_0000 | (q as u64 & 0x000F_FFFF_FFFF_FFFF)) - 1.0;
         f64::from_bits(((n + 1023) as u64) << 52) * exp2_poly(f)
     }
 }
