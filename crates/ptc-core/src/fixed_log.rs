@@ -280,7 +280,27 @@ pub fn sig_pair_f32(s: f32, a: f32, b: f32) -> f32 {
     ) else {
         return sig(s, a) + sig(s, b);
     };
-    signed_sum(s, exp2_q32(ya), exp2_q32(yb))
+    let (na, ma) = exp2_q32(ya);
+    let (nb, mb) = exp2_q32(yb);
+    // Align the smaller on the larger and add the significands (the sum is
+    // in [2^31, 2^33): renormalise to [2^31, 2^32), dropping one bit).
+    let (n, hi, lo, gap) = if na >= nb {
+        (na, ma, mb, na - nb)
+    } else {
+        (nb, mb, ma, nb - na)
+    };
+    let lo = if gap < 32 { lo >> gap } else { 0 };
+    let (sum, carry) = hi.overflowing_add(lo);
+    let m = if carry {
+        to_f32(n + 1, (sum >> 1) | (1 << 31))
+    } else {
+        to_f32(n, sum)
+    };
+    if s < 0.0 {
+        -m
+    } else {
+        m
+    }
 }
 
 /// `(sig(s, a) + sig(s, b), |s|^a)`: [`sig_pair_f32`]'s value (the same
