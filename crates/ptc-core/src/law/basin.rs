@@ -334,9 +334,11 @@ impl<T: Real, const N: usize> BasinLaw<T, N> {
     /// `c + Σ e_i min φ_i' <= 0`), an input or a value is not finite, or
     /// [`IMPLICIT_CAP`] evaluations do not place it.
     ///
-    /// Newton from `v = 0` (its first step is the linear-implicit point)
-    /// inside the bracket the signs of `φ` have built, bisection when a
-    /// step leaves it; it ends at `|φ(v)| <= 4 ε size` (the root to the
+    /// Newton from `v = 0` (its first step is the linear-implicit point),
+    /// or, where the law's share of the slope is large, from the root of
+    /// the rough model ([`Self::rough_start`]), inside the bracket the
+    /// signs of `φ` have built, bisection when a step leaves it; it ends at
+    /// `|φ(v)| <= 4 ε size` (the root to the
     /// rounding of `φ`), or, without evaluating there, at the Newton point
     /// `v + Δ` when its predicted error `|φ''| Δ² / φ'` (twice Newton's
     /// `φ'' Δ² / (2 φ')`) is below the root's resolution
