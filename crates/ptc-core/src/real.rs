@@ -35,6 +35,52 @@ pub trait Real: RealField + Copy + Default + sealed::Sealed {
     /// [`sig_pair_f32`](crate::fixed_log::sig_pair_f32) in `f32` (the
     /// logarithm and both powers in fixed point, rounded once).
     fn sig_sum(s: Self, a: Self, b: Self) -> Self;
+    /// `(sig(s, a) + sig(s, b), |s|^a)`: [`Real::sig_sum`]'s value (the
+    /// same bits) and the first power it adds, from the same shared
+    /// logarithm (for the derivative `(a |s|^a + b |s|^b)/|s|` with
+    /// `|s|^b = |value| − |s|^a`):
+    /// [`sig_pair_parts`] in `f64`,
+    /// [`sig_pair_parts_f32`](crate::fixed_log::sig_pair_parts_f32) in `f32`.
+    fn sig_sum_parts(s: Self, a: Self, b: Self) -> (Self, Self);
+    /// A rough `log2 x` for a finite `x > 0`: the binary exponent plus a
+    /// quartic in the significand's fraction `f ∈ [0, 1)` (least squares
+    /// on `[0, 1]`, within `1.9e-4` absolute of `log2(1 + f)`), for the
+    /// start of a solve, not its result. Subnormal, zero, `∞` or NaN
+    /// arguments give a finite value of no meaning.
+    fn log2_rough(self) -> Self;
+    /// A rough `2^y`: `2^⌊y⌋` times a cubic in the fraction (least squares
+    /// in relative terms on `[0, 1)`, within `1.7e-4` relative of `2^f`),
+    /// `⌊y⌋` clamped to `[−126, 126]` (`f32`) or `[−1022, 1022]` (`f64`),
+    /// NaN as `0`: always finite and positive.
+    fn exp2_rough(self) -> Self;
+}
+
+/// `log2(1 + f) ≈ f (L1 + f (L2 + f (L3 + f L4)))` on `[0, 1)`.
+const LOG2_ROUGH: [f64; 4] = [
+    1.438_546_791_502_282_3,
+    -0.678_081_485_770_622_2,
+    0.323_630_368_199_446_9,
+    -0.084_285_092_621_682,
+];
+/// `2^f ≈ 1 + f (E1 + f (E2 + f E3))` on `[0, 1)`.
+const EXP2_ROUGH: [f64; 3] = [
+    0.695_036_749_287_567_5,
+    0.228_305_696_293_685_5,
+    0.076_327_844_026_344_89,
+];
+
+/// The polynomial of [`LOG2_ROUGH`] at `f` in `T`.
+#[inline]
+fn log2_poly<T: Real>(f: T) -> T {
+    let [c1, c2, c3, c4] = LOG2_ROUGH.map(T::of_f64);
+    f * (c1 + f * (c2 + f * (c3 + f * c4)))
+}
+
+/// The polynomial of [`EXP2_ROUGH`] at `f` in `T`.
+#[inline]
+fn exp2_poly<T: Real>(f: T) -> T {
+    let [c1, c2, c3] = EXP2_ROUGH.map(T::of_f64);
+    T::one() + f * (c1 + f * (c2 + f * c3))
 }
 
 impl Real for f32 {
@@ -64,6 +110,26 @@ impl Real for f32 {
     fn sig_sum(s: Self, a: Self, b: Self) -> Self {
         crate::fixed_log::sig_pair_f32(s, a, b)
     }
+    #[inline]
+    fn sig_sum_parts(s: Self, a: Self, b: Self) -> (Self, Self) {
+        crate::fixed_log::sig_pair_parts_f32(s, a, b)
+    }
+    #[inline]
+    fn log2_rough(self) -> Self {
+        let b = self.to_bits() & 0x7FFF_FFFF;
+        let e = (b >> 23) as i32 - 127;
+        let f = f32::from_bits((b & 0x007F_FFFF) | 0x3F80_0000) - 1.0;
+        e as f32 + log2_poly(f)
+    }
+    #[inline]
+    fn exp2_rough(self) -> Self {
+        // y 2^23 in fixed point (the conversion saturates, NaN gives 0):
+        // ⌊y⌋ by the arithmetic shift, the fraction from the low bits.
+        let q = (self * 8_388_608.0) as i32;
+        let n = (q >> 23).clamp(-126, 126);
+        let f = f32::from_bits(0x3F80_0000 | (q as u32 & 0x007F_FFFF)) - 1.0;
+        f32::from_bits(((n + 127) as u32) << 23) * exp2_poly(f)
+    }
 }
 
 impl Real for f64 {
@@ -92,6 +158,25 @@ impl Real for f64 {
     #[inline]
     fn sig_sum(s: Self, a: Self, b: Self) -> Self {
         sig_pair(s, a, b)
+    }
+    #[inline]
+    fn sig_sum_parts(s: Self, a: Self, b: Self) -> (Self, Self) {
+        sig_pair_parts(s, a, b)
+    }
+    #[inline]
+    fn log2_rough(self) -> Self {
+        let b = self.to_bits() & 0x7FFF_FFFF_FFFF_FFFF;
+        let e = (b >> 52) as i32 - 1023;
+        let f = f64::from_bits((b & 0x000F_FFFF_FFFF_FFFF) | 0x3FF0_0000_0000_0000) - 1.0;
+        f64::from(e) + log2_poly(f)
+    }
+    #[inline]
+    fn exp2_rough(self) -> Self {
+        // As for f32, with y 2^52 in an i64.
+        let q = (self * 4_503_599_627_370_496.0) as i64;
+        let n = (q >> 52).clamp(-1022, 1022);
+        let f = f64::from_bits(0x3FF0_0000_0000_0000 | (q as u64 & 0x000F_FFFF_FFFF_FFFF)) - 1.0;
+        f64::from_bits(((n + 1023) as u64) << 52) * exp2_poly(f)
     }
 }
 
@@ -148,6 +233,26 @@ pub fn sig_pair<T: Real>(s: T, a: T, b: T) -> T {
     } else {
         m
     }
+}
+
+/// `(sig(s, a) + sig(s, b), |s|^a)`: [`sig_pair`]'s value (the same bits)
+/// and its first power `e^(a L)` (`L = ln|s|`), within `(2 |a L| + 1) ε`
+/// relative (as in [`sig_pair`]); where [`sig_pair`] falls back to `powf`
+/// (a non-finite sum), so does the power. `s = 0` gives `(0, 0)`.
+#[inline]
+pub fn sig_pair_parts<T: Real>(s: T, a: T, b: T) -> (T, T) {
+    if s == T::zero() {
+        return (T::zero(), T::zero());
+    }
+    let l = s.abs().ln();
+    let pa = (a * l).exp();
+    let m = pa + (b * l).exp();
+    let (m, pa) = if m.finite() || s.nan() {
+        (m, pa)
+    } else {
+        (s.abs().powf(a) + s.abs().powf(b), s.abs().powf(a))
+    };
+    (if s < T::zero() { -m } else { m }, pa)
 }
 
 /// `m^e` (`m >= 0`) for an exponent `e` fixed at construction: by
