@@ -5,7 +5,9 @@
 //! generic in `N` (run-time dispatch over the plant order) can name it; its
 //! constructor accepts `N = 2` only.
 
-use super::Law;
+mod implicit;
+
+use super::{ImplicitLine, Law};
 use crate::error::{check_positive, Error};
 use crate::real::Real;
 use crate::real::{sign, FixedPow};
@@ -268,14 +270,18 @@ impl<T: Real, const N: usize> AldanaLopezLaw<T, N> {
     /// ε of `powf`; exact-integer and half-integer exponents need no `powf`).
     #[inline]
     fn magnitude(&self, z: &SVector<T, N>, s: T, kappa: T) -> T {
+        self.magnitude_of(at(z, 0), s, self.params.l / (kappa * kappa))
+    }
+
+    /// [`Self::magnitude`] with `ζ` given: the bracket at `z_1`, `σ = s`.
+    #[inline]
+    fn magnitude_of(&self, z1: T, s: T, zeta: T) -> T {
         let a = &self.params;
         let m = s.abs();
         let reach = self.c_reach
             * self
                 .pow_k
                 .of(a.alpha2 * self.pow_p.of(m) + a.beta2 * self.pow_q.of(m));
-        let z1 = at(z, 0);
-        let zeta = a.l / (kappa * kappa);
         reach + self.c_z1 * (a.alpha1 + self.three_beta1 * z1 * z1) + zeta
     }
 }
@@ -322,6 +328,16 @@ impl<T: Real, const N: usize> Law<T, N> for AldanaLopezLaw<T, N> {
     }
     fn surface_last(&self, z: &SVector<T, N>) -> Option<T> {
         Some(self.surface_z2(at(z, 0)))
+    }
+    /// The sign law's own solve (docs/method.md §7.8.1): the line's
+    /// crossing of the surface `σ = 0` where the bracket `M` there admits
+    /// it (sliding), else the root of `c v − m = −M(z0 + e v) sign σ` on
+    /// the side the crossing leaves (reaching); `None` where the root is
+    /// not shown unique (`c <= 0`, `e` not in the direction that increases
+    /// `σ`, or `z_1` large enough for `c_z1 (α1 + 3 β1 z_1²)` to outgrow
+    /// `c v`), for non-finite input, or when an iteration hits its cap.
+    fn implicit_along(&self, line: &ImplicitLine<T, N>) -> Option<T> {
+        self.solve_line(line)
     }
 }
 

@@ -20,6 +20,7 @@ mod fallback;
 mod fuzz;
 mod gain;
 mod gammas;
+mod implicit_aldana;
 mod laws;
 mod plant_closed_loop;
 mod plant_linear;
