@@ -62,6 +62,24 @@ impl<T: Real, const N: usize> AldanaLopezLaw<T, N> {
         if !(c * e2 > bound) {
             return None;
         }
+        // Sliding needs `|c v_s − m| <= M_s <= M̄ = Z(|a|) + ζ`, i.e. `v_s`
+        // within `m/c ± M̄/c`; where `ψ` has one sign at both ends (`σ` is
+        // increasing) the crossing is not needed: reaching, on that side.
+        let vm = m / c;
+        let a = a_e2 / e2;
+        let width = (self.c_z1 * (self.params.alpha1 + self.three_beta1 * a * a) + zeta) / c;
+        let known = if self.psi(line, vm + width) < T::zero() {
+            Some(-T::one())
+        } else if self.psi(line, vm - width) > T::zero() {
+            Some(T::one())
+        } else {
+            None
+        };
+        if let Some(side) = known {
+            if let Some(v) = self.two_newton_steps(line, zeta, side, vm) {
+                return Some(v);
+            }
+        }
         let vs = self.surface_crossing(z01, z02, e1, e2)?;
         let z1s = z01 + e1 * vs;
         let ms = self.c_z1 * (self.params.alpha1 + self.three_beta1 * z1s * z1s) + zeta;
@@ -73,9 +91,21 @@ impl<T: Real, const N: usize> AldanaLopezLaw<T, N> {
             return Some(vs);
         }
         let side = if rs < T::zero() { T::one() } else { -T::one() };
-        let vm = m / c;
-        self.two_newton_steps(line, zeta, side, vs, vm)
+        known
+            .is_none()
+            .then(|| self.two_newton_steps(line, zeta, side, vm))
+            .flatten()
             .or_else(|| self.reaching_root(line, zeta, side, (vs, rs + side * ms)))
+    }
+
+    /// `ψ(v) = z_2 |z_2| + g(z_1)/2` at `z = z0 + e v`: of the sign of
+    /// `σ(z)`, zero exactly where `σ` is (`sig(·, 2)` is increasing and
+    /// `σ = 0 ⇔ sig(z_2, 2) = −g/2`).
+    #[inline]
+    fn psi(&self, line: &ImplicitLine<T, N>, v: T) -> T {
+        let z = line.point(v);
+        let z2 = at(&z, 1);
+        z2 * z2.abs() + self.g(at(&z, 0)) * T::of_f64(0.5)
     }
 
     /// `v_s` with `ψ(v_s) = 0` on `z = z0 + e v`, solved in `z_2`: along
@@ -130,7 +160,7 @@ impl<T: Real, const N: usize> AldanaLopezLaw<T, N> {
         vs.finite().then_some(vs)
     }
 
-    /// `(G(v), G'(v))` of the reaching equation on the side `S`:
+    /// `(G(v), G'(v), σ)` of the reaching equation on the side `S`:
     /// `G = c v − m + S M(z0 + e v)` (the bracket as [`Self::magnitude_of`]
     /// forms it, `ζ` given) and
     ///
@@ -143,7 +173,7 @@ impl<T: Real, const N: usize> AldanaLopezLaw<T, N> {
     /// (`G'` is `±inf` or NaN on the surface or where `A = 0`; the caller
     /// then takes a secant step).
     #[inline]
-    fn reaching(&self, line: &ImplicitLine<T, N>, zeta: T, side: T, v: T) -> (T, T) {
+    fn reaching(&self, line: &ImplicitLine<T, N>, zeta: T, side: T, v: T) -> (T, T, T) {
         let a = &self.params;
         let z = line.point(v);
         let (z1, z2) = (at(&z, 0), at(&z, 1));
@@ -162,44 +192,43 @@ impl<T: Real, const N: usize> AldanaLopezLaw<T, N> {
         let dsigma = e2 + (two * z2.abs() * e2 + gp1 * e1) / (two * r.abs());
         let dreach = a.k * reach * (a.alpha2 * a.p * sp + a.beta2 * a.q * sq) / (pp * m);
         let dm = dreach * dsigma * sign(sigma) + two * self.c_z1 * self.three_beta1 * z1 * e1;
-        (g, line.c + side * dm)
+        (g, line.c + side * dm, sigma)
     }
 
     /// The usual reaching solve: two Newton steps on [`Self::reaching`]
-    /// from `m/c`, both inside the bracket `(v_s, m/c)`, the second step
-    /// below `4 ε |v|` or its predicted error `|G''/(2 G')| step²` (with
-    /// `G''` from the two slopes) below that; `None` (then
-    /// [`Self::reaching_root`] runs) otherwise.
+    /// from `m/c` towards the surface, each landing on the side `S`
+    /// (`S ψ > 0`) short of `m/c` (`S (v − m/c) < 0`), where the root is;
+    /// the second step below `4 ε |v|` or its predicted error
+    /// `|G''/(2 G')| step²` (with `G''` from the two slopes) below that.
+    /// `None` (then the crossing and [`Self::reaching_root`]) otherwise.
     #[inline]
-    fn two_newton_steps(
-        &self,
-        line: &ImplicitLine<T, N>,
-        zeta: T,
-        side: T,
-        vs: T,
-        vm: T,
-    ) -> Option<T> {
+    fn two_newton_steps(&self, line: &ImplicitLine<T, N>, zeta: T, side: T, vm: T) -> Option<T> {
         let eps = T::EPSILON * T::of_f64(STEP_TOLERANCE);
-        let (lo, hi) = if vs < vm { (vs, vm) } else { (vm, vs) };
-        let inside = |w: T| w > lo && w < hi;
-        let (g0, d0) = self.reaching(line, zeta, side, vm);
+        let short = |w: T| side * (w - vm) < T::zero();
+        let (g0, d0, _) = self.reaching(line, zeta, side, vm);
         let v1 = vm - g0 / d0;
-        if !inside(v1) {
+        if !short(v1) {
             return None;
         }
-        let (g1, d1) = self.reaching(line, zeta, side, v1);
+        let (g1, d1, s1) = self.reaching(line, zeta, side, v1);
+        if !(side * s1 > T::zero()) {
+            return None;
+        }
         let step = g1 / d1;
         let v2 = v1 - step;
         let curvature = (d1 - d0).abs() / ((v1 - vm).abs() * T::of_f64(2.0) * d1);
         let small = step.abs() <= eps * v2.abs() || curvature * step * step <= eps * v2.abs();
-        (inside(v2) && d1 > T::zero() && small).then_some(v2)
+        (d1 > T::zero() && small && short(v2) && side * self.psi(line, v2) > T::zero())
+            .then_some(v2)
     }
 
     /// The root of the (increasing) reaching equation [`Self::reaching`]
     /// between `v_s` (where `G` is `g_s`, of sign `−S`) and `m/c` (where
     /// `G = S M`): a secant from `m/c` and its fixed-point step
     /// `m/c − G(m/c)/c`, inside the bracket, with Illinois regula falsi and
-    /// bisection when a step leaves it or fails to shrink it.
+    /// bisection when a step leaves it or fails to shrink it. Out of line:
+    /// the usual path ([`Self::two_newton_steps`]) does not carry its frame.
+    #[inline(never)]
     fn reaching_root(
         &self,
         line: &ImplicitLine<T, N>,
@@ -224,7 +253,7 @@ impl<T: Real, const N: usize> AldanaLopezLaw<T, N> {
         let mut last_step: Option<T> = None;
         let mut slow = 0u32;
         for _ in 0..REACH_STEPS {
-            let (g, slope) = self.reaching(line, zeta, side, v);
+            let (g, slope, _) = self.reaching(line, zeta, side, v);
             if !g.finite() {
                 return None;
             }
