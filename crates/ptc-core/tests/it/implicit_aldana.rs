@@ -186,3 +186,248 @@ fn same_root_as_the_bracketing_solve_f32() {
         assert!(used * 100 >= total * 99, "h = {h}: {used} of {total}");
     }
 }
+
+/// Ex:Polyakov autonomous (`u = w(x)`, `ζ = L`): the line is `z0 = p`,
+/// `e = q`, `c = 1`, `m = 0`; the same comparison over the loop from every
+/// paper initial state, with the same tolerance.
+#[test]
+fn autonomous_same_root_as_the_bracketing_solve() {
+    let law = examples::polyakov_law::<f64>().unwrap();
+    for h in [1e-2, 1e-3, 1e-4] {
+        let a =
+            ImplicitController::new(examples::polyakov_autonomous::<f64>().unwrap(), h).unwrap();
+        let b = ImplicitController::new(AutonomousController::new(Opaque(law)), h).unwrap();
+        let lead = a.horizon() * h;
+        let mut used = 0u32;
+        let mut total = 0u32;
+        for x0 in examples::POLYAKOV_X0 {
+            let mut x = SVector::from(x0);
+            for k in 0..(3.0 / h) as usize {
+                let t = k as f64 * h;
+                let sa = a.step(t, &x);
+                let sb = b.step(t, &x);
+                total += 1;
+                used += u32::from(sa.evaluations == 1);
+                let p = a.predict(&x, 0.0);
+                let tol = tolerance(f64::EPSILON, f64::from_bits(1), sa.u.abs(), &p, lead);
+                assert!(
+                    (sa.u - sb.u).abs() <= tol,
+                    "h = {h}, t = {t}, x = {x:?}: {} vs {} ({tol:e})",
+                    sa.u,
+                    sb.u
+                );
+                x = plant(&x, sb.u, h);
+            }
+        }
+        // c = 1 and e > 0 always: only the uniqueness bound on |z_1| can
+        // decline, which the paper's states never reach.
+        assert_eq!(used, total, "h = {h}");
+    }
+}
+
+/// `F(v) = c v − m − w(z0 + e v)` on a line (`w` the law, `sign(0) = 0`).
+fn f_on_line(law: &AldanaLopezLaw<f64>, line: &ImplicitLine<f64, 2>, v: f64) -> f64 {
+    line.residual(v, law.eval(&line.point(v), line.kappa))
+}
+
+/// The sign change of the increasing `F` by bisection, independently of
+/// the law's solve: the bracket grows from `m/c` by doubling, then halves
+/// until its ends are adjacent doubles.
+fn bisect_on_line(law: &AldanaLopezLaw<f64>, line: &ImplicitLine<f64, 2>) -> f64 {
+    let centre = line.m / line.c;
+    let mut width = 1e-3 * (1.0 + centre.abs());
+    let (mut lo, mut hi) = (centre - width, centre + width);
+    while f_on_line(law, line, lo) > 0.0 {
+        width *= 2.0;
+        lo = centre - width;
+    }
+    while f_on_line(law, line, hi) < 0.0 {
+        width *= 2.0;
+        hi = centre + width;
+    }
+    for _ in 0..2000 {
+        let mid = 0.5 * (lo + hi);
+        if mid <= lo || mid >= hi {
+            break;
+        }
+        if f_on_line(law, line, mid) < 0.0 {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    0.5 * (lo + hi)
+}
+
+/// The uniqueness condition of docs/method.md §7.8.1 from the law's
+/// parameters: `c > 0`, `e_2 > 0`, `e_1 >= 0` and
+/// `c e_2 > 6 (γ1²/(2 Tc1²)) β1 e_1 |e_2 z0_1 − e_1 z0_2|`.
+fn unique(law: &AldanaLopezLaw<f64>, line: &ImplicitLine<f64, 2>) -> bool {
+    let p = law.params();
+    let cz1 = law.gamma1() * law.gamma1() / (2.0 * p.tc1 * p.tc1);
+    let (z0, e) = (line.z0, line.e);
+    line.c > 0.0
+        && e[1] > 0.0
+        && e[0] >= 0.0
+        && line.c * e[1] > 6.0 * cz1 * p.beta1 * e[0] * (e[1] * z0[0] - e[0] * z0[1]).abs()
+}
+
+/// A value `sign · 10^x`.
+fn signed_decade(x: f64, negative: bool) -> f64 {
+    let v = 10f64.powf(x);
+    if negative {
+        -v
+    } else {
+        v
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(512))]
+
+    /// Random lines of the window's shape (`e = (s²/2, s)`, `c = 1 − s`,
+    /// `m = z0_2`) and of the autonomous shape (`c = 1`, `m = 0`): where the
+    /// uniqueness condition holds the solve returns `Some`, and its `v`
+    /// is the independent bisection's sign change to the tolerance of
+    /// [`tolerance`] in the line's coordinates (`u = v`, `q = e`).
+    #[test]
+    fn random_lines_match_a_bisection(
+        x1 in -6.0f64..2.0, n1: bool,
+        x2 in -6.0f64..2.0, n2: bool,
+        ls in -5.0f64..-0.05,
+        kappa in 1.0f64..1e3,
+        window: bool,
+    ) {
+        let law = examples::polyakov_law::<f64>().unwrap();
+        let s = 10f64.powf(ls);
+        let z0 = SVector::from([signed_decade(x1, n1), signed_decade(x2, n2)]);
+        let e = SVector::from([0.5 * s * s, s]);
+        let line = if window {
+            ImplicitLine { z0, e, c: 1.0 - s, m: z0[1], kappa }
+        } else {
+            ImplicitLine { z0, e, c: 1.0, m: 0.0, kappa: 1.0 }
+        };
+        let got = law.implicit_along(&line);
+        if unique(&law, &line) {
+            prop_assert!(got.is_some(), "{line:?}");
+        }
+        if let Some(v) = got {
+            prop_assert!(v.is_finite());
+            let expected = bisect_on_line(&law, &line);
+            let crossing = ((f64::EPSILON * z0[0].abs()) / e[0]).max(f64::EPSILON * z0[1].abs() / e[1]);
+            let tol = K_TOL * (f64::EPSILON * v.abs().max(expected.abs()) + crossing) + 1e-300;
+            prop_assert!((v - expected).abs() <= tol, "{line:?}: {v:e} vs {expected:e} ({tol:e})");
+        }
+    }
+}
+
+/// Non-finite input, `c <= 0`, `e_2 <= 0` or `e_1 < 0`: the solve
+/// declines (the bracketing solve then runs); it never panics.
+#[test]
+fn declines_what_it_cannot_show_unique() {
+    let law = examples::polyakov_law::<f64>().unwrap();
+    let good = ImplicitLine {
+        z0: SVector::from([1e-3, -2e-3]),
+        e: SVector::from([5e-7, 1e-3]),
+        c: 1.0,
+        m: 0.0,
+        kappa: 1.0,
+    };
+    assert!(law.implicit_along(&good).is_some());
+    for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+        for i in 0..7 {
+            let mut line = good;
+            match i {
+                0 => line.z0[0] = bad,
+                1 => line.z0[1] = bad,
+                2 => line.e[0] = bad,
+                3 => line.e[1] = bad,
+                4 => line.c = bad,
+                5 => line.m = bad,
+                _ => line.kappa = bad,
+            }
+            // κ = ±inf gives ζ = 0, a finite line: solved; anything else
+            // declines.
+            let got = law.implicit_along(&line);
+            if i == 6 && bad.is_infinite() {
+                assert!(got.is_some_and(f64::is_finite), "{line:?}");
+            } else {
+                assert_eq!(got, None, "{line:?}");
+            }
+        }
+    }
+    for (c, e1, e2) in [
+        (0.0, 5e-7, 1e-3),
+        (-0.5, 5e-7, 1e-3),
+        (1.0, -5e-7, 1e-3),
+        (1.0, 5e-7, 0.0),
+        (1.0, 5e-7, -1e-3),
+    ] {
+        let line = ImplicitLine {
+            c,
+            e: SVector::from([e1, e2]),
+            ..good
+        };
+        assert_eq!(law.implicit_along(&line), None, "{line:?}");
+    }
+    // κ = 0: ζ = L/0 = inf.
+    assert_eq!(
+        law.implicit_along(&ImplicitLine { kappa: 0.0, ..good }),
+        None
+    );
+    // |z_1| so large that the uniqueness bound fails.
+    let far = ImplicitLine {
+        z0: SVector::from([1e6, 0.0]),
+        e: SVector::from([0.5, 1.0]),
+        ..good
+    };
+    assert!(!unique(&law, &far));
+    assert_eq!(law.implicit_along(&far), None);
+    // Huge but finite values: `None` or a finite root, never a panic.
+    for big in [1e150, 1e300, f64::MAX] {
+        let line = ImplicitLine {
+            z0: SVector::from([big, -big]),
+            ..good
+        };
+        assert!(law.implicit_along(&line).is_none_or(f64::is_finite));
+    }
+}
+
+/// `ImplicitController::step` reports the residual `F(u)` of the own
+/// solve from one law evaluation: a few ε of `|u|` when reaching; on the
+/// surface (sliding) the value on the side `σ(x̂(u))` rounds to, at most
+/// the jump `2 κⁿ M`, with `σ(x̂(u))` within rounding of 0.
+#[test]
+fn step_reports_the_residual() {
+    let imp = ImplicitController::new(examples::polyakov::<f64>().unwrap(), 1e-3).unwrap();
+    let law = examples::polyakov_law::<f64>().unwrap();
+    let (mut sliding, mut reaching) = (0, 0);
+    for (t, x) in [
+        (1.0, [0.96648985, -0.16769433]),
+        (9.99, [9.7e-4, -1.7e-4]),
+        (10.5, [9.7e-4, -1.7e-4]),
+        (0.0, [1.0, 1.0]),
+        (5.0, [-0.3, 0.2]),
+        (10.5, [2.0, -1.0]),
+    ] {
+        let x = SVector::from(x);
+        let s = imp.step(t, &x);
+        assert_eq!(s.evaluations, 1, "t = {t}");
+        assert!(s.converged);
+        let kappa = imp.kappa(t + imp.horizon() * 1e-3);
+        let xhat = imp.predict(&x, s.u);
+        let z = SVector::from([xhat[0], xhat[1] / if t < 10.0 { kappa } else { 1.0 }]);
+        let sigma = law.sigma(&z);
+        if s.residual.abs() <= 64.0 * f64::EPSILON * s.u.abs() {
+            reaching += 1;
+        } else {
+            sliding += 1;
+            let scale = z.amax().max(1e-300);
+            assert!(
+                sigma.abs() <= 1e-9 * scale.sqrt().max(scale),
+                "t = {t}: σ = {sigma:e}"
+            );
+        }
+    }
+    assert!(sliding >= 2 && reaching >= 2, "{sliding} {reaching}");
+}

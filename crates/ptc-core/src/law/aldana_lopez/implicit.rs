@@ -40,7 +40,9 @@ type End<T> = Option<(T, T)>;
 impl<T: Real, const N: usize> AldanaLopezLaw<T, N> {
     /// The solve of [`ImplicitLine`] described in the module docs; `None`
     /// where the root is not shown unique, the input is not finite, or an
-    /// iteration fails to converge within its cap.
+    /// iteration fails to converge within its cap. Out of line: the
+    /// implicit discretization's caller then keeps its own frame small.
+    #[inline(never)]
     pub(super) fn solve_line(&self, line: &ImplicitLine<T, N>) -> Option<T> {
         let ImplicitLine { z0, e, c, m, kappa } = *line;
         let (z01, z02, e1, e2) = (at(&z0, 0), at(&z0, 1), at(&e, 0), at(&e, 1));
@@ -101,7 +103,7 @@ impl<T: Real, const N: usize> AldanaLopezLaw<T, N> {
     /// `ψ(v) = z_2 |z_2| + g(z_1)/2` at `z = z0 + e v`: of the sign of
     /// `σ(z)`, zero exactly where `σ` is (`sig(·, 2)` is increasing and
     /// `σ = 0 ⇔ sig(z_2, 2) = −g/2`).
-    #[inline]
+    #[inline(always)]
     fn psi(&self, line: &ImplicitLine<T, N>, v: T) -> T {
         let z = line.point(v);
         let z2 = at(&z, 1);
@@ -172,7 +174,7 @@ impl<T: Real, const N: usize> AldanaLopezLaw<T, N> {
     ///
     /// (`G'` is `±inf` or NaN on the surface or where `A = 0`; the caller
     /// then takes a secant step).
-    #[inline]
+    #[inline(always)]
     fn reaching(&self, line: &ImplicitLine<T, N>, zeta: T, side: T, v: T) -> (T, T, T) {
         let a = &self.params;
         let z = line.point(v);
@@ -201,7 +203,7 @@ impl<T: Real, const N: usize> AldanaLopezLaw<T, N> {
     /// the second step below `4 ε |v|` or its predicted error
     /// `|G''/(2 G')| step²` (with `G''` from the two slopes) below that.
     /// `None` (then the crossing and [`Self::reaching_root`]) otherwise.
-    #[inline]
+    #[inline(always)]
     fn two_newton_steps(&self, line: &ImplicitLine<T, N>, zeta: T, side: T, vm: T) -> Option<T> {
         let eps = T::EPSILON * T::of_f64(STEP_TOLERANCE);
         let short = |w: T| side * (w - vm) < T::zero();
