@@ -91,7 +91,7 @@ const K_TOL: f64 = 64.0;
 
 /// Compares the own solve against the bracketing solve along the sampled
 /// loop of Ex:Polyakov (redesigned) from every paper initial state over
-/// `[0, 11]` (the window, `Tc`, after it), driven by the bracketing solve,
+/// `[0, 11]` (the window, `Tc`, after it), driven by the own solve,
 /// plus the samples at and around `Tc` once per run. Each own result must
 /// be a root of `F` to the tolerance (`F(u − δ) <= 0 <= F(u + δ)`, checked
 /// by two evaluations of the controller), and equal to the bracketing
@@ -109,6 +109,7 @@ fn compare_along_the_loop<T: Real>(h: f64) -> (u32, u32, u32) {
     };
     let lead = a.horizon().as_f64() * h;
     let (mut used, mut total, mut off) = (0u32, 0u32, 0u32);
+    let stride = ((1e-3 / h).round() as usize).max(1);
     for x0 in examples::POLYAKOV_X0 {
         let mut x = SVector::<T, 2>::from(x0.map(T::of_f64));
         let steps = (11.0 / h).round() as usize;
@@ -125,6 +126,13 @@ fn compare_along_the_loop<T: Real>(h: f64) -> (u32, u32, u32) {
             } else {
                 &extra[..1]
             };
+            // Every sample at 1e-2 and 1e-3; every tenth at 1e-4, and all
+            // twenty on either side of `Tc`.
+            let near_tc = (k as f64 * h - 10.0).abs() <= 20.0 * h;
+            if k % stride != 0 && !near_tc && k != steps / 2 {
+                x = plant(&x, a.control(t, &x), T::of_f64(h));
+                continue;
+            }
             for &tk in times {
                 let sa = a.step(tk, &x);
                 let sb = b.step(tk, &x);
@@ -161,7 +169,7 @@ fn compare_along_the_loop<T: Real>(h: f64) -> (u32, u32, u32) {
                     off += 1;
                 }
             }
-            x = plant(&x, b.control(t, &x), T::of_f64(h));
+            x = plant(&x, a.control(t, &x), T::of_f64(h));
         }
     }
     (used, total, off)

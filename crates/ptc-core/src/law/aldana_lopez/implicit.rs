@@ -14,6 +14,10 @@
 //! c v_s − m >  M_s (S = −1)     ⇒  c v − m − M(z(v)) = 0 on (m/c, v_s)   (reaching)
 //! ```
 //!
+//! Sliding needs `v_s` within `m/c ± M̄/c`, `M̄ = M_s`'s bound with
+//! `|z_1| <= |a|` (below); where `ψ` has one sign at both ends the reaching
+//! root is sought without `v_s`.
+//!
 //! `F` is strictly increasing (so the root is unique and both solves find
 //! it) when `c > 0`, `e_2 > 0`, `e_1 >= 0` and
 //! `c e_2 > 6 (γ1²/(2 Tc1²)) β1 e_1 |e_2 z0_1 − e_1 z0_2|`; otherwise the
@@ -61,7 +65,9 @@ impl<T: Real, const N: usize> AldanaLopezLaw<T, N> {
         // `a = z0_1 − (e_1/e_2) z0_2` (the line's `z_1` at `z_2 = 0`).
         let a_e2 = e2 * z01 - e1 * z02;
         let bound = T::of_f64(2.0) * self.c_z1 * self.three_beta1 * e1 * a_e2.abs();
-        if !(c * e2 > bound) {
+        // (An overflow to NaN fails the comparison as well.)
+        let unique = c * e2 > bound;
+        if !unique {
             return None;
         }
         // Sliding needs `|c v_s − m| <= M_s <= M̄ = Z(|a|) + ζ`, i.e. `v_s`
@@ -213,7 +219,8 @@ impl<T: Real, const N: usize> AldanaLopezLaw<T, N> {
             return None;
         }
         let (g1, d1, s1) = self.reaching(line, zeta, side, v1);
-        if !(side * s1 > T::zero()) {
+        let on_side = side * s1 > T::zero();
+        if !on_side {
             return None;
         }
         let step = g1 / d1;
