@@ -21,6 +21,7 @@ mod fallback;
 mod fuzz;
 mod gain;
 mod gammas;
+mod implicit_aldana;
 mod implicit_line;
 mod landing;
 mod laws;
