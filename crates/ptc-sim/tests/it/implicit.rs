@@ -3,9 +3,7 @@
 //! `h = 1e-3` and `1e-4`, Ex:Polyakov with its disturbance. Measured
 //! against the targets: no divergence, `‖x‖ <= 1e-2` before `Tc`, and
 //! `sup ‖x‖∞` on `[Tc + 0.1, Tc + 2]` at most `10 h` (Ex:Polyakov) or
-//! `1e-6` (the undisturbed laws; Ex:Linear misses it from its larger
-//! initial states, for a reason of the law, not the discretization, see
-//! `linear_residual_is_set_by_the_law`).
+//! `1e-6` (the undisturbed laws).
 
 use crate::common::sine;
 use nalgebra::SVector;
@@ -90,31 +88,36 @@ fn basin_meets_the_targets() {
     }
 }
 
-/// Ex:Linear does not diverge and is within 1e-2 by `Tc` (but for
-/// `5e4·1` at `h = 1e-3`, which gets there `0.24` after `Tc` explicitly
-/// too), and its residual is below the explicit loop's: the residual is
-/// the law's. Its roots clear Lemma 2's margin `α n = 3` by 0.5 only, so
-/// `x_3 ~ (Tc − t)^0.5` and the last sample before `Tc` leaves a state of
-/// order `√h ‖x0‖`, which `w_L` removes slowly (§7.8); measured: within
-/// 1e-6 only from `50·1` at `h = 1e-4`.
+/// Ex:Linear meets the targets through the landing (docs/method.md §7.8):
+/// its roots clear Lemma 2's margin `α n = 3` by 0.5 only, so `x_3 ~ (Tc −
+/// t)^0.5` and one period before `Tc` the state is still of order `√h
+/// ‖x0‖`; the deadbeat row over the last samples puts it on the origin at
+/// `Tc` (the samples `k h` pass through `Tc`), to the rounding of its `n`
+/// steps, `~ n ε |Γ u| <= 1e-15` here. So the residual is far below `1e-6`
+/// and `‖x‖ <= 1e-2` holds at `Tc` at the latest: strictly before it but
+/// for `5e4·1` at `h = 1e-3`, where the continuous law itself is still at
+/// `~ 5e4 √h` one period before `Tc`. The explicit loop leaves `O(h^1.5
+/// ‖x0‖)` (above `1e-6` from every state at `h = 1e-3`).
 #[test]
-fn linear_residual_is_set_by_the_law() {
+fn linear_meets_the_targets_through_the_landing() {
     let ctrl = examples::linear::<f64>().unwrap();
     for h in [1e-3, 1e-4] {
         for x0 in LINEAR_X0 {
             let what = format!("h = {h}, x0 = {x0:?}");
             let zero = BuiltinDisturbance::Zero;
             let imp = run(&ctrl, &zero, x0, 10.0, h, Discretization::Implicit);
-            let exp = run(&ctrl, &zero, x0, 10.0, h, Discretization::Explicit);
             assert!(imp.divergence.is_none(), "{what}");
-            let (ri, re) = (sup_norm(&imp, 10.1, 12.0), sup_norm(&exp, 10.1, 12.0));
-            assert!(ri <= re, "{what}: implicit {ri:e} > explicit {re:e}");
             let t = imp.settling_time(1e-2);
+            assert!(t.is_some_and(|t| t <= 10.0 + 1e-9), "{what}: {t:?}");
             if x0[0] < 1e4 || h < 1e-3 {
-                assert!(t.is_some_and(|t| t <= 10.0), "{what}: {t:?}");
+                assert!(t.is_some_and(|t| t < 10.0), "{what}: {t:?}");
             }
-            if x0[0] == 50.0 && h == 1e-4 {
-                assert!(ri <= 1e-6, "{what}: {ri:e}");
+            let ri = sup_norm(&imp, 10.1, 12.0);
+            assert!(ri <= 1e-12, "{what}: {ri:e}");
+            if h == 1e-3 {
+                let exp = run(&ctrl, &zero, x0, 10.0, h, Discretization::Explicit);
+                let re = sup_norm(&exp, 10.1, 12.0);
+                assert!(re > 1e-6, "{what}: explicit {re:e}");
             }
         }
     }
