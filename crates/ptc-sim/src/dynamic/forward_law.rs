@@ -27,6 +27,9 @@ macro_rules! forward_law {
             fn eval_on_side(&self, z: &nalgebra::SVector<f64, N>, kappa: f64, side: f64) -> f64 {
                 $forward!(self, l => l.eval_on_side(z, kappa, side))
             }
+            fn implicit_along(&self, line: &ptc_core::ImplicitLine<f64, N>) -> Option<f64> {
+                $forward!(self, l => l.implicit_along(line))
+            }
         }
     };
 }
