@@ -17,29 +17,21 @@
 //! `K = (1)`, `(1, 3/2)`, `(1, 2, 11/6)`, `(1, 5/2, 35/12, 25/12)` for
 //! `n = 1 … 4`.
 
+use super::zoh_coefficients;
 use crate::gauss_jordan::invert;
 use crate::real::Real;
 use nalgebra::{SMatrix, SVector};
 
 /// `(Φ(1), Γ(1))` of the chain of `N` integrators: `Φ_ij = 1/(j−i)!`
-/// (`j >= i`), `Γ_i = 1/(n−i+1)!` (1-based).
+/// (`j >= i`), `Γ_i = 1/(n−i+1)!` (1-based), from the implicit
+/// discretization's own ZOH coefficients at `σ = 1`.
 fn unit_zoh<const N: usize>() -> (SMatrix<f64, N, N>, SVector<f64, N>) {
-    let mut inv_fact = SVector::<f64, N>::zeros();
-    let mut c = 1.0;
-    for (m, v) in inv_fact.iter_mut().enumerate() {
-        *v = c;
-        c /= (m + 1) as f64;
-    }
-    // `c` is now 1/n!.
-    let at = |m: usize| -> f64 {
-        if m == N {
-            c
-        } else {
-            inv_fact.get(m).copied().unwrap_or(0.0)
-        }
-    };
-    let phi = SMatrix::<f64, N, N>::from_fn(|i, j| if j >= i { at(j - i) } else { 0.0 });
-    let gamma = SVector::<f64, N>::from_fn(|i, _| at(N - i));
+    let (c, gamma) = zoh_coefficients::<f64, N>(1.0);
+    let phi = SMatrix::<f64, N, N>::from_fn(|i, j| {
+        j.checked_sub(i)
+            .and_then(|m| c.get(m).copied())
+            .unwrap_or(0.0)
+    });
     (phi, gamma)
 }
 
