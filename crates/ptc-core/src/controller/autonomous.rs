@@ -94,13 +94,7 @@ impl<T: Real, const N: usize, W: Law<T, N>> Controller<T, N> for AutonomousContr
 
     /// The law's solve on `z0 = p`, `e = q`, `c = 1`, `m = 0`, `κ = 1`.
     fn implicit_control(&self, _t: T, p: &SVector<T, N>, q: &SVector<T, N>) -> Option<T> {
-        let u = self.law.implicit_along(&ImplicitLine {
-            z0: *p,
-            e: *q,
-            c: T::one(),
-            m: T::zero(),
-            kappa: T::one(),
-        })?;
+        let u = self.law.implicit_along(&ImplicitLine::autonomous(p, q))?;
         (u.finite() && u.abs() <= self.u_max).then_some(u)
     }
 }

@@ -396,13 +396,7 @@ impl<T: Real, const N: usize, W0: Law<T, N>, WL: Law<T, N>> Controller<T, N>
                 };
                 self.w0.implicit_along(&line)? * kn
             }
-            None => self.wl.implicit_along(&ImplicitLine {
-                z0: *p,
-                e: *q,
-                c: T::one(),
-                m: T::zero(),
-                kappa: T::one(),
-            })?,
+            None => self.wl.implicit_along(&ImplicitLine::autonomous(p, q))?,
         };
         (u.finite() && u.abs() <= self.u_max).then_some(u)
     }

@@ -45,6 +45,19 @@ pub struct ImplicitLine<T, const N: usize> {
 }
 
 impl<T: Real, const N: usize> ImplicitLine<T, N> {
+    /// The line of a law used autonomously (`u = w(x)`, or `w_L` after the
+    /// window): `z0 = p`, `e = q`, `c = 1`, `m = 0`, `κ = 1`.
+    #[inline]
+    pub fn autonomous(p: &SVector<T, N>, q: &SVector<T, N>) -> Self {
+        Self {
+            z0: *p,
+            e: *q,
+            c: T::one(),
+            m: T::zero(),
+            kappa: T::one(),
+        }
+    }
+
     /// `z0 + e v`: the predicted state for `v`, in the law's coordinates.
     #[inline]
     pub fn point(&self, v: T) -> SVector<T, N> {
