@@ -73,13 +73,9 @@ impl<T: Real, const N: usize, W: Law<T, N>> Controller<T, N> for AutonomousContr
         self.law.linear_row().map(|f| (f, self.u_max))
     }
 
-    /// One law at every time: `Steady` (for a finite `t`).
-    fn gain_change(&self, t: T, _later: T, _kappa_later: T) -> GainChange {
-        if self.steady_at(t) {
-            GainChange::Steady
-        } else {
-            GainChange::Holds
-        }
+    /// One law at every time, `κ ≡ 1`: the gain never drops.
+    fn gain_change(&self, _t: T, _later: T, _kappa_later: T) -> GainChange {
+        GainChange::Holds
     }
 
     /// One law at every time: `true` for a finite `t`.

@@ -318,8 +318,7 @@ impl<T: Real, const N: usize, W0: Law<T, N>, WL: Law<T, N>> Controller<T, N>
     /// `κ` is `1` outside the window and nondecreasing inside it (`1/κ`
     /// decreases, `κ = 1/(1/κ)` is monotone in its rounding too), except
     /// where it meets `kappa_max`: it can drop only across a phase change
-    /// or onto `kappa_max`, and only then is `κ(t)` evaluated. `Steady`:
-    /// `t` (and so `later >= t`) is after the window, where `w_L` acts.
+    /// or onto `kappa_max`, and only then is `κ(t)` evaluated.
     #[inline]
     fn gain_change(&self, t: T, later: T, kappa_later: T) -> GainChange {
         let (dt, dl) = (t - self.gain.t0(), later - self.gain.t0());
@@ -330,7 +329,8 @@ impl<T: Real, const N: usize, W0: Law<T, N>, WL: Law<T, N>> Controller<T, N>
                 return GainChange::Holds;
             }
         } else if self.steady_at(t) {
-            return GainChange::Steady;
+            // Both after the window (`later >= t`): `κ = 1` at both.
+            return GainChange::Holds;
         } else if dl < T::zero() {
             // Both before the window: `κ = 1` at both.
             return GainChange::Holds;

@@ -44,11 +44,9 @@ pub trait Controller<T: Real, const N: usize> {
     /// What the gain does from `t` to a later time `later` whose gain
     /// `kappa_later = κ(later)` the caller has: [`GainChange::Drops`] when
     /// `κ(later) < κ(t)` (the end of a predefined-time window between
-    /// them), [`GainChange::Steady`] when the controller applies its steady
-    /// law ([`Controller::steady_linear`]) at `t` and at every later time,
-    /// else [`GainChange::Holds`]. The default evaluates `κ(t)` and never
-    /// answers `Steady`; a controller that knows where its gain can drop
-    /// answers without `κ(t)` where it can.
+    /// them), else [`GainChange::Holds`]. The default evaluates `κ(t)`; a
+    /// controller that knows where its gain can drop answers without
+    /// `κ(t)` where it can.
     fn gain_change(&self, t: T, later: T, kappa_later: T) -> GainChange {
         let _ = later;
         if kappa_later < self.kappa(t) {
@@ -76,8 +74,8 @@ pub trait Controller<T: Real, const N: usize> {
     }
 
     /// The linear law `u = clamp(r · x, ±u_max)` that the controller
-    /// applies wherever [`Controller::gain_change`] answers
-    /// [`GainChange::Steady`] (the predefined-time controller's linear
+    /// applies wherever [`Controller::steady_at`] is `true` (the
+    /// predefined-time controller's linear
     /// `w_L` after the window; an autonomous controller's linear law):
     /// `(r, u_max)`, so that a caller can precompute from the row once.
     /// `None` (the default) when there is none.
@@ -86,9 +84,9 @@ pub trait Controller<T: Real, const N: usize> {
     }
 
     /// `true` where the controller applies its steady law at `t` and at
-    /// every later time (where [`Controller::gain_change`] answers
-    /// [`GainChange::Steady`]): after a predefined-time window, and always
-    /// for an autonomous controller. The default is `false`.
+    /// every later time (`κ` constant from `t` on): after a predefined-time
+    /// window, and always for an autonomous controller. The default is
+    /// `false`.
     fn steady_at(&self, t: T) -> bool {
         let _ = t;
         false
@@ -126,9 +124,6 @@ pub enum GainChange {
     Drops,
     /// `κ(later) >= κ(t)`.
     Holds,
-    /// The steady law ([`Controller::steady_linear`]) applies at `t` and at
-    /// every later time (`κ` is constant).
-    Steady,
 }
 
 /// A control law linear in `x` at one time, factored for Horner's rule:

@@ -432,9 +432,8 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
         out
     }
 
-    /// The time at which the law is evaluated, the law's linear form
-    /// there if it has one ([`Controller::linear_form_at`]), and whether the
-    /// steady law holds over the horizon ([`GainChange::Steady`]): `t + θh`,
+    /// The time at which the law is evaluated and the law's linear form
+    /// there if it has one ([`Controller::linear_form_at`]): `t + θh`,
     /// or `t` itself when the gain drops over `(t, t + θh]` (`κ(t + θh) <
     /// κ(t)`: the window of a predefined-time controller ends there, and the
     /// law that acts over the period is still the window's). One gain
@@ -458,7 +457,7 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
         };
         match self.inner.gain_change(t, tp, kappa_p) {
             GainChange::Drops => (t, self.inner.linear_form_at(t)),
-            GainChange::Holds | GainChange::Steady => (tp, form),
+            GainChange::Holds => (tp, form),
         }
     }
 
@@ -530,7 +529,7 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
         clamp_finite(a / d, lim)
     }
 
-    /// The closed form of the steady law ([`GainChange::Steady`]: the law
+    /// The closed form of the steady law ([`Controller::steady_at`]: the law
     /// is `clamp(r · x, ±c)` over the whole horizon):
     /// `u = clamp(w · x, ±min(u_max, c))`, the quotient `a/(1 − b)` through
     /// the precomputed row; `None` without a steady row, for a non-finite

@@ -480,8 +480,8 @@ fn default_linear_form_is_the_row() {
 /// skips `κ(t)` where its phases rule a drop out) against the rule
 /// `κ(later) < κ(t)` on a grid across `t0` (re-armed at 5: `κ(t0) = 0.1 <
 /// 1`, the gain drops into the window), through the saturation at a low
-/// `kappa_max`, and across `t0 + Tc`; `Steady` exactly when `t` is after
-/// the window.
+/// `kappa_max`, and across `t0 + Tc`; `steady_at` exactly when `t` is
+/// after the window.
 #[test]
 fn gain_change_is_the_gain_comparison() {
     use ptc_core::{GainChange, LinearLaw, Phase, PredefinedTimeController, TimeBaseGenerator};
@@ -508,11 +508,7 @@ fn gain_change_is_the_gain_comparison() {
                     dropped,
                     "t = {t}, later = {later}"
                 );
-                assert_eq!(
-                    change == GainChange::Steady,
-                    gain.phase(t) == Phase::After,
-                    "t = {t}"
-                );
+                assert_eq!(ctrl.steady_at(t), gain.phase(t) == Phase::After, "t = {t}");
                 drops += usize::from(dropped);
             }
         }
