@@ -17,7 +17,7 @@
 //! `K = (1)`, `(1, 3/2)`, `(1, 2, 11/6)`, `(1, 5/2, 35/12, 25/12)` for
 //! `n = 1 … 4`.
 
-use super::zoh_coefficients;
+use super::zoh::zoh_coefficients;
 use crate::gauss_jordan::invert;
 use crate::real::Real;
 use nalgebra::{SMatrix, SVector};
