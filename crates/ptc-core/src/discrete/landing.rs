@@ -82,13 +82,16 @@ pub fn deadbeat_row<T: Real, const N: usize>(h: T) -> Option<SVector<T, N>> {
 }
 
 /// The landing of an implicit discretization: the deadbeat row
-/// ([`deadbeat_row`]) held from `start = T − (n + 1/2) h` until the
+/// ([`deadbeat_row`]) held from `start = T − (n + 3/2) h` until the
 /// window's end `T` ([`Controller::window`](crate::Controller::window)).
+/// The origin is reached `n` samples after the first sample at or after
+/// `start`, in `[T − 3h/2, T − h/2)`: before `T`.
 #[derive(Debug, Clone, Copy)]
 pub(super) struct Landing<T, const N: usize> {
-    /// `T − (n + 1/2) h`: the first sample time at which the row acts (the
-    /// sample `n` periods before `T`, with half a period for the rounding
-    /// of sample times).
+    /// `T − (n + 3/2) h`: the first sample time at which the row acts (the
+    /// sample `n + 1` periods before `T`, so that the origin is reached a
+    /// period before `T`, with half a period for the rounding of sample
+    /// times).
     pub(super) start: T,
     /// The deadbeat row `d`.
     pub(super) row: SVector<T, N>,
@@ -98,7 +101,7 @@ impl<T: Real, const N: usize> Landing<T, N> {
     /// The landing before the deadline `T` for the period `h`; `None` for
     /// a non-finite `T` or start, or without a deadbeat row.
     pub(super) fn new(deadline: T, h: T) -> Option<Self> {
-        let start = deadline - T::of_f64(N as f64 + 0.5) * h;
+        let start = deadline - T::of_f64(N as f64 + 1.5) * h;
         if !start.finite() {
             return None;
         }

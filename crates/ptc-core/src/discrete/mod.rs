@@ -48,10 +48,11 @@
 //!
 //! For a controller with a window `[t0, T)` ([`Controller::window`]) the
 //! last samples are the landing ([`ImplicitController::with_landing`]):
-//! from `T − (n + 1/2) h` to `T` the call holds the deadbeat row
+//! from `T − (n + 3/2) h` to `T` the call holds the deadbeat row
 //! ([`deadbeat_row`]: `u = d · x`, `d_i = −K_i / h^(n−i+1)`,
 //! `(Φ(h) + Γ(h) dᵀ)ⁿ = 0`), which puts the undisturbed sampled chain on
-//! the origin `n` samples later, within half a period of `T`.
+//! the origin `n` samples later, at a sample in `[T − 3h/2, T − h/2)`:
+//! before `T`.
 //!
 //! The per-sample call is total: the output is in `[−u_max, u_max]`, never
 //! NaN or ±inf; a non-finite state or time gives `u = 0`.
@@ -178,7 +179,7 @@ pub struct ImplicitController<T: Real, const N: usize, C> {
     /// the landing nor the steady law acts (one comparison on the window's
     /// path).
     threshold: T,
-    /// `t0` when the landing covers the end of the window (`θ <= n + 1/2`),
+    /// `t0` when the landing covers the end of the window (`θ <= n + 3/2`),
     /// else `MAX`: in `[fast_from, threshold)` the horizon `t + θh` stays in
     /// the window, whose gain does not drop, so the law is evaluated at
     /// `t + θh` without a gain comparison.
@@ -214,10 +215,10 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
 
     /// The same discretization with the landing on (`true`, the default
     /// for a controller with a [`Controller::window`] `(t0, T)`) or off:
-    /// from `T − (n + 1/2) h` until the window's end `T` the call holds the
+    /// from `T − (n + 3/2) h` until the window's end `T` the call holds the
     /// deadbeat row, `u_k = d · x_k` ([`deadbeat_row`]), which takes the
     /// undisturbed sampled chain to the origin `n` samples later (at the
-    /// first sample at or after `T − h/2`). Without it, the window's law
+    /// first sample at or after `T − 3h/2`, before `T − h/2`). Without it, the window's law
     /// decides the last samples too, and a law whose continuous-time
     /// convergence at `T` is slow (a linear `w_L0` near Lemma 2's margin)
     /// leaves a state of order `h^(1/2)` at `T`.
@@ -236,14 +237,14 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
     /// `threshold` and `fast_from` from the landing and the horizon.
     fn schedule(&mut self) {
         self.threshold = self.landing.as_ref().map_or(-T::MAX, |l| l.start);
-        let covered = self.horizon <= T::of_f64(N as f64 + 0.5);
+        let covered = self.horizon <= T::of_f64(N as f64 + 1.5);
         self.fast_from = match (self.landing.as_ref(), self.inner.window()) {
             (Some(_), Some((t0, _))) if covered => t0,
             _ => T::MAX,
         };
     }
 
-    /// The time from which the landing acts (`T − (n + 1/2) h`), `None`
+    /// The time from which the landing acts (`T − (n + 3/2) h`), `None`
     /// when it is off or the controller has no window.
     pub fn landing_start(&self) -> Option<T> {
         self.landing.as_ref().map(|l| l.start)

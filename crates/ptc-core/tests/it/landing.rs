@@ -93,10 +93,10 @@ fn run<C: Controller<f64, N>, const N: usize>(
 }
 
 /// Ex:Linear: from every paper initial state, at `h = 1e-3` and `1e-4`, the
-/// state at the first sample at or after `Tc − h/2` is the origin up to
-/// rounding, and it stays there: `sup ‖x‖∞` on `[Tc + 0.1, Tc + 2]` is
+/// state at the first sample at or after `Tc − 3h/2` (before `Tc`) is the
+/// origin up to rounding, and it stays there: `sup ‖x‖∞` on `[Tc + 0.1, Tc + 2]` is
 /// below the issue's `1e-6`. The rounding bound: the deadbeat controls are
-/// about `|x_n| / h` with `|x_n| <= 5e4 · (3.5 h)^(1/2)` (the window's
+/// about `|x_n| / h` with `|x_n| <= 5e4 · (4.5 h)^(1/2)` (the window's
 /// `x_3 ∝ (Tc − t)^(1/2)`), and each of the `n` steps leaves `~4 ε` of
 /// `|Γ u| <= 1e3` in the state: far below `1e-6`. Without the landing the
 /// same loop leaves `O(h^(3/2) ‖x0‖)` (docs/sampled.md): above `1e-6`.
@@ -107,10 +107,11 @@ fn ex_linear_lands_by_the_deadline() {
     for h in [1e-3, 1e-4] {
         let imp = ImplicitController::new(ctrl, h).unwrap();
         let start = imp.landing_start().unwrap();
-        assert!((start - (tc - 3.5 * h)).abs() <= 1e-12);
+        assert!((start - (tc - 4.5 * h)).abs() <= 1e-12);
         for x0 in examples::LINEAR_X0 {
             let traj = run(&imp, x0, tc + 2.0);
-            let landed = traj.iter().find(|(t, _)| *t >= tc - 0.5 * h).unwrap();
+            let landed = traj.iter().find(|(t, _)| *t >= tc - 1.5 * h).unwrap();
+            assert!(landed.0 < tc - 0.5 * h, "h = {h}: {landed:?}");
             assert!(landed.1.amax() <= 1e-9, "h = {h}, x0 = {x0:?}: {landed:?}");
             let after = traj
                 .iter()
@@ -143,7 +144,7 @@ fn landing_acts_only_before_the_deadline() {
     let imp = ImplicitController::new(ctrl, h).unwrap();
     let d = deadbeat_row::<f64, 3>(h).unwrap();
     let x = SVector::from([1e-4, -2e-3, 3e-2]);
-    for t in [tc - 3.5 * h, tc - 2.0 * h, tc - 1e-12] {
+    for t in [tc - 4.5 * h, tc - 2.0 * h, tc - 1e-12] {
         let s = imp.step(t, &x);
         assert!(s.landing, "t = {t}");
         assert_eq!(s.u, d.dot(&x));
@@ -157,7 +158,7 @@ fn landing_acts_only_before_the_deadline() {
         let huge = SVector::from([f64::MAX, 0.0, 0.0]);
         assert_eq!(imp.control(t, &huge), -imp.u_max());
     }
-    for t in [tc - 3.6 * h, 5.0, tc, tc + 1.0] {
+    for t in [tc - 4.6 * h, 5.0, tc, tc + 1.0] {
         assert!(!imp.step(t, &x).landing, "t = {t}");
     }
     let capped = ImplicitController::new(ctrl, h)

@@ -92,12 +92,12 @@ fn basin_meets_the_targets() {
 /// its roots clear Lemma 2's margin `α n = 3` by 0.5 only, so `x_3 ~ (Tc −
 /// t)^0.5` and one period before `Tc` the state is still of order `√h
 /// ‖x0‖`; the deadbeat row over the last samples puts it on the origin at
-/// `Tc` (the samples `k h` pass through `Tc`), to the rounding of its `n`
-/// steps, `~ n ε |Γ u| <= 1e-15` here. So the residual is far below `1e-6`
-/// and `‖x‖ <= 1e-2` holds at `Tc` at the latest: strictly before it but
-/// for `5e4·1` at `h = 1e-3`, where the continuous law itself is still at
-/// `~ 5e4 √h` one period before `Tc`. The explicit loop leaves `O(h^1.5
-/// ‖x0‖)` (above `1e-6` from every state at `h = 1e-3`).
+/// `Tc − h` (the samples `k h` pass through `Tc`), to the rounding of its
+/// `n` steps, `~ n ε |Γ u| <= 1e-15` here. So the residual is far below
+/// `1e-6` and `‖x‖ <= 1e-2` holds before `Tc`, by `Tc − h` at the latest,
+/// from every state, even from `5e4·1`, where the continuous law itself is
+/// still at `~ 5e4 √h` one period before `Tc`. The explicit loop leaves
+/// `O(h^1.5 ‖x0‖)` (above `1e-6` from every state at `h = 1e-3`).
 #[test]
 fn linear_meets_the_targets_through_the_landing() {
     let ctrl = examples::linear::<f64>().unwrap();
@@ -108,10 +108,7 @@ fn linear_meets_the_targets_through_the_landing() {
             let imp = run(&ctrl, &zero, x0, 10.0, h, Discretization::Implicit);
             assert!(imp.divergence.is_none(), "{what}");
             let t = imp.settling_time(1e-2);
-            assert!(t.is_some_and(|t| t <= 10.0 + 1e-9), "{what}: {t:?}");
-            if x0[0] < 1e4 || h < 1e-3 {
-                assert!(t.is_some_and(|t| t < 10.0), "{what}: {t:?}");
-            }
+            assert!(t.is_some_and(|t| t <= 10.0 - h + 1e-9), "{what}: {t:?}");
             let ri = sup_norm(&imp, 10.1, 12.0);
             assert!(ri <= 1e-12, "{what}: {ri:e}");
             if h == 1e-3 {
