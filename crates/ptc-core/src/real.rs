@@ -19,6 +19,8 @@ pub trait Real: RealField + Copy + Default + sealed::Sealed {
     const MAX: Self;
     /// Machine epsilon (distance from 1 to the next larger value).
     const EPSILON: Self;
+    /// Smallest positive normal value.
+    const MIN_POSITIVE: Self;
     /// Converts from `f64` (rounding to nearest for `f32`).
     fn of_f64(v: f64) -> Self;
     /// Converts to `f64` (exact).
@@ -86,6 +88,7 @@ fn exp2_poly<T: Real>(f: T) -> T {
 impl Real for f32 {
     const MAX: Self = f32::MAX;
     const EPSILON: Self = f32::EPSILON;
+    const MIN_POSITIVE: Self = f32::MIN_POSITIVE;
     #[inline]
     fn of_f64(v: f64) -> Self {
         v as f32
@@ -135,6 +138,7 @@ impl Real for f32 {
 impl Real for f64 {
     const MAX: Self = f64::MAX;
     const EPSILON: Self = f64::EPSILON;
+    const MIN_POSITIVE: Self = f64::MIN_POSITIVE;
     #[inline]
     fn of_f64(v: f64) -> Self {
         v

@@ -25,7 +25,7 @@ use nalgebra::{SMatrix, SVector};
 /// `(Φ(1), Γ(1))` of the chain of `N` integrators: `Φ_ij = 1/(j−i)!`
 /// (`j >= i`), `Γ_i = 1/(n−i+1)!` (1-based), from the implicit
 /// discretization's own ZOH coefficients at `σ = 1`.
-fn unit_zoh<const N: usize>() -> (SMatrix<f64, N, N>, SVector<f64, N>) {
+pub(super) fn unit_zoh<const N: usize>() -> (SMatrix<f64, N, N>, SVector<f64, N>) {
     let (c, gamma) = zoh_coefficients::<f64, N>(1.0);
     let phi = SMatrix::<f64, N, N>::from_fn(|i, j| {
         j.checked_sub(i)
@@ -81,33 +81,15 @@ pub fn deadbeat_row<T: Real, const N: usize>(h: T) -> Option<SVector<T, N>> {
     d.iter().all(|v| v.finite()).then_some(d)
 }
 
-/// The landing of an implicit discretization: the deadbeat row
-/// ([`deadbeat_row`]) held from `start = T − (n + 3/2) h` until the
-/// window's end `T` ([`Controller::window`](crate::Controller::window)).
-/// The origin is reached `n` samples after the first sample at or after
-/// `start`, in `[T − 3h/2, T − h/2)`: before `T`.
-#[derive(Debug, Clone, Copy)]
-pub(super) struct Landing<T, const N: usize> {
-    /// `T − (n + 3/2) h`: the first sample time at which the row acts (the
-    /// sample `n + 1` periods before `T`, so that the origin is reached a
-    /// period before `T`, with half a period for the rounding of sample
-    /// times).
-    pub(super) start: T,
-    /// The deadbeat row `d`.
-    pub(super) row: SVector<T, N>,
-}
-
-impl<T: Real, const N: usize> Landing<T, N> {
-    /// The landing before the deadline `T` for the period `h`; `None` for
-    /// a non-finite `T` or start, or without a deadbeat row.
-    pub(super) fn new(deadline: T, h: T) -> Option<Self> {
-        let start = deadline - T::of_f64(N as f64 + 1.5) * h;
-        if !start.finite() {
-            return None;
-        }
-        Some(Self {
-            start,
-            row: deadbeat_row(h)?,
-        })
-    }
+/// The start of the landing of an implicit discretization, from which the
+/// deadbeat row ([`deadbeat_row`]) is held until the window's end `T`
+/// ([`Controller::window`](crate::Controller::window)):
+/// `start = T − (n + 3/2) h`, the sample `n + 1` periods before `T`, so
+/// that the origin is reached a period before `T`, with half a period for
+/// the rounding of sample times. The origin is reached `n` samples after
+/// the first sample at or after `start`, in `[T − 3h/2, T − h/2)`: before
+/// `T`. `None` for a non-finite start.
+pub(super) fn landing_start<T: Real, const N: usize>(deadline: T, h: T) -> Option<T> {
+    let start = deadline - T::of_f64(N as f64 + 1.5) * h;
+    start.finite().then_some(start)
 }

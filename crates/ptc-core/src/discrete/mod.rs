@@ -58,10 +58,12 @@
 //! NaN or ±inf; a non-finite state or time gives `u = 0`.
 
 mod bits;
+mod floor;
 mod landing;
 mod solve;
 mod zoh;
 
+pub use floor::shift_coordinates;
 pub use landing::{deadbeat_row, deadbeat_unit};
 
 use crate::controller::{Controller, GainChange, LinearForm};
@@ -69,7 +71,8 @@ use crate::error::{check_positive, Error};
 use crate::real::all_finite;
 use crate::Real;
 use bits::{clamp_finite, clamp_sym};
-use landing::Landing;
+use floor::Floor;
+use landing::landing_start;
 use nalgebra::SVector;
 use zoh::{steady_row, zoh_coefficients};
 
@@ -124,6 +127,10 @@ pub struct ImplicitStep<T> {
     /// ([`ImplicitController::with_landing`]): `u` is the deadbeat row's,
     /// not a root of `F` (`residual` is then `0`).
     pub landing: bool,
+    /// The state lies below the resolution floor
+    /// ([`ImplicitController::in_floor`]): `u` is the deadbeat row's, not a
+    /// root of `F` (`residual` is then `0`).
+    pub floor: bool,
 }
 
 impl<T> ImplicitStep<T> {
@@ -137,6 +144,7 @@ impl<T> ImplicitStep<T> {
             converged: true,
             jump: false,
             landing: false,
+            floor: false,
         }
     }
 }
@@ -172,9 +180,16 @@ pub struct ImplicitController<T: Real, const N: usize, C> {
     /// ([`Controller::steady_linear`]): `(w, c)`, the closed form's row
     /// `w = Φ(θh)ᵀ r / (1 − r · Γ(θh))` (`u_k = w · x_k`).
     steady: Option<(SVector<T, N>, T)>,
-    /// The landing before the inner controller's deadline, if it has one
-    /// and the landing is on ([`ImplicitController::with_landing`]).
-    landing: Option<Landing<T, N>>,
+    /// The deadbeat row `d` for the period `h` ([`deadbeat_row`]), held in
+    /// the landing and below the resolution floor; `None` where it
+    /// overflows `T` (then neither acts).
+    deadbeat: Option<SVector<T, N>>,
+    /// The resolution floor ([`ImplicitController::in_floor`]; empty where
+    /// it is not representable for this `h`).
+    floor: Floor<T, N>,
+    /// The landing's start before the inner controller's deadline, if it
+    /// has one and the landing is on ([`ImplicitController::with_landing`]).
+    landing: Option<T>,
     /// The landing's start, or `−MAX` without a landing: below it neither
     /// the landing nor the steady law acts (one comparison on the window's
     /// path).
@@ -204,6 +219,8 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
             phi: SVector::zeros(),
             gamma: SVector::zeros(),
             steady: None,
+            deadbeat: deadbeat_row(h),
+            floor: Floor::new(h),
             landing: None,
             threshold: -T::MAX,
             fast_from: T::MAX,
@@ -223,10 +240,10 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
     /// convergence at `T` is slow (a linear `w_L0` near Lemma 2's margin)
     /// leaves a state of order `h^(1/2)` at `T`.
     pub fn with_landing(mut self, on: bool) -> Self {
-        self.landing = if on {
+        self.landing = if on && self.deadbeat.is_some() {
             self.inner
                 .window()
-                .and_then(|(_, end)| Landing::new(end, self.h))
+                .and_then(|(_, end)| landing_start::<T, N>(end, self.h))
         } else {
             None
         };
@@ -236,7 +253,7 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
 
     /// `threshold` and `fast_from` from the landing and the horizon.
     fn schedule(&mut self) {
-        self.threshold = self.landing.as_ref().map_or(-T::MAX, |l| l.start);
+        self.threshold = self.landing.unwrap_or(-T::MAX);
         let covered = self.horizon <= T::of_f64(N as f64 + 1.5);
         self.fast_from = match (self.landing.as_ref(), self.inner.window()) {
             (Some(_), Some((t0, _))) if covered => t0,
@@ -247,7 +264,24 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
     /// The time from which the landing acts (`T − (n + 3/2) h`), `None`
     /// when it is off or the controller has no window.
     pub fn landing_start(&self) -> Option<T> {
-        self.landing.as_ref().map(|l| l.start)
+        self.landing
+    }
+
+    /// The resolution floor: `true` if a sample at `x` that would go to
+    /// the iterative solve (a law without a closed form) gets the deadbeat
+    /// row's control instead ([`deadbeat_row`], `clamp(d · x, ±u_max)`,
+    /// [`ImplicitStep::floor`]). The floor is a ball of the deadbeat loop's
+    /// shift coordinates (`‖T D_h x‖∞ < F`, docs/method.md §7.8, "The
+    /// floor") inside `‖x‖∞ < √MIN_POSITIVE` (`1.1e-19` for `f32`,
+    /// `1.5e-154` for `f64`), where the squares and higher powers of the
+    /// state that the laws form underflow to subnormal numbers: the
+    /// implicit equation can no longer be resolved to relative precision
+    /// there, and the solves would spend their evaluation caps on
+    /// rounding. The deadbeat loop never leaves the ball, so once the state
+    /// enters it the undisturbed chain is at the origin `n` samples later
+    /// and stays there.
+    pub fn in_floor(&self, x: &SVector<T, N>) -> bool {
+        self.floor.contains(x)
     }
 
     /// The same discretization with the law evaluated `θ` periods ahead
@@ -511,8 +545,16 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
     /// non-finite `x` (or a NaN `d · x`); `None` without a landing.
     #[inline]
     fn landing_form(&self, x: &SVector<T, N>) -> Option<T> {
-        let landing = self.landing.as_ref()?;
-        let q = landing.row.dot(x);
+        self.landing?;
+        self.deadbeat_form(x)
+    }
+
+    /// `clamp(d · x, ±u_max)` for the deadbeat row `d` (`±u_max` where
+    /// `d · x` overflows), `0` for a non-finite `x` (or a NaN `d · x`);
+    /// `None` without a deadbeat row.
+    #[inline]
+    fn deadbeat_form(&self, x: &SVector<T, N>) -> Option<T> {
+        let q = self.deadbeat.as_ref()?.dot(x);
         Some(if q.abs() <= self.u_max {
             q
         } else if q.finite() || (all_finite(x) && !q.nan()) {
@@ -555,7 +597,7 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
             return ImplicitStep::root(u, residual, evaluations);
         }
         let solved = self.solve(t, tp, x);
-        if solved.evaluations == 0 && solved.converged {
+        if solved.evaluations == 0 && solved.converged && !solved.floor {
             // The law's own solve: its residual from one evaluation.
             let u = solved.u;
             return ImplicitStep {

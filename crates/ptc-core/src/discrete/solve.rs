@@ -42,7 +42,17 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
                 converged: false,
                 jump: false,
                 landing: false,
+                floor: false,
             };
+        }
+        // Below the resolution floor: the deadbeat row, no solve.
+        if self.in_floor(x) {
+            if let Some(u) = self.deadbeat_form(x) {
+                return ImplicitStep {
+                    floor: true,
+                    ..ImplicitStep::root(u, T::zero(), 0)
+                };
+            }
         }
         let free = self.free(x);
         // The law's own solve, where it has one (`Law::implicit_along`).
@@ -174,6 +184,7 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
             converged,
             jump: converged,
             landing: false,
+            floor: false,
         }
     }
 }

@@ -96,7 +96,8 @@ const K_TOL: f64 = 64.0;
 /// be a root of `F` to the tolerance (`F(u − δ) <= 0 <= F(u + δ)`, checked
 /// by two evaluations of the controller), and equal to the bracketing
 /// solve's wherever that one is a root too. Returns (samples where the own
-/// solve ran, samples, samples where the bracketing result is not a root).
+/// solve ran or the state was in the resolution floor, samples, samples
+/// where the bracketing result is not a root).
 fn compare_along_the_loop<T: Real>(h: f64) -> (u32, u32, u32) {
     let (own, hidden) = pair::<T>();
     let a = ImplicitController::new(own, T::of_f64(h)).unwrap();
@@ -139,7 +140,9 @@ fn compare_along_the_loop<T: Real>(h: f64) -> (u32, u32, u32) {
                 total += 1;
                 assert!(sa.u.finite(), "t = {tk:?}, x = {x:?}");
                 let mine = sa.evaluations == 1 && sa.converged;
-                used += u32::from(mine);
+                // In the resolution floor both take the deadbeat row (the
+                // bits are compared below): the own solve is not asked.
+                used += u32::from(mine || sa.floor);
                 let (ua, ub) = (sa.u.as_f64(), sb.u.as_f64());
                 let p = a.predict(&x, T::zero()).map(|v| v.as_f64());
                 let tol = tolerance(eps, eta, ua.abs().max(ub.abs()), &p, lead);

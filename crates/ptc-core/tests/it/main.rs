@@ -18,6 +18,7 @@ mod design_sampled;
 mod discrete;
 mod exact_q;
 mod fallback;
+mod floor;
 mod fuzz;
 mod gain;
 mod gammas;
