@@ -16,6 +16,9 @@
 # the markers `ptc_mark_start` / `ptc_mark_end` that lie in the called
 # function and its callees (the caller's argument set-up is not counted).
 # Stack: painting 2 KiB below the caller's SP, calling, scanning.
+# Along the loops: the `loops` binary measures every sample of the implicit
+# loops (and the explicit call at the same states) with SysTick under QEMU's
+# -icount; the worst implicit sample per law is checked against a budget.
 # Flash/RAM: llvm-size of the `size` binary with the law, with the law
 # constructed but not called, and with neither.
 set -euo pipefail
@@ -63,6 +66,11 @@ if [ $quick = 0 ]; then
     bench thumbv6m-none-eabi qemu-system-arm -machine microbit \
         -semihosting-config enable=on,target=native -nographic -kernel
 fi
+
+# The loops binary (M4F): SysTick under -icount shift=10 counts 25.6 ticks an
+# instruction (src/bin/loops.rs); its LOOP lines go to $tmp/loops.out.
+(cd "$FW" && cargo build -q --release --locked --target thumbv7em-none-eabihf --bin loops)
+timeout 600 "${QEMU_M4F[@]}" "$FW_TARGET/thumbv7em-none-eabihf/release/loops" -icount shift=10,sleep=off >"$tmp/loops.out"
 
 count() { sed -n "$(($2 + 1))p" "$tmp/$1.counts"; }
 stack() { awk -v l="$2" -v p="$3" '$1=="BENCH" && $2==l && $3==p { sub("stack=","",$6); print $6 }' "$tmp/$1.out"; }
@@ -134,7 +142,23 @@ budget() { # name value limit
     done
     echo
     echo "Empty call of the same shape (the measuring frame): M4F $(paste -sd/ "$tmp/thumbv7em-none-eabihf.empty") instructions$([ $quick = 0 ] && echo ", M0 $(paste -sd/ "$tmp/thumbv6m-none-eabi.empty")")."
+    echo
+    echo "Along the implicit loops (the \`loops\` binary: every sample of the firmware check's implicit loop from each paper initial state, Ex:Polyakov with its disturbance, \`h = 1e-3\`; the explicit call measured at the same states; M4F instructions per call):"
+    echo
+    echo "| law | phase | samples | implicit max | implicit mean | explicit max | explicit mean | samples with implicit > 2x explicit |"
+    echo "|---|---|---:|---:|---:|---:|---:|---:|"
+    awk '$1=="LOOP" {
+            for (i = 4; i <= NF; i++) { split($i, kv, "="); v[kv[1]] = kv[2] }
+            printf "| %s | %s | %s | %s | %s | %s | %s | %s |\n", $2, $3, v["samples"], v["implicit_max"], v["implicit_mean"], v["explicit_max"], v["explicit_mean"], v["over_2x"]
+         }' "$tmp/loops.out"
 } >"$tmp/table.md"
+while read -r law max; do
+    case $law in
+        linear3) budget "$law loop implicit worst M4F instructions" "$max" 300 ;;
+        basin3) budget "$law loop implicit worst M4F instructions" "$max" 4000 ;;
+        aldana2) budget "$law loop implicit worst M4F instructions" "$max" 10000 ;;
+    esac
+done < <(awk '$1=="LOOP" && $3=="all" { for (i = 4; i <= NF; i++) { split($i, kv, "="); if (kv[1]=="implicit_max") print $2, kv[2] } }' "$tmp/loops.out")
 
 if [ $quick = 0 ]; then
     # size FEATURES -> "text rodata data bss"
