@@ -6,7 +6,6 @@
 use super::BasinLaw;
 use crate::law::ImplicitLine;
 use crate::real::Real;
-use nalgebra::SVector;
 
 /// `min_{s>0} g'(s)` for `g'(s) = a s^(a−1) + b s^(b−1)`, `0 < a < 1 < b`:
 /// at `s* = (a (1 − a) / (b (b − 1)))^(1/(b − a))`, where `g''` vanishes
@@ -66,18 +65,14 @@ impl<T: Real, const N: usize> BasinLaw<T, N> {
         let mut slope = line.c;
         let mut curvature = T::zero();
         let mut size = (line.c * v).abs() + line.m.abs();
-        for i in 0..N {
-            let at = |x: &SVector<T, N>| x.get(i).copied().unwrap_or_else(T::zero);
-            let k = at(&self.scale);
-            let s = (at(&line.z0) + at(&line.e) * v) * k;
-            let (a, b) = (at(&self.p_low), at(&self.p_high));
+        for ((&coef, &k, &a, &b), (&z0, &e)) in self.terms().zip(along(line)) {
+            let s = (z0 + e * v) * k;
             let (g, pa) = T::sig_sum_parts(s, a, b);
-            let coef = at(&self.coef);
             let t = coef * g;
             w += t;
             size += t.abs();
             if s != T::zero() {
-                let r = at(&line.e) * k / s;
+                let r = e * k / s;
                 // |s|^b = |g| − |s|^a: a |s|^a + b |s|^b = b |g| − (b − a) |s|^a.
                 let m = g.abs();
                 let d1 = b * m - (b - a) * pa;
@@ -104,20 +99,16 @@ impl<T: Real, const N: usize> BasinLaw<T, N> {
         let mut w = T::zero();
         let mut slope = line.c;
         let mut curvature = T::zero();
-        for i in 0..N {
-            let at = |x: &SVector<T, N>| x.get(i).copied().unwrap_or_else(T::zero);
-            let k = at(&self.scale);
-            let s = (at(&line.z0) + at(&line.e) * v) * k;
+        for ((&coef, &k, &a, &b), (&z0, &e)) in self.terms().zip(along(line)) {
+            let s = (z0 + e * v) * k;
             if s == T::zero() {
                 continue;
             }
-            let (a, b) = (at(&self.p_low), at(&self.p_high));
             let l = s.abs().log2_rough();
             let (pa, pb) = ((a * l).exp2_rough(), (b * l).exp2_rough());
-            let coef = at(&self.coef);
             let g = pa + pb;
             w += if s < T::zero() { -coef * g } else { coef * g };
-            let r = at(&line.e) * k / s;
+            let r = e * k / s;
             let d1 = a * pa + b * pb;
             let d2 = a * (a - T::one()) * pa + b * (b - T::one()) * pb;
             slope -= coef * d1 * r.abs();
@@ -168,22 +159,20 @@ impl<T: Real, const N: usize> BasinLaw<T, N> {
     /// `φ'' Δ² / (2 φ')`) is below the root's resolution
     /// `2 ε |v + Δ| + 4 ε size / φ'` and no `s_i` changes sign on the step.
     pub(super) fn solve_line(&self, line: &ImplicitLine<T, N>) -> Option<T> {
-        use crate::real::all_finite;
-        if !(all_finite(&line.z0) && all_finite(&line.e) && line.c.finite() && line.m.finite()) {
+        if !(line.c.finite() && line.m.finite()) {
             return None;
         }
         // φ' >= c + Σ e_i · (the term's least slope) for every v, if every
         // e_i >= 0 (each g_i is increasing).
         let mut floor = line.c;
-        for i in 0..N {
-            let e = line.e.get(i).copied().unwrap_or_else(T::zero);
-            // `e` is finite here: no NaN to compare.
-            if e < T::zero() {
+        for ((&z0, &e), &least) in along(line).zip(self.slope_min.as_slice()) {
+            // `e ∈ [0, MAX]`: finite and non-negative (a NaN fails both).
+            if !(z0.finite() && e >= T::zero() && e <= T::MAX) {
                 return None;
             }
-            floor += e * self.slope_min.get(i).copied().unwrap_or_else(T::zero);
+            floor += e * least;
         }
-        if !floor.finite() || floor <= T::zero() {
+        if !(floor > T::zero() && floor <= T::MAX) {
             return None;
         }
         let eps = T::EPSILON;
@@ -223,7 +212,7 @@ impl<T: Real, const N: usize> BasinLaw<T, N> {
             let resolution = T::of_f64(2.0) * eps * next.abs() + noise / slope;
             if (inside || step.abs() <= resolution)
                 && predicted <= resolution
-                && self.no_sign_change(line, v, next)
+                && Self::no_sign_change(line, v, next)
             {
                 return Some(next);
             }
@@ -248,11 +237,24 @@ impl<T: Real, const N: usize> BasinLaw<T, N> {
     /// between `v` and `next`: where one does, `g_i''` is unbounded and
     /// Newton's error estimate at `v` does not hold.
     #[inline]
-    fn no_sign_change(&self, line: &ImplicitLine<T, N>, v: T, next: T) -> bool {
-        (0..N).all(|i| {
-            let at = |x: &SVector<T, N>| x.get(i).copied().unwrap_or_else(T::zero);
-            let (z0, e) = (at(&line.z0), at(&line.e));
-            e == T::zero() || (z0 + e * v) * (z0 + e * next) > T::zero()
-        })
+    fn no_sign_change(line: &ImplicitLine<T, N>, v: T, next: T) -> bool {
+        along(line).all(|(&z0, &e)| e == T::zero() || (z0 + e * v) * (z0 + e * next) > T::zero())
     }
+
+    /// The law's constants per term, `(coef_i, ρ^−(i−1), a_i, b_i)`.
+    #[inline]
+    fn terms(&self) -> impl Iterator<Item = (&T, &T, &T, &T)> {
+        self.coef
+            .as_slice()
+            .iter()
+            .zip(self.scale.as_slice())
+            .zip(self.p_low.as_slice().iter().zip(self.p_high.as_slice()))
+            .map(|((c, k), (a, b))| (c, k, a, b))
+    }
+}
+
+/// The line's `(z0_i, e_i)` per term.
+#[inline]
+fn along<T: Real, const N: usize>(line: &ImplicitLine<T, N>) -> impl Iterator<Item = (&T, &T)> {
+    line.z0.as_slice().iter().zip(line.e.as_slice())
 }
