@@ -6,7 +6,7 @@ use super::{ImplicitLine, Law};
 use crate::error::{check_positive, Error};
 use crate::hurwitz::check_hurwitz_gains;
 use crate::real::Real;
-use implicit::min_slope;
+use implicit::ImplicitTerm;
 
 use nalgebra::SVector;
 
@@ -36,10 +36,9 @@ pub struct BasinLaw<T: Real, const N: usize> {
     p_low: SVector<T, N>,
     /// `(n + n ε2)/(n + (i−1) ε2)`.
     p_high: SVector<T, N>,
-    /// `½ k_{n+1−i} ρⁿ ρ^−(i−1) min_s g_i'(s)`: a lower bound of the slope
-    /// of the `i`-th term along `z_i` (the implicit solve's monotonicity
-    /// test).
-    slope_min: SVector<T, N>,
+    /// The implicit solve's constants per term (its monotonicity bound and
+    /// the exponents' combinations in `g_i'`, `g_i''`).
+    implicit: [ImplicitTerm<T>; N],
 }
 
 impl<T: Real, const N: usize> BasinLaw<T, N> {
@@ -73,7 +72,7 @@ impl<T: Real, const N: usize> BasinLaw<T, N> {
             scale: SVector::zeros(),
             p_low: SVector::zeros(),
             p_high: SVector::zeros(),
-            slope_min: SVector::zeros(),
+            implicit: [ImplicitTerm::default(); N],
         };
         law.derive()?;
         Ok(law)
@@ -150,9 +149,8 @@ impl<T: Real, const N: usize> BasinLaw<T, N> {
                 self.p_low.get(i).copied().unwrap_or_else(T::one),
                 self.p_high.get(i).copied().unwrap_or_else(T::one),
             );
-            let bound = (k_rev * rho_n * s * min_slope(a, b) * T::of_f64(0.5)).abs();
-            if let Some(c) = self.slope_min.get_mut(i) {
-                *c = if bound.finite() { bound } else { T::zero() };
+            if let Some(c) = self.implicit.get_mut(i) {
+                *c = ImplicitTerm::new(-k_rev * rho_n, s, a, b);
             }
             s *= rho_inv;
         }
@@ -325,7 +323,7 @@ mod tests {
     #[test]
     fn min_slope_is_the_least_slope() {
         for &(a, b) in &PAIRS[..5] {
-            let got = super::min_slope(a, b);
+            let got = super::implicit::min_slope(a, b);
             let grid = (-10_000..=10_000)
                 .map(|k| {
                     let s = 10f64.powf(f64::from(k) * 1e-3);
@@ -339,8 +337,8 @@ mod tests {
                 assert_eq!(got, 0.0, "({a}, {b})");
             }
         }
-        assert_eq!(super::min_slope(1.0f64, 1.0), 0.0);
-        assert_eq!(super::min_slope(0.5f64, f64::NAN), 0.0);
+        assert_eq!(super::implicit::min_slope(1.0f64, 1.0), 0.0);
+        assert_eq!(super::implicit::min_slope(0.5f64, f64::NAN), 0.0);
     }
 
     /// No NaN or ∞ where `sig + sig` has none: zero, subnormal, huge and

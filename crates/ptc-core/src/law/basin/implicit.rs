@@ -25,6 +25,50 @@ pub(super) fn min_slope<T: Real>(a: T, b: T) -> T {
     }
 }
 
+/// The implicit solve's constants of one term `k ρⁿ g(ρ^−(i−1) z_i)`,
+/// derived at construction.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub(super) struct ImplicitTerm<T> {
+    /// `coef = −k ρⁿ`.
+    coef: T,
+    /// `ρ^−(i−1)`.
+    scale: T,
+    /// The exponents of `g`, `a < 1 < b`.
+    a: T,
+    b: T,
+    /// `½ k ρⁿ ρ^−(i−1) min_s g'(s)`: a lower bound of the term's slope
+    /// along `z_i` (the monotonicity test; `0` where none is shown).
+    slope_min: T,
+    /// `b − a`.
+    gap: T,
+    /// `a (a − 1)`.
+    curv_low: T,
+    /// `b (b − 1)`.
+    curv_high: T,
+    /// `b (b − 1) − a (a − 1)`.
+    curv_gap: T,
+}
+
+impl<T: Real> ImplicitTerm<T> {
+    /// The constants of the term `coef g(scale z_i)` (`coef = −k ρⁿ`,
+    /// `scale = ρ^−(i−1)`) with the exponents `a < 1 < b` of `g`.
+    pub(super) fn new(coef: T, scale: T, a: T, b: T) -> Self {
+        let bound = (-coef * scale * min_slope(a, b) * T::of_f64(0.5)).abs();
+        let (curv_low, curv_high) = (a * (a - T::one()), b * (b - T::one()));
+        Self {
+            coef,
+            scale,
+            a,
+            b,
+            slope_min: if bound.finite() { bound } else { T::zero() },
+            gap: b - a,
+            curv_low,
+            curv_high,
+            curv_gap: curv_high - curv_low,
+        }
+    }
+}
+
 /// Law evaluations the law's own implicit solve makes at most before it
 /// leaves the sample to the bracketing solve (`None`).
 const IMPLICIT_CAP: u32 = 12;
@@ -65,7 +109,8 @@ impl<T: Real, const N: usize> BasinLaw<T, N> {
         let mut slope = line.c;
         let mut curvature = T::zero();
         let mut size = (line.c * v).abs() + line.m.abs();
-        for ((&coef, &k, &a, &b), (&z0, &e)) in self.terms().zip(along(line)) {
+        for (c, (&z0, &e)) in self.implicit.iter().zip(along(line)) {
+            let (coef, k, a, b) = (c.coef, c.scale, c.a, c.b);
             let s = (z0 + e * v) * k;
             let (g, pa) = T::sig_sum_parts(s, a, b);
             let t = coef * g;
@@ -75,9 +120,8 @@ impl<T: Real, const N: usize> BasinLaw<T, N> {
                 let r = e * k / s;
                 // |s|^b = |g| − |s|^a: a |s|^a + b |s|^b = b |g| − (b − a) |s|^a.
                 let m = g.abs();
-                let d1 = b * m - (b - a) * pa;
-                let bb = b * (b - T::one());
-                let d2 = bb * m - (bb - a * (a - T::one())) * pa;
+                let d1 = b * m - c.gap * pa;
+                let d2 = c.curv_high * m - c.curv_gap * pa;
                 slope -= coef * d1 * r.abs();
                 curvature -= coef * d2 * r * r.abs();
             }
@@ -99,7 +143,8 @@ impl<T: Real, const N: usize> BasinLaw<T, N> {
         let mut w = T::zero();
         let mut slope = line.c;
         let mut curvature = T::zero();
-        for ((&coef, &k, &a, &b), (&z0, &e)) in self.terms().zip(along(line)) {
+        for (c, (&z0, &e)) in self.implicit.iter().zip(along(line)) {
+            let (coef, k, a, b) = (c.coef, c.scale, c.a, c.b);
             let s = (z0 + e * v) * k;
             if s == T::zero() {
                 continue;
@@ -110,7 +155,7 @@ impl<T: Real, const N: usize> BasinLaw<T, N> {
             w += if s < T::zero() { -coef * g } else { coef * g };
             let r = e * k / s;
             let d1 = a * pa + b * pb;
-            let d2 = a * (a - T::one()) * pa + b * (b - T::one()) * pb;
+            let d2 = c.curv_low * pa + c.curv_high * pb;
             slope -= coef * d1 * r.abs();
             curvature -= coef * d2 * r * r.abs();
         }
@@ -165,12 +210,12 @@ impl<T: Real, const N: usize> BasinLaw<T, N> {
         // φ' >= c + Σ e_i · (the term's least slope) for every v, if every
         // e_i >= 0 (each g_i is increasing).
         let mut floor = line.c;
-        for ((&z0, &e), &least) in along(line).zip(self.slope_min.as_slice()) {
+        for ((&z0, &e), c) in along(line).zip(&self.implicit) {
             // `e ∈ [0, MAX]`: finite and non-negative (a NaN fails both).
             if !(z0.finite() && e >= T::zero() && e <= T::MAX) {
                 return None;
             }
-            floor += e * least;
+            floor += e * c.slope_min;
         }
         if !(floor > T::zero() && floor <= T::MAX) {
             return None;
@@ -239,17 +284,6 @@ impl<T: Real, const N: usize> BasinLaw<T, N> {
     #[inline]
     fn no_sign_change(line: &ImplicitLine<T, N>, v: T, next: T) -> bool {
         along(line).all(|(&z0, &e)| e == T::zero() || (z0 + e * v) * (z0 + e * next) > T::zero())
-    }
-
-    /// The law's constants per term, `(coef_i, ρ^−(i−1), a_i, b_i)`.
-    #[inline]
-    fn terms(&self) -> impl Iterator<Item = (&T, &T, &T, &T)> {
-        self.coef
-            .as_slice()
-            .iter()
-            .zip(self.scale.as_slice())
-            .zip(self.p_low.as_slice().iter().zip(self.p_high.as_slice()))
-            .map(|((c, k), (a, b))| (c, k, a, b))
     }
 }
 
