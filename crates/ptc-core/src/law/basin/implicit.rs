@@ -6,7 +6,6 @@
 use super::BasinLaw;
 use crate::law::ImplicitLine;
 use crate::real::Real;
-use nalgebra::SVector;
 
 /// `min_{s>0} g'(s)` for `g'(s) = a s^(a−1) + b s^(b−1)`, `0 < a < 1 < b`:
 /// at `s* = (a (1 − a) / (b (b − 1)))^(1/(b − a))`, where `g''` vanishes
@@ -23,6 +22,50 @@ pub(super) fn min_slope<T: Real>(a: T, b: T) -> T {
         m
     } else {
         T::zero()
+    }
+}
+
+/// The implicit solve's constants of one term `k ρⁿ g(ρ^−(i−1) z_i)`,
+/// derived at construction.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub(super) struct ImplicitTerm<T> {
+    /// `coef = −k ρⁿ`.
+    coef: T,
+    /// `ρ^−(i−1)`.
+    scale: T,
+    /// The exponents of `g`, `a < 1 < b`.
+    a: T,
+    b: T,
+    /// `½ k ρⁿ ρ^−(i−1) min_s g'(s)`: a lower bound of the term's slope
+    /// along `z_i` (the monotonicity test; `0` where none is shown).
+    slope_min: T,
+    /// `b − a`.
+    gap: T,
+    /// `a (a − 1)`.
+    curv_low: T,
+    /// `b (b − 1)`.
+    curv_high: T,
+    /// `b (b − 1) − a (a − 1)`.
+    curv_gap: T,
+}
+
+impl<T: Real> ImplicitTerm<T> {
+    /// The constants of the term `coef g(scale z_i)` (`coef = −k ρⁿ`,
+    /// `scale = ρ^−(i−1)`) with the exponents `a < 1 < b` of `g`.
+    pub(super) fn new(coef: T, scale: T, a: T, b: T) -> Self {
+        let bound = (-coef * scale * min_slope(a, b) * T::of_f64(0.5)).abs();
+        let (curv_low, curv_high) = (a * (a - T::one()), b * (b - T::one()));
+        Self {
+            coef,
+            scale,
+            a,
+            b,
+            slope_min: if bound.finite() { bound } else { T::zero() },
+            gap: b - a,
+            curv_low,
+            curv_high,
+            curv_gap: curv_high - curv_low,
+        }
     }
 }
 
@@ -66,23 +109,19 @@ impl<T: Real, const N: usize> BasinLaw<T, N> {
         let mut slope = line.c;
         let mut curvature = T::zero();
         let mut size = (line.c * v).abs() + line.m.abs();
-        for i in 0..N {
-            let at = |x: &SVector<T, N>| x.get(i).copied().unwrap_or_else(T::zero);
-            let k = at(&self.scale);
-            let s = (at(&line.z0) + at(&line.e) * v) * k;
-            let (a, b) = (at(&self.p_low), at(&self.p_high));
+        for (c, (&z0, &e)) in self.implicit.iter().zip(along(line)) {
+            let (coef, k, a, b) = (c.coef, c.scale, c.a, c.b);
+            let s = (z0 + e * v) * k;
             let (g, pa) = T::sig_sum_parts(s, a, b);
-            let coef = at(&self.coef);
             let t = coef * g;
             w += t;
             size += t.abs();
             if s != T::zero() {
-                let r = at(&line.e) * k / s;
+                let r = e * k / s;
                 // |s|^b = |g| − |s|^a: a |s|^a + b |s|^b = b |g| − (b − a) |s|^a.
                 let m = g.abs();
-                let d1 = b * m - (b - a) * pa;
-                let bb = b * (b - T::one());
-                let d2 = bb * m - (bb - a * (a - T::one())) * pa;
+                let d1 = b * m - c.gap * pa;
+                let d2 = c.curv_high * m - c.curv_gap * pa;
                 slope -= coef * d1 * r.abs();
                 curvature -= coef * d2 * r * r.abs();
             }
@@ -104,22 +143,19 @@ impl<T: Real, const N: usize> BasinLaw<T, N> {
         let mut w = T::zero();
         let mut slope = line.c;
         let mut curvature = T::zero();
-        for i in 0..N {
-            let at = |x: &SVector<T, N>| x.get(i).copied().unwrap_or_else(T::zero);
-            let k = at(&self.scale);
-            let s = (at(&line.z0) + at(&line.e) * v) * k;
+        for (c, (&z0, &e)) in self.implicit.iter().zip(along(line)) {
+            let (coef, k, a, b) = (c.coef, c.scale, c.a, c.b);
+            let s = (z0 + e * v) * k;
             if s == T::zero() {
                 continue;
             }
-            let (a, b) = (at(&self.p_low), at(&self.p_high));
             let l = s.abs().log2_rough();
             let (pa, pb) = ((a * l).exp2_rough(), (b * l).exp2_rough());
-            let coef = at(&self.coef);
             let g = pa + pb;
             w += if s < T::zero() { -coef * g } else { coef * g };
-            let r = at(&line.e) * k / s;
+            let r = e * k / s;
             let d1 = a * pa + b * pb;
-            let d2 = a * (a - T::one()) * pa + b * (b - T::one()) * pb;
+            let d2 = c.curv_low * pa + c.curv_high * pb;
             slope -= coef * d1 * r.abs();
             curvature -= coef * d2 * r * r.abs();
         }
@@ -168,22 +204,20 @@ impl<T: Real, const N: usize> BasinLaw<T, N> {
     /// `φ'' Δ² / (2 φ')`) is below the root's resolution
     /// `2 ε |v + Δ| + 4 ε size / φ'` and no `s_i` changes sign on the step.
     pub(super) fn solve_line(&self, line: &ImplicitLine<T, N>) -> Option<T> {
-        use crate::real::all_finite;
-        if !(all_finite(&line.z0) && all_finite(&line.e) && line.c.finite() && line.m.finite()) {
+        if !(line.c.finite() && line.m.finite()) {
             return None;
         }
         // φ' >= c + Σ e_i · (the term's least slope) for every v, if every
         // e_i >= 0 (each g_i is increasing).
         let mut floor = line.c;
-        for i in 0..N {
-            let e = line.e.get(i).copied().unwrap_or_else(T::zero);
-            // `e` is finite here: no NaN to compare.
-            if e < T::zero() {
+        for ((&z0, &e), c) in along(line).zip(&self.implicit) {
+            // `e ∈ [0, MAX]`: finite and non-negative (a NaN fails both).
+            if !(z0.finite() && e >= T::zero() && e <= T::MAX) {
                 return None;
             }
-            floor += e * self.slope_min.get(i).copied().unwrap_or_else(T::zero);
+            floor += e * c.slope_min;
         }
-        if !floor.finite() || floor <= T::zero() {
+        if !(floor > T::zero() && floor <= T::MAX) {
             return None;
         }
         let eps = T::EPSILON;
@@ -223,7 +257,7 @@ impl<T: Real, const N: usize> BasinLaw<T, N> {
             let resolution = T::of_f64(2.0) * eps * next.abs() + noise / slope;
             if (inside || step.abs() <= resolution)
                 && predicted <= resolution
-                && self.no_sign_change(line, v, next)
+                && Self::no_sign_change(line, v, next)
             {
                 return Some(next);
             }
@@ -248,11 +282,13 @@ impl<T: Real, const N: usize> BasinLaw<T, N> {
     /// between `v` and `next`: where one does, `g_i''` is unbounded and
     /// Newton's error estimate at `v` does not hold.
     #[inline]
-    fn no_sign_change(&self, line: &ImplicitLine<T, N>, v: T, next: T) -> bool {
-        (0..N).all(|i| {
-            let at = |x: &SVector<T, N>| x.get(i).copied().unwrap_or_else(T::zero);
-            let (z0, e) = (at(&line.z0), at(&line.e));
-            e == T::zero() || (z0 + e * v) * (z0 + e * next) > T::zero()
-        })
+    fn no_sign_change(line: &ImplicitLine<T, N>, v: T, next: T) -> bool {
+        along(line).all(|(&z0, &e)| e == T::zero() || (z0 + e * v) * (z0 + e * next) > T::zero())
     }
+}
+
+/// The line's `(z0_i, e_i)` per term.
+#[inline]
+fn along<T: Real, const N: usize>(line: &ImplicitLine<T, N>) -> impl Iterator<Item = (&T, &T)> {
+    line.z0.as_slice().iter().zip(line.e.as_slice())
 }
