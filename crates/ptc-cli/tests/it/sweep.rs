@@ -91,6 +91,28 @@ fn sweep_honours_the_sampled_mode_and_its_discretization() {
 }
 
 #[test]
+fn sweep_takes_the_landing_switch_of_the_mode_table() {
+    let d = tmp("landing-sweep");
+    let base =
+        std::fs::read_to_string(repo_root().join("examples/config/polyakov_sampled.toml")).unwrap();
+    assert!(base.contains("\nh = 1e-3\n"));
+    let run = |name: &str, table: &str| {
+        let cfg = base.replace("\nh = 1e-3\n", &format!("\nh = 1e-3\n{table}\n"));
+        let p = write_cfg(&d, name, &cfg);
+        let o = ptc(&["sweep", &p, "--box=0.5,1.5,0.5,1.5", "--grid", "2"]);
+        let out = String::from_utf8_lossy(&o.stdout).into_owned();
+        let err = String::from_utf8_lossy(&o.stderr).into_owned();
+        (o.status.success(), out, err)
+    };
+    let (ok, out, err) = run("off.toml", "discretization = \"implicit\"\nlanding = false");
+    assert!(ok, "{out}\n{err}");
+    assert!(!err.contains("ignored"), "{err}");
+    let (ok, out, err) = run("explicit.toml", "landing = false");
+    assert!(!ok, "{out}\n{err}");
+    assert!(err.contains("landing"), "{err}");
+}
+
+#[test]
 fn sweep_out_streams_every_run_and_every_failure_reason() {
     let d = tmp("sweep-out");
     let base = std::fs::read_to_string(repo_root().join("examples/config/linear.toml")).unwrap();

@@ -75,6 +75,15 @@ pub struct SampledOptions {
     pub u_sat: Option<f64>,
     /// How `u_k` is computed from the measured state.
     pub discretization: Discretization,
+    /// The implicit discretization's landing (docs/method.md §7.8, "The
+    /// landing"): `true` (the default) holds the deadbeat row
+    /// `u_k = d · x_k` from `T − (n + 3/2) h` until the window's end `T`
+    /// ([`ImplicitController::with_landing`]), which takes the undisturbed
+    /// chain to the origin before `T`; `false` leaves those samples to the
+    /// window's law (under measurement noise of amplitude `a` the row moves
+    /// the state by `~ a K_i / h^(i−1)` a sample). Only `true` applies to
+    /// [`Discretization::Explicit`] ([`SampledOptions::validate`]).
+    pub landing: bool,
 }
 
 impl SampledOptions {
@@ -85,6 +94,7 @@ impl SampledOptions {
             noise: None,
             u_sat: None,
             discretization: Discretization::Explicit,
+            landing: true,
         }
     }
 
@@ -111,6 +121,9 @@ impl SampledOptions {
             if !(s.is_finite() && s > 0.0) {
                 return Err("u_sat must be finite and > 0".into());
             }
+        }
+        if !self.landing && self.discretization == Discretization::Explicit {
+            return Err("landing = false applies to the implicit discretization only".into());
         }
         Ok(())
     }
@@ -307,7 +320,8 @@ where
         )),
         Discretization::Implicit => Some(
             ImplicitController::new(ByRef(ctrl), h)
-                .map_err(|e| SimError::InvalidInput(format!("implicit discretization: {e}")))?,
+                .map_err(|e| SimError::InvalidInput(format!("implicit discretization: {e}")))?
+                .with_landing(sampling.landing),
         ),
     };
     let exact = dist.is_zero()

@@ -7,8 +7,10 @@ use serde::{Deserialize, Serialize};
 
 /// The `[mode]` table: `kind = "continuous"` (the default) or
 /// `kind = "sampled"` with `h`, `noise`, `noise_seed` (default 0), `u_sat`,
-/// `divergence_bound` and `discretization` (`"explicit"`, the default, or
-/// `"implicit"`); unknown fields rejected.
+/// `divergence_bound`, `discretization` (`"explicit"`, the default, or
+/// `"implicit"`) and `landing` (default `true`; `false` turns the implicit
+/// discretization's landing off, [`SampledOptions::landing`]); unknown
+/// fields rejected.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
 pub enum ModeSpec {
@@ -35,7 +37,17 @@ pub enum ModeSpec {
         /// How the held control is computed ([`Discretization`]).
         #[serde(default)]
         discretization: Discretization,
+        /// The implicit discretization's landing ([`SampledOptions::landing`];
+        /// default `true`).
+        #[serde(default = "landing_on")]
+        landing: bool,
     },
+}
+
+/// The default of `landing` in the `[mode]` table: on, as in
+/// [`SampledOptions::new`].
+fn landing_on() -> bool {
+    true
 }
 
 impl ModeSpec {
@@ -51,12 +63,14 @@ impl ModeSpec {
                 u_sat,
                 divergence_bound,
                 discretization,
+                landing,
             } => {
                 let s = SampledOptions {
                     h,
                     noise: noise.map(|a| (a, noise_seed)),
                     u_sat,
                     discretization,
+                    landing,
                 };
                 s.validate(opts.t_end - opts.t_start)?;
                 opts.divergence_bound = divergence_bound;

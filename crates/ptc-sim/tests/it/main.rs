@@ -14,6 +14,7 @@ mod bhat_bernstein;
 mod cancel;
 mod firmware_controller;
 mod implicit;
+mod landing;
 mod methods;
 mod multi_chain;
 mod ode_accuracy;

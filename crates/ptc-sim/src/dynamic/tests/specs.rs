@@ -262,3 +262,41 @@ fn mode_spec_reads_the_mode_table() {
     let bad: ModeSpec = toml::from_str("kind = \"sampled\"\nh = -1").unwrap();
     assert!(bad.to_mode(&mut opts).is_err());
 }
+
+#[test]
+fn mode_spec_reads_the_landing_switch() {
+    let mut opts = SimOptions::new(0.0, 1.0);
+    let text = "kind = \"sampled\"\nh = 1e-3\ndiscretization = \"implicit\"\nlanding = false";
+    let off: ModeSpec = toml::from_str(text).unwrap();
+    let written = toml::to_string(&off).unwrap();
+    assert!(written.contains("landing = false"), "{written}");
+    assert_eq!(toml::from_str::<ModeSpec>(&written).unwrap(), off);
+    assert_eq!(
+        off.to_mode(&mut opts).unwrap(),
+        SimMode::Sampled(SampledOptions {
+            discretization: Discretization::Implicit,
+            landing: false,
+            ..SampledOptions::new(1e-3)
+        })
+    );
+    // Omitted, the landing is on (as in `SampledOptions::new`), and the
+    // written table reads back the same.
+    let on: ModeSpec =
+        toml::from_str("kind = \"sampled\"\nh = 1e-3\ndiscretization = \"implicit\"").unwrap();
+    assert_ne!(on, off);
+    assert_eq!(
+        toml::from_str::<ModeSpec>(&toml::to_string(&on).unwrap()).unwrap(),
+        on
+    );
+    match on.to_mode(&mut opts).unwrap() {
+        SimMode::Sampled(s) => assert!(s.landing),
+        other => panic!("{other:?}"),
+    }
+    // Not with the explicit discretization, nor as anything but a bool.
+    let explicit: ModeSpec =
+        toml::from_str("kind = \"sampled\"\nh = 1e-3\nlanding = false").unwrap();
+    let msg = explicit.to_mode(&mut opts).unwrap_err();
+    assert!(msg.contains("landing"), "{msg}");
+    assert!(toml::from_str::<ModeSpec>("kind = \"sampled\"\nh = 1e-3\nlanding = 0").is_err());
+    assert!(toml::from_str::<ModeSpec>("kind = \"sampled\"\nh = 1e-3\nlandings = true").is_err());
+}
