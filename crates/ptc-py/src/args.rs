@@ -115,6 +115,15 @@ impl<'py> Arg<'py> for i64 {
     }
 }
 
+/// A flag: a Python `bool` (or NumPy's `bool_`); an int, `None` or any
+/// other object is a `TypeError`, not read for its truth value.
+impl<'py> Arg<'py> for bool {
+    fn from_arg(obj: &Bound<'py, PyAny>, name: &str) -> PyResult<Self> {
+        obj.extract::<bool>()
+            .map_err(|_| type_err(name, format!("expected a bool, got {}", type_name(obj))))
+    }
+}
+
 impl<'py> Arg<'py> for String {
     fn from_arg(obj: &Bound<'py, PyAny>, name: &str) -> PyResult<Self> {
         match obj.cast::<PyString>() {
@@ -212,7 +221,7 @@ pub mod name {
         a alpha alpha1 alpha2 amplitude atol b back_emf_constant ball beta1 beta2 bound budget
         centers chains coeffs count damping delta delta_star discretization disturbance divergence_bound eps
         eps1 eps2 eta example friction g g_min gravity grid_dt h horizon inductance inertia
-        inertias initial_radius k kappa_max kind l length lengths mass masses max_condition max_samples method mode n noise
+        inertias initial_radius k kappa_max kind l landing length lengths mass masses max_condition max_samples method mode n noise
         omega origin_cutoff p params phase points q radius resistance rho rtol safety seed
         settle_eps settling_bound t t0 t_bbf t_end t_f t_hat t_start target tc tc1 tc2 threads
         torque_constant u u_max u_sat ubst v x x0

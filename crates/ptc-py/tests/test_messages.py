@@ -27,7 +27,7 @@ from ptc import design, disturbance, plants, references
 #: None; ``count``: an int >= 0; ``opt_count``: a count or None;
 #: ``order``: the plant order, an int or None; ``text``: a str; ``reals``:
 #: a sequence of floats; ``matrix``: rows of floats; ``pair``: two numbers
-#: or None.
+#: or None; ``flag``: a bool.
 T, V = TypeError, ValueError
 BAD: dict[str, list[tuple[Any, type[Exception] | None]]] = {
     "real": [("1.0", T), (None, T), ([1.0], T), ({}, T), (math.nan, None), (-math.inf, None)],
@@ -39,6 +39,7 @@ BAD: dict[str, list[tuple[Any, type[Exception] | None]]] = {
     "reals": [("abc", T), (None, T), ({}, None), (1.0, None), ([math.nan], None), ([[1.0]], None)],
     "matrix": [("abc", T), (None, T), ([[math.nan, 1.0], [0.0, 0.0]], None), ([1.0, 2.0], None)],
     "pair": [("ab", T), (1.0, T), ([1.0], None), ((1.0, math.nan), None)],
+    "flag": [(1, T), (None, T), ("yes", T), (1.0, T)],
 }
 
 
@@ -203,6 +204,7 @@ TABLE: list[tuple[str, Callable[..., Any], dict[str, Any], dict[str, str]]] = [
             mode="text",
             discretization="text",
             method="text",
+            landing="flag",
         ),
     ),
     (
@@ -226,6 +228,7 @@ TABLE: list[tuple[str, Callable[..., Any], dict[str, Any], dict[str, str]]] = [
             mode="text",
             discretization="text",
             settle_eps="reals",
+            landing="flag",
             processes="opt_count",
             chunk_size="opt_count",
         ),

@@ -165,7 +165,7 @@ def test_merging_chunks_gives_the_whole_sweep_bit_for_bit() -> None:
     args = dict(
         controller=ctrl, t_end=12.0, disturbance=None, eps=1e-3, ubst=10.0, threads=1, rtol=1e-8,
         atol=1e-10, origin_cutoff=None, mode="continuous", h=None, discretization="explicit",
-        settle_eps=[], noise=None, u_sat=None, divergence_bound=None, progress=None,
+        settle_eps=[], noise=None, u_sat=None, divergence_bound=None, progress=None, landing=True,
     )
     parts = [parallel.run_part(dict(args, x0s=c)) for c in parallel.split(x0s, 5)]
     same(whole, ptc.SweepResult(parallel.merge(parts, 10.0)))

@@ -1534,6 +1534,7 @@ def _simulate_plant(
     divergence_bound: float | None,
     discretization: str,
     method: str,
+    landing: bool,
 ) -> dict[str, Any]:
     """One closed-loop run of `plant` tracking `reference`; every argument is
     passed by `ptc.simulate` (the defaults are written there only).
@@ -1565,6 +1566,7 @@ def _simulate(
     discretization: str,
     method: str,
     max_memory: int | str | None,
+    landing: bool,
 ) -> dict[str, Any]:
     """One closed-loop run as a dict (use :func:`ptc.simulate`, which has the
     defaults and passes every argument; the dict becomes a
@@ -1585,6 +1587,11 @@ def _simulate(
 
     ``method``: ``"auto"``, ``"dopri5"`` or ``"dop853"`` (``ValueError``
     naming ``method`` otherwise).
+
+    ``landing`` (a bool; ``TypeError`` naming it otherwise): ``False`` turns
+    off the implicit discretization's landing, the deadbeat row held over the
+    last samples before ``Tc`` (``ValueError`` naming ``landing`` with
+    ``mode="continuous"`` or the explicit discretization).
     """
 
 def _sweep(
@@ -1606,6 +1613,7 @@ def _sweep(
     u_sat: float | None,
     divergence_bound: float | None,
     progress: Callable[[int, int], object] | None,
+    landing: bool,
     plant: Plant | None = None,
     reference: Reference | None = None,
 ) -> dict[str, Any]:

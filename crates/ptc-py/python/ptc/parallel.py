@@ -63,7 +63,7 @@ def run_part(args: dict[str, Any]) -> dict[str, Any]:
     >>> args = dict(controller=ptc.examples.linear(), x0s=np.array([[1.0, 0.0, 0.0]]), t_end=12.0,
     ...             disturbance=None, eps=1e-6, ubst=None, threads=1, rtol=1e-8, atol=1e-10,
     ...             origin_cutoff=None, mode="continuous", h=None, discretization="explicit",
-    ...             settle_eps=[], noise=None, u_sat=None, divergence_bound=None, progress=None)
+    ...             settle_eps=[], noise=None, u_sat=None, divergence_bound=None, progress=None, landing=True)
     >>> parallel.run_part(args)["settle"].shape
     (1,)
     """
@@ -155,7 +155,7 @@ def merge(parts: Sequence[dict[str, Any]], ubst: float | None) -> dict[str, Any]
     >>> args = dict(controller=ptc.examples.linear(), x0s=np.array([[1.0, 0.0, 0.0]]), t_end=12.0,
     ...             disturbance=None, eps=1e-6, ubst=None, threads=1, rtol=1e-8, atol=1e-10,
     ...             origin_cutoff=None, mode="continuous", h=None, discretization="explicit",
-    ...             settle_eps=[], noise=None, u_sat=None, divergence_bound=None, progress=None)
+    ...             settle_eps=[], noise=None, u_sat=None, divergence_bound=None, progress=None, landing=True)
     >>> part = parallel.run_part(args)
     >>> merged = parallel.merge([part, part], ubst=10.0)
     >>> merged["settle"].shape, merged["slack"] == 10.0 - part["max_settle"]
@@ -253,7 +253,7 @@ def run_on_pool(
     >>> args = dict(controller=ptc.examples.linear(), x0s=np.array([[1.0, 0.0, 0.0]]), t_end=12.0,
     ...             disturbance=None, eps=1e-6, ubst=None, threads=1, rtol=1e-8, atol=1e-10,
     ...             origin_cutoff=None, mode="continuous", h=None, discretization="explicit",
-    ...             settle_eps=[], noise=None, u_sat=None, divergence_bound=None, progress=None)
+    ...             settle_eps=[], noise=None, u_sat=None, divergence_bound=None, progress=None, landing=True)
     >>> [part] = parallel.run_on_pool([args], processes=1, progress=None, total=1)
     >>> part["n_failed"]
     0
@@ -309,7 +309,7 @@ def run_on_client(
     >>> args = dict(controller=ptc.examples.linear(), x0s=np.array([[1.0, 0.0, 0.0]]), t_end=12.0,
     ...             disturbance=None, eps=1e-6, ubst=None, threads=1, rtol=1e-8, atol=1e-10,
     ...             origin_cutoff=None, mode="continuous", h=None, discretization="explicit",
-    ...             settle_eps=[], noise=None, u_sat=None, divergence_bound=None, progress=None)
+    ...             settle_eps=[], noise=None, u_sat=None, divergence_bound=None, progress=None, landing=True)
     >>> from distributed import Client
     >>> with Client(processes=False, dashboard_address=":0") as client:
     ...     [part] = parallel.run_on_client(client, [args], None, 1)

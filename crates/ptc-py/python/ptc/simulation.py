@@ -161,6 +161,7 @@ def simulate(
     plant: PlantModel | None = None,
     reference: Reference | Callable[[float], Any] | None = None,
     max_memory: int | str | None = None,
+    landing: bool = True,
 ) -> Any:
     """Simulate the closed loop from ``x0`` over ``[t_start, t_end]``.
 
@@ -251,6 +252,13 @@ def simulate(
         most 5e6); a run above it raises ``ValueError`` naming the parameter
         to change, instead of allocating until the process is killed (it does
         not apply with ``plant`` or ``reference``).
+    landing : bool, default True
+        With ``discretization="implicit"``: ``True`` holds the deadbeat row
+        over the last samples before ``Tc`` (from ``Tc - (n + 3/2) h``), which
+        puts the undisturbed chain on the origin before ``Tc``
+        (docs/method.md section 7.8, "The landing"); ``False`` leaves those
+        samples to the law, for a noisy sensor (the deadbeat row's gains grow
+        like ``1 / h**n``, and so does the noise it passes on).
 
     Returns
     -------
@@ -265,10 +273,12 @@ def simulate(
         (the simulator's message, naming it, e.g. ``divergence_bound``), a
         sampled-mode option (``h``, ``noise``, ``u_sat``,
         ``divergence_bound``, an implicit ``discretization``) given with
-        ``mode="continuous"``, ``origin_cutoff`` with a plant or reference, or
-        a run whose results need more than ``max_memory``.
+        ``mode="continuous"``, ``landing=False`` without
+        ``discretization="implicit"``, ``origin_cutoff`` with a plant or
+        reference, or a run whose results need more than ``max_memory``.
     TypeError
-        If ``plant`` is not a :mod:`ptc.plants` model, naming ``plant``.
+        If ``plant`` is not a :mod:`ptc.plants` model, naming ``plant``, or
+        ``landing`` is not a bool, naming ``landing``.
     RuntimeError
         When the integration fails (a diverged sampled run is a result, not
         an error).
@@ -287,13 +297,13 @@ def simulate(
     if plant is not None or reference is not None:
         return _simulate_plant(
             controller, x0, t_end, disturbance, mode, h, rtol, atol, t_start, origin_cutoff,
-            grid_dt, noise, u_sat, divergence_bound, discretization, method, plant, reference
+            grid_dt, noise, u_sat, divergence_bound, discretization, method, plant, reference, landing
         )
     eps = [settle_eps] if isinstance(settle_eps, (int, float)) else settle_eps
     # Every argument, in the order of the parameters (`_simulate` has no defaults).
     data = _ptc._simulate(
         controller, x0, t_end, disturbance, mode, h, rtol, atol, t_start, origin_cutoff,
-        grid_dt, noise, u_sat, eps, divergence_bound, discretization, method, max_memory
+        grid_dt, noise, u_sat, eps, divergence_bound, discretization, method, max_memory, landing
     )
     return SimulationResult(data, _tc_of(controller), disturbance)
 
@@ -317,6 +327,7 @@ def _simulate_plant(
     method: str,
     plant: PlantModel | None,
     reference: Reference | Callable[[float], Any] | None,
+    landing: bool,
 ) -> PlantSimulationResult:
     if plant is not None and not isinstance(plant, PlantModel):
         raise TypeError(f"argument `plant`: expected a ptc.plants model or None, got {type(plant).__name__}")
@@ -329,6 +340,6 @@ def _simulate_plant(
         raise ValueError(f"argument `x0`: expected the plant's state of shape ({want},), got {x.shape}")
     data = _ptc._simulate_plant(
         controller, native, as_reference(reference, 1 if plant is None else plant.chains), x.tolist(), t_end, disturbance, mode, h,
-        rtol, atol, t_start, grid_dt, noise, u_sat, divergence_bound, discretization, method
+        rtol, atol, t_start, grid_dt, noise, u_sat, divergence_bound, discretization, method, landing
     )
     return PlantSimulationResult(data, _tc_of(controller))

@@ -72,6 +72,7 @@ def sweep(
     noise: tuple[float, int] | list[tuple[float, int] | None] | None = None,
     u_sat: float | list[float | None] | None = None,
     divergence_bound: float | None = None,
+    landing: bool = True,
     progress: bool | Callable[[int, int], object] | None = None,
     client: Any = None,
     processes: int | None = None,
@@ -144,6 +145,8 @@ def sweep(
         The actuator's saturation (sampled mode); a list is a sweep dimension.
     divergence_bound : float, optional
         As in :func:`simulate`.
+    landing : bool, default True
+        The implicit discretization's landing, as in :func:`simulate`.
     progress : bool or callable, optional
         ``True`` for a tqdm bar (if tqdm is installed), or a callable
         ``progress(done, total)`` called as chunks finish.
@@ -178,11 +181,13 @@ def sweep(
     ------
     ValueError
         For invalid states or options (naming them), a sampled-mode option
-        with ``mode="continuous"``, a ``client`` with a plant or reference, or
+        with ``mode="continuous"``, ``landing=False`` without
+        ``discretization="implicit"``, a ``client`` with a plant or reference, or
         a ``client`` with a controller or disturbance that does not pickle,
         or results that need more than ``max_memory``.
     TypeError
-        If ``plant`` or ``reference`` is of the wrong type, naming it.
+        If ``plant``, ``reference`` or ``landing`` is of the wrong type,
+        naming it.
 
     Examples
     --------
@@ -235,6 +240,7 @@ def sweep(
             ubst=ubst, threads=part_threads, rtol=rtol, atol=atol, origin_cutoff=origin_cutoff, mode=mode,
             h=sc["h"], discretization=discretization, settle_eps=settle_eps,
             noise=sc["noise"], u_sat=sc["u_sat"], divergence_bound=divergence_bound, progress=cb,
+            landing=landing,
             **({"plant": native_plant, "reference": reference} if with_plant else {}),
         )
 

@@ -35,9 +35,11 @@ pub fn method_of(name: &str) -> PyResult<Method> {
 }
 
 /// The simulator of `mode` (`"continuous"` or `"sampled"`) with the
-/// sampling options; `h`, `noise`, `u_sat`, `divergence_bound` and an
-/// implicit `discretization` are refused in continuous mode, and sampled
-/// mode requires `h`.
+/// sampling options; `h`, `noise`, `u_sat`, `divergence_bound`, an
+/// implicit `discretization` and `landing = False` are refused in
+/// continuous mode, `landing = False` with the explicit discretization
+/// (a `ValueError` naming `landing`, in the words of
+/// [`SampledOptions::validate`]), and sampled mode requires `h`.
 pub fn sim_mode(
     mode: &str,
     h: Option<f64>,
@@ -45,6 +47,7 @@ pub fn sim_mode(
     u_sat: Option<f64>,
     divergence_bound: Option<f64>,
     discretization: &str,
+    landing: bool,
 ) -> PyResult<SimMode> {
     let discretization = Discretization::from_name(discretization).ok_or_else(|| {
         value_err(
@@ -60,6 +63,9 @@ pub fn sim_mode(
                     "an implicit discretization applies to mode=\"sampled\" only",
                 ));
             }
+            if !landing {
+                return Err(landing_err());
+            }
             if h.is_some() || noise.is_some() || u_sat.is_some() || divergence_bound.is_some() {
                 return Err(PyValueError::new_err(
                     "h, noise, u_sat and divergence_bound apply to mode=\"sampled\" only",
@@ -68,11 +74,13 @@ pub fn sim_mode(
             Ok(SimMode::Continuous)
         }
         "sampled" => match h {
+            Some(_) if !landing && discretization == Discretization::Explicit => Err(landing_err()),
             Some(h) => Ok(SimMode::Sampled(SampledOptions {
                 h,
                 noise,
                 u_sat,
                 discretization,
+                landing,
             })),
             None => Err(value_err(
                 "h",
@@ -84,6 +92,15 @@ pub fn sim_mode(
             format!("expected \"continuous\" or \"sampled\", got {other:?}"),
         )),
     }
+}
+
+/// `landing = False` without the implicit discretization: the simulator's
+/// message ([`SampledOptions::validate`]) with Python's `False`.
+fn landing_err() -> PyErr {
+    value_err(
+        "landing",
+        "landing = False applies to the implicit discretization only (mode=\"sampled\", discretization=\"implicit\")",
+    )
 }
 
 /// The memory limit of argument `max_memory`: `None` for the default

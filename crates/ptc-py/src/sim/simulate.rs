@@ -84,10 +84,15 @@ fn state_arg(obj: &Bound<'_, PyAny>, name: &str, n: usize) -> PyResult<Vec<f64>>
 ///
 /// ``method``: ``"auto"``, ``"dopri5"`` or ``"dop853"`` (``ValueError``
 /// naming ``method`` otherwise).
+///
+/// ``landing`` (a bool; ``TypeError`` naming it otherwise): ``False`` turns
+/// off the implicit discretization's landing, the deadbeat row held over the
+/// last samples before ``Tc`` (``ValueError`` naming ``landing`` with
+/// ``mode="continuous"`` or the explicit discretization).
 #[pyfunction]
 #[pyo3(signature = (controller, x0, t_end, disturbance, mode, h, rtol, atol, t_start,
     origin_cutoff, grid_dt, noise, u_sat, settle_eps, divergence_bound, discretization, method,
-    max_memory))]
+    max_memory, landing))]
 #[allow(clippy::too_many_arguments)]
 fn _simulate<'py>(
     py: Python<'py>,
@@ -109,6 +114,7 @@ fn _simulate<'py>(
     #[pyo3(from_py_with = crate::args::name::discretization)] discretization: String,
     #[pyo3(from_py_with = crate::args::name::method)] method: String,
     max_memory: Option<&Bound<'py, PyAny>>,
+    #[pyo3(from_py_with = crate::args::name::landing)] landing: bool,
 ) -> PyResult<Bound<'py, PyDict>> {
     let mode = mode.as_str();
     let discretization = discretization.as_str();
@@ -125,7 +131,15 @@ fn _simulate<'py>(
         method,
         ..run_options(t_end, rtol, atol, origin_cutoff, settle_eps)
     };
-    let sampling = sim_mode(mode, h, noise, u_sat, divergence_bound, discretization)?;
+    let sampling = sim_mode(
+        mode,
+        h,
+        noise,
+        u_sat,
+        divergence_bound,
+        discretization,
+        landing,
+    )?;
     // Invalid options are the simulator's to report, naming the option.
     let span = opts.t_end - opts.t_start;
     let valid =

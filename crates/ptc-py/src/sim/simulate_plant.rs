@@ -43,7 +43,7 @@ fn python_reference(r: &BuiltReference) -> bool {
 /// passed by `ptc.simulate` (the defaults are written there only).
 #[pyfunction]
 #[pyo3(signature = (controller, plant, reference, x0, t_end, disturbance, mode, h, rtol, atol,
-    t_start, grid_dt, noise, u_sat, divergence_bound, discretization, method))]
+    t_start, grid_dt, noise, u_sat, divergence_bound, discretization, method, landing))]
 #[allow(clippy::too_many_arguments)]
 fn _simulate_plant<'py>(
     py: Python<'py>,
@@ -64,6 +64,7 @@ fn _simulate_plant<'py>(
     #[pyo3(from_py_with = crate::args::name::divergence_bound)] divergence_bound: Option<f64>,
     #[pyo3(from_py_with = crate::args::name::discretization)] discretization: String,
     #[pyo3(from_py_with = crate::args::name::method)] method: String,
+    #[pyo3(from_py_with = crate::args::name::landing)] landing: bool,
 ) -> PyResult<Bound<'py, PyDict>> {
     let mode = mode.as_str();
     let discretization = discretization.as_str();
@@ -82,7 +83,15 @@ fn _simulate_plant<'py>(
         method: method_of(method)?,
         ..run_options(t_end, rtol, atol, None, Vec::new())
     };
-    let sampling = sim_mode(mode, h, noise, u_sat, divergence_bound, discretization)?;
+    let sampling = sim_mode(
+        mode,
+        h,
+        noise,
+        u_sat,
+        divergence_bound,
+        discretization,
+        landing,
+    )?;
     let python = py_law
         || matches!(dist, SimDisturbance::Python(_))
         || plant.is_user()

@@ -29,7 +29,7 @@ use std::time::Instant;
 #[pyfunction]
 #[pyo3(signature = (controller, x0s, t_end, disturbance, eps, ubst, threads, rtol, atol,
     origin_cutoff, mode, h, discretization, settle_eps, noise, u_sat, divergence_bound, progress,
-    plant=None, reference=None))]
+    landing, plant=None, reference=None))]
 #[allow(clippy::too_many_arguments)]
 fn _sweep<'py>(
     py: Python<'py>,
@@ -51,6 +51,7 @@ fn _sweep<'py>(
     #[pyo3(from_py_with = crate::args::name::u_sat)] u_sat: Option<f64>,
     #[pyo3(from_py_with = crate::args::name::divergence_bound)] divergence_bound: Option<f64>,
     progress: Option<&Bound<'py, PyAny>>,
+    #[pyo3(from_py_with = crate::args::name::landing)] landing: bool,
     plant: Option<&Bound<'py, PyPlant>>,
     reference: Option<&Bound<'py, PyReference>>,
 ) -> PyResult<Bound<'py, PyDict>> {
@@ -83,7 +84,15 @@ fn _sweep<'py>(
         thresholds(&settle_eps, eps),
     );
     opts.divergence_bound = divergence_bound;
-    let mode = sim_mode(mode, h, noise, u_sat, divergence_bound, discretization)?;
+    let mode = sim_mode(
+        mode,
+        h,
+        noise,
+        u_sat,
+        divergence_bound,
+        discretization,
+        landing,
+    )?;
     if let SimMode::Sampled(s) = &mode {
         s.validate(opts.t_end - opts.t_start)
             .map_err(PyValueError::new_err)?;
@@ -362,7 +371,7 @@ fn _run_cases<'py>(
     let dists: Vec<BuiltinDisturbance> = disturbances.iter().map(|d| d.get().builtin()).collect();
     let refs: Vec<&dyn Disturbance> = dists.iter().map(|d| d as &dyn Disturbance).collect();
     let opts = run_options(t_end, rtol, atol, origin_cutoff, vec![eps]);
-    let mode = sim_mode(mode, h, None, None, None, discretization)?;
+    let mode = sim_mode(mode, h, None, None, None, discretization, true)?;
     let cols = if py_law {
         let _ = pending::take();
         let mut cols = RunColumns::new(opts.settle_eps.clone(), flat.len() / n.max(1));
