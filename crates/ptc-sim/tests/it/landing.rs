@@ -6,7 +6,7 @@
 
 use nalgebra::SVector;
 use ptc_core::discrete::ImplicitController;
-use ptc_core::{examples, Controller};
+use ptc_core::examples;
 use ptc_sim::closed_loop::{
     chain_zoh_step, simulate_sampled, Discretization, SampledOptions, SimError, SimOptions,
     SimResult,
