@@ -71,8 +71,22 @@ fi
 # instruction (src/bin/loops.rs); its LOOP lines go to $tmp/loops.out.
 (cd "$FW" && cargo build -q --release --locked --target thumbv7em-none-eabihf --bin loops)
 timeout 600 "${QEMU_M4F[@]}" "$FW_TARGET/thumbv7em-none-eabihf/release/loops" -icount shift=10,sleep=off >"$tmp/loops.out"
+if [ $quick = 0 ]; then
+    # The same on the M0 (16 MHz: 16.384 ticks an instruction).
+    (cd "$FW" && cargo build -q --release --locked --target thumbv6m-none-eabi --bin loops)
+    timeout 600 "${QEMU_M0[@]}" "$FW_TARGET/thumbv6m-none-eabi/release/loops" -icount shift=10,sleep=off >"$tmp/loops-m0.out"
+fi
 
 count() { sed -n "$(($2 + 1))p" "$tmp/$1.counts"; }
+# loop_table FILE: the LOOP lines of the loops binary as a table.
+loop_table() {
+    echo "| law | phase | samples | implicit max | implicit mean | explicit max | explicit mean | samples with implicit > 2x explicit |"
+    echo "|---|---|---:|---:|---:|---:|---:|---:|"
+    awk '$1=="LOOP" {
+            for (i = 4; i <= NF; i++) { split($i, kv, "="); v[kv[1]] = kv[2] }
+            printf "| %s | %s | %s | %s | %s | %s | %s | %s |\n", $2, $3, v["samples"], v["implicit_max"], v["implicit_mean"], v["explicit_max"], v["explicit_mean"], v["over_2x"]
+         }' "$1"
+}
 stack() { awk -v l="$2" -v p="$3" '$1=="BENCH" && $2==l && $3==p { sub("stack=","",$6); print $6 }' "$tmp/$1.out"; }
 
 # idx LAW PHASE: the call's line in the counts (0-based).
@@ -145,12 +159,13 @@ budget() { # name value limit
     echo
     echo "Along the implicit loops (the \`loops\` binary: every sample of the firmware check's implicit loop from each paper initial state, Ex:Polyakov with its disturbance, \`h = 1e-3\`; the explicit call measured at the same states; M4F instructions per call):"
     echo
-    echo "| law | phase | samples | implicit max | implicit mean | explicit max | explicit mean | samples with implicit > 2x explicit |"
-    echo "|---|---|---:|---:|---:|---:|---:|---:|"
-    awk '$1=="LOOP" {
-            for (i = 4; i <= NF; i++) { split($i, kv, "="); v[kv[1]] = kv[2] }
-            printf "| %s | %s | %s | %s | %s | %s | %s | %s |\n", $2, $3, v["samples"], v["implicit_max"], v["implicit_mean"], v["explicit_max"], v["explicit_mean"], v["over_2x"]
-         }' "$tmp/loops.out"
+    loop_table "$tmp/loops.out"
+    if [ $quick = 0 ]; then
+        echo
+        echo "The same on the M0 (soft float):"
+        echo
+        loop_table "$tmp/loops-m0.out"
+    fi
 } >"$tmp/table.md"
 while read -r law max; do
     case $law in

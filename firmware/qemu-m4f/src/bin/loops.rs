@@ -35,11 +35,20 @@ use cortex_m_semihosting::hprintln;
 use ptc_core::nalgebra::SVector;
 use ptc_core::{examples, Controller, ImplicitController};
 
-/// SysTick ticks per instruction under `-icount shift=10` at 25 MHz.
-const TICKS_PER_INSN: u32 = 256;
-/// ... over 10 (25.6 as an exact ratio).
-const TICKS_PER_INSN_DEN: u32 = 10;
-/// The SysTick reload: the full 24-bit range (655 k instructions a wrap).
+/// SysTick ticks per instruction under `-icount shift=10` (1024 ns an
+/// instruction), as the ratio `TICKS_PER_INSN / TICKS_PER_INSN_DEN`: the
+/// M4F board's 25 MHz core clock gives 25.6.
+#[cfg(target_abi = "eabihf")]
+const TICKS_PER_INSN: u64 = 256;
+#[cfg(target_abi = "eabihf")]
+const TICKS_PER_INSN_DEN: u64 = 10;
+/// The M0 board's (micro:bit) 16 MHz core clock gives 16.384.
+#[cfg(not(target_abi = "eabihf"))]
+const TICKS_PER_INSN: u64 = 16_384;
+#[cfg(not(target_abi = "eabihf"))]
+const TICKS_PER_INSN_DEN: u64 = 1_000;
+/// The SysTick reload: the full 24-bit range (655 k instructions a wrap on
+/// the M4F board, 1.02 M on the M0's).
 const RELOAD: u32 = 0x00FF_FFFF;
 
 /// Ticks elapsed from `a` to `b` on the down-counter (one wrap at most).
@@ -118,8 +127,9 @@ fn empty_call<const N: usize>(t: f32, _x: &SVector<f32, N>) -> f32 {
 
 /// Ticks to instructions, rounded.
 fn insns(ticks: u32, overhead: u32) -> u32 {
-    let t = ticks.saturating_sub(overhead);
-    (t * TICKS_PER_INSN_DEN + TICKS_PER_INSN / 2) / TICKS_PER_INSN
+    let t = u64::from(ticks.saturating_sub(overhead));
+    let n = (t * TICKS_PER_INSN_DEN + TICKS_PER_INSN / 2) / TICKS_PER_INSN;
+    u32::try_from(n).unwrap_or(u32::MAX)
 }
 
 /// The statistics of one phase.
