@@ -31,8 +31,13 @@ use nalgebra::{SMatrix, SVector};
 /// `(T, ‖T⁻¹‖∞)` for the unit-period deadbeat loop (module docs), in
 /// `f64`; `None` if `K` or `T⁻¹` does not exist (not for `N <= 12`).
 pub fn shift_coordinates<const N: usize>() -> Option<(SMatrix<f64, N, N>, f64)> {
+    shift_coordinates_of(&deadbeat_unit::<N>()?)
+}
+
+/// [`shift_coordinates`] from the unit-period row `K`
+/// ([`deadbeat_unit`]).
+fn shift_coordinates_of<const N: usize>(k: &SVector<f64, N>) -> Option<(SMatrix<f64, N, N>, f64)> {
     let (phi, gamma) = unit_zoh::<N>();
-    let k = deadbeat_unit::<N>()?;
     let a = phi - gamma * k.transpose();
     let mut t = SMatrix::<f64, N, N>::zeros();
     let mut row = k.transpose();
@@ -60,17 +65,18 @@ pub(super) struct Floor<T, const N: usize> {
 }
 
 impl<T: Real, const N: usize> Floor<T, N> {
-    /// The floor for the period `h`; empty (no state lies in it) without
+    /// The floor for the period `h` from the unit-period deadbeat row `K`
+    /// ([`deadbeat_unit`]); empty (no state lies in it) without `K` or
     /// shift coordinates, or for an `h` whose `F` underflows or whose rows
     /// overflow `T`.
-    pub(super) fn new(h: T) -> Self {
+    pub(super) fn new(k: Option<&SVector<f64, N>>, h: T) -> Self {
         let cube = T::MIN_POSITIVE.sqrt();
         let empty = Self {
             rows: SMatrix::zeros(),
             radius: T::zero(),
             cube,
         };
-        let Some((t, inv_norm)) = shift_coordinates::<N>() else {
+        let Some((t, inv_norm)) = k.and_then(shift_coordinates_of) else {
             return empty;
         };
         let h = h.as_f64();

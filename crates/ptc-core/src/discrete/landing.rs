@@ -66,11 +66,19 @@ pub fn deadbeat_unit<const N: usize>() -> Option<SVector<f64, N>> {
 /// assert!((d[0] + 100.0).abs() < 1e-9 && (d[1] + 15.0).abs() < 1e-12);
 /// ```
 pub fn deadbeat_row<T: Real, const N: usize>(h: T) -> Option<SVector<T, N>> {
+    deadbeat_row_of(&deadbeat_unit::<N>()?, h)
+}
+
+/// [`deadbeat_row`] from the unit-period row `K` ([`deadbeat_unit`]),
+/// for a caller that needs `K` for more than the row.
+pub(super) fn deadbeat_row_of<T: Real, const N: usize>(
+    k: &SVector<f64, N>,
+    h: T,
+) -> Option<SVector<T, N>> {
     let h = h.as_f64();
     if !(h.is_finite() && h > 0.0) {
         return None;
     }
-    let k = deadbeat_unit::<N>()?;
     let mut d = SVector::<T, N>::zeros();
     // d_i = −K_i / h^(n−i+1), from the last entry (h¹) up.
     let mut p = h;

@@ -74,7 +74,7 @@ use crate::real::all_finite;
 use crate::Real;
 use bits::{clamp_finite, clamp_sym};
 use floor::Floor;
-use landing::landing_start;
+use landing::{deadbeat_row_of, landing_start};
 use nalgebra::SVector;
 use zoh::{steady_row, zoh_coefficients};
 
@@ -160,6 +160,8 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
     /// [`DEFAULT_MAX_EVALUATIONS`].
     pub fn new(inner: C, h: T) -> Result<Self, Error> {
         let h = check_positive("h", h)?;
+        // `K` once, for the deadbeat row and the floor's coordinates.
+        let unit = deadbeat_unit::<N>();
         let mut s = Self {
             inner,
             h,
@@ -171,8 +173,8 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
             phi: SVector::zeros(),
             gamma: SVector::zeros(),
             steady: None,
-            deadbeat: deadbeat_row(h),
-            floor: Floor::new(h),
+            deadbeat: unit.as_ref().and_then(|k| deadbeat_row_of(k, h)),
+            floor: Floor::new(unit.as_ref(), h),
             landing: None,
             threshold: -T::MAX,
             fast_from: T::MAX,
