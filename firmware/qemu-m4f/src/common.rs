@@ -120,6 +120,45 @@ pub fn fnv<T: Real, const N: usize>(mut s: u64, u: T, x: &[T; N]) -> u64 {
 /// FNV-1a offset basis.
 pub const FNV0: u64 = 0xcbf2_9ce4_8422_2325;
 
+/// The sampled closed loop of the chain of `N` integrators from `x0` over
+/// `steps` periods of [`H`]: for each `k`, `u_k = control(k, t_k, x_k)`
+/// (`t_k = k h` formed in `T`), then `x_{k+1} = e^{A h} x_k + Γ u_k`
+/// ([`zoh_step`]) and `disturb(t_k, x_{k+1})`, the disturbance's effect
+/// over the period. Every run of the check (on the host for the expected
+/// values, which include the bench's states, and on the target) and of
+/// the loop measurement is this loop.
+pub fn sampled_loop<T: Real, const N: usize>(
+    x0: [f64; N],
+    steps: usize,
+    mut control: impl FnMut(usize, T, &[T; N]) -> T,
+    disturb: impl Fn(T, &mut [T; N]),
+) {
+    let h = T::of_f64(H);
+    let mut hm = [T::zero(); N];
+    for (m, v) in hm.iter_mut().enumerate() {
+        *v = h / T::of_f64((m + 1) as f64);
+    }
+    let mut x = [T::zero(); N];
+    for (xi, &v) in x.iter_mut().zip(x0.iter()) {
+        *xi = T::of_f64(v);
+    }
+    for k in 0..steps {
+        let t = T::of_f64(k as f64) * h;
+        let u = control(k, t, &x);
+        zoh_step(&mut x, u, &hm);
+        disturb(t, &mut x);
+    }
+}
+
+/// `‖x‖∞`.
+pub fn sup_norm<T: Real, const N: usize>(x: &[T; N]) -> T {
+    let mut xn = T::zero();
+    for &xi in x.iter() {
+        xn = xn.max(xi.abs());
+    }
+    xn
+}
+
 /// Runs the sampled closed loop from `x0` over `[0, Tc + AFTER)`:
 /// `u_k = control(k h, x_k)`, `x_{k+1} = e^{A h} x_k + Γ u_k`. Calls
 /// `on_cp(j, u_k, x_k)` for every checkpoint `j` with index `k`, and returns
@@ -137,35 +176,21 @@ pub fn simulate<T: Real, const N: usize, C: Controller<T, N>>(
     let mut k_break = steps;
     let cps = checkpoints(tc);
     let h = T::of_f64(H);
-    let mut hm = [T::zero(); N];
-    for (m, v) in hm.iter_mut().enumerate() {
-        *v = h / T::of_f64((m + 1) as f64);
-    }
-    let mut x = [T::zero(); N];
-    for (xi, &v) in x.iter_mut().zip(x0.iter()) {
-        *xi = T::of_f64(v);
-    }
     let mut sum = FNV0;
-    for k in 0..steps {
-        let t = T::of_f64(k as f64) * h;
-        let u = c.control(t, &SVector::from(x));
-        sum = fnv(sum, u, &x);
-        if k_break == steps {
-            let mut xn = T::zero();
-            for &xi in x.iter() {
-                xn = xn.max(xi.abs());
-            }
-            if u.abs() * h > xn {
-                k_break = k;
-            }
+    let control = |k: usize, t: T, x: &[T; N]| {
+        let u = c.control(t, &SVector::from(*x));
+        sum = fnv(sum, u, x);
+        if k_break == steps && u.abs() * h > sup_norm(x) {
+            k_break = k;
         }
         for (j, &ck) in cps.iter().enumerate() {
             if ck == k {
-                on_cp(j, u, &x);
+                on_cp(j, u, x);
             }
         }
-        zoh_step(&mut x, u, &hm);
-    }
+        u
+    };
+    sampled_loop(x0, steps, control, |_, _| {});
     (sum, k_break)
 }
 
@@ -257,15 +282,6 @@ pub fn simulate_implicit<T: Real, const N: usize, C: Controller<T, N>>(
 ) -> ImplicitRun<T> {
     let steps = (t_end / H + 0.5) as usize;
     let k_tc = (tc / H + 0.5) as usize;
-    let h = T::of_f64(H);
-    let mut hm = [T::zero(); N];
-    for (m, v) in hm.iter_mut().enumerate() {
-        *v = h / T::of_f64((m + 1) as f64);
-    }
-    let mut x = [T::zero(); N];
-    for (xi, &v) in x.iter_mut().zip(x0.iter()) {
-        *xi = T::of_f64(v);
-    }
     let mut run = ImplicitRun {
         sum: FNV0,
         residual: T::zero(),
@@ -273,24 +289,19 @@ pub fn simulate_implicit<T: Real, const N: usize, C: Controller<T, N>>(
         evaluations: 0,
         max_evaluations: 0,
     };
-    for k in 0..steps {
-        let t = T::of_f64(k as f64) * h;
-        let step = c.step(t, &SVector::from(x));
-        let u = step.u;
-        run.sum = fnv(run.sum, u, &x);
+    let control = |k: usize, t: T, x: &[T; N]| {
+        let step = c.step(t, &SVector::from(*x));
+        run.sum = fnv(run.sum, step.u, x);
         run.evaluations += u64::from(step.evaluations);
         run.max_evaluations = run.max_evaluations.max(step.evaluations);
-        let mut xn = T::zero();
-        for &xi in x.iter() {
-            xn = xn.max(xi.abs());
-        }
+        let xn = sup_norm(x);
         if k >= k_tc {
             run.residual = run.residual.max(xn);
         } else {
             run.peak = run.peak.max(xn);
         }
-        zoh_step(&mut x, u, &hm);
-        disturb(t, &mut x);
-    }
+        step.u
+    };
+    sampled_loop(x0, steps, control, disturb);
     run
 }

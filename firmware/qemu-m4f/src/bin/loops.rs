@@ -181,21 +181,11 @@ fn measure<const N: usize, C: Controller<f32, N>>(
     disturb: impl Fn(f32, &mut [f32; N]),
 ) -> bool {
     let (steps, k_tc) = steps(tc);
-    let h = H as f32;
-    let mut hm = [0.0f32; N];
-    for (m, v) in hm.iter_mut().enumerate() {
-        *v = h / ((m + 1) as f32);
-    }
     let mut phases = [Phase::default(); 3];
     let mut ok = true;
     for x0 in x0s {
-        let mut x = [0.0f32; N];
-        for (xi, &v) in x.iter_mut().zip(x0.iter()) {
-            *xi = v as f32;
-        }
-        for k in 0..samples(steps) {
-            let t = (k as f32) * h;
-            let xs = SVector::from(x);
+        let control = |k: usize, t: f32, x: &[f32; N]| {
+            let xs = SVector::from(*x);
             let (ti, u) = ticks_of(|| implicit_call(black_box(c), black_box(t), black_box(&xs)));
             let (te, ue) =
                 ticks_of(|| explicit_call(black_box(c.inner()), black_box(t), black_box(&xs)));
@@ -213,9 +203,9 @@ fn measure<const N: usize, C: Controller<f32, N>>(
             if cfg!(feature = "loops-trace") {
                 hprintln!("COUNT {} {}", insns(ti, overhead), insns(te, overhead));
             }
-            zoh_step(&mut x, u, &hm);
-            disturb(t, &mut x);
-        }
+            u
+        };
+        sampled_loop(*x0, samples(steps), control, &disturb);
     }
     let mut all = Phase::default();
     for (p, phase) in phases.iter().zip(PHASES) {
