@@ -14,10 +14,13 @@
 #[allow(dead_code)]
 #[path = "../common.rs"]
 mod common;
+#[path = "../markers.rs"]
+mod markers;
 #[path = "../rt.rs"]
 mod rt;
 
 use common::*;
+use markers::{ptc_mark_end, ptc_mark_start};
 use core::hint::black_box;
 use cortex_m_rt::entry;
 use cortex_m_semihosting::hprintln;
@@ -27,23 +30,6 @@ use ptc_core::ImplicitController;
 use ptc_core::{examples, Controller};
 
 include!(concat!(env!("OUT_DIR"), "/expected.rs"));
-
-/// Start marker (found by its symbol in the trace).
-#[inline(never)]
-#[no_mangle]
-pub extern "C" fn ptc_mark_start() {
-    // SAFETY: a no-op; an asm block is never removed, and the two markers'
-    // bodies differ so that the linker cannot fold them into one.
-    unsafe { core::arch::asm!("nop", options(nomem, nostack)) }
-}
-
-/// End marker.
-#[inline(never)]
-#[no_mangle]
-pub extern "C" fn ptc_mark_end() {
-    // SAFETY: as above.
-    unsafe { core::arch::asm!("nop", "nop", options(nomem, nostack)) }
-}
 
 /// What is measured: one control call, explicit (`Controller::control`) or
 /// implicit (`ImplicitController::control`, the solve with its law

@@ -23,6 +23,9 @@
 #[allow(dead_code)]
 #[path = "../common.rs"]
 mod common;
+#[cfg(feature = "loops-trace")]
+#[path = "../markers.rs"]
+mod markers;
 #[path = "../rt.rs"]
 mod rt;
 
@@ -63,32 +66,13 @@ fn elapsed(a: u32, b: u32) -> u32 {
 #[inline(always)]
 fn ticks_of(f: impl FnOnce() -> f32) -> (u32, f32) {
     #[cfg(feature = "loops-trace")]
-    ptc_mark_start();
+    markers::ptc_mark_start();
     let a = SYST::get_current();
     let u = black_box(f());
     let b = SYST::get_current();
     #[cfg(feature = "loops-trace")]
-    ptc_mark_end();
+    markers::ptc_mark_end();
     (elapsed(a, b), u)
-}
-
-/// Start marker (found by its symbol in the trace).
-#[cfg(feature = "loops-trace")]
-#[inline(never)]
-#[no_mangle]
-pub extern "C" fn ptc_mark_start() {
-    // SAFETY: a no-op; an asm block is never removed, and the two markers'
-    // bodies differ so that the linker cannot fold them into one.
-    unsafe { core::arch::asm!("nop", options(nomem, nostack)) }
-}
-
-/// End marker.
-#[cfg(feature = "loops-trace")]
-#[inline(never)]
-#[no_mangle]
-pub extern "C" fn ptc_mark_end() {
-    // SAFETY: as above.
-    unsafe { core::arch::asm!("nop", "nop", options(nomem, nostack)) }
 }
 
 /// Samples per run: all of them, or with `loops-trace` the first few.
