@@ -188,8 +188,8 @@ impl<T: Real, const N: usize, C: Controller<T, N>> ImplicitController<T, N, C> {
     /// for a controller with a [`Controller::window`] `(t0, T)`) or off:
     /// from `T − (n + 3/2) h` until the window's end `T` the call holds the
     /// deadbeat row, `u_k = d · x_k` ([`deadbeat_row`]), which takes the
-    /// undisturbed sampled chain to the origin `n` samples later (at the
-    /// first sample at or after `T − 3h/2`, before `T − h/2`). Without it, the window's law
+    /// undisturbed sampled chain to the origin `n` samples later, at a
+    /// sample in `[T − 3h/2, T − h/2)`. Without it, the window's law
     /// decides the last samples too, and a law whose continuous-time
     /// convergence at `T` is slow (a linear `w_L0` near Lemma 2's margin)
     /// leaves a state of order `h^(1/2)` at `T`.
